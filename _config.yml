@@ -1,0 +1,47 @@
+# Jupyter Book 1.x configuration (Sphinx). Build: `make book`.
+title: "Rigid motion for visual SLAM"
+author: "The rigidmotion authors"
+copyright: "2026"
+logo: ""
+only_build_toc_files: true
+exclude_patterns: [_build, .venv, "**.ipynb_checkpoints", README.md]
+
+# The notebooks are executed by the test suite (nbval) against their stored outputs;
+# the book renders those stored outputs, so what a reader sees is what was tested.
+execute:
+  execute_notebooks: "off"
+
+parse:
+  myst_enable_extensions:
+    - amsmath
+    - dollarmath
+    - colon_fence
+    - deflist
+  myst_dmath_double_inline: true
+
+html:
+  use_repository_button: false
+  use_issues_button: false
+  use_edit_page_button: false
+  home_page_in_navbar: true
+
+latex:
+  latex_documents:
+    targetname: rigidmotion.tex
+
+sphinx:
+  # MathJax is served from the build itself (_static/mathjax), never from a CDN.
+  extra_extensions:
+    - sphinx-mathjax-offline
+  config:
+    nitpicky: true
+    numfig: true
+    math_numfig: true
+    math_eqref_format: "({number})"
+    html_show_copyright: false
+    html_last_updated_fmt: ""
+    suppress_warnings: []
+    mathjax3_config:
+      tex:
+        macros:
+          bm: ["\\boldsymbol{#1}", 1]

@@ -1,0 +1,77 @@
+"""Input checks shared by the public functions.
+
+Every public function of :mod:`rigidmotion` validates its arguments here before it calls a
+generated kernel, so that bad input gets an error that names the function, the argument,
+what was expected and what came, instead of a silent NaN or a wrong answer.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["as_array", "batch_shape", "require_nonzero"]
+
+
+def _fmt(shape) -> str:
+    return "(" + ", ".join(str(n) for n in shape) + ("," if len(shape) == 1 else "") + ")"
+
+
+def as_array(value, name: str, func: str, trailing: tuple[int, ...]) -> np.ndarray:
+    """Return ``value`` as a finite float64 array of shape ``(..., *trailing)``.
+
+    Parameters
+    ----------
+    value : array-like
+        The argument as given.
+    name, func : str
+        Argument and function name, for the error message.
+    trailing : tuple of int
+        Required trailing dimensions; ``()`` for a batch of scalars.
+
+    Raises
+    ------
+    TypeError
+        If the values are not real numbers (complex, strings, objects).
+    ValueError
+        If the trailing dimensions are wrong or a value is NaN or infinite.
+    """
+    arr = np.asarray(value)
+    if arr.dtype.kind not in "biuf":
+        raise TypeError(
+            f"{func}: argument '{name}' must hold real numbers, got dtype {arr.dtype}")
+    arr = arr.astype(np.float64, copy=False)
+    n = len(trailing)
+    if arr.ndim < n or arr.shape[arr.ndim - n:] != tuple(trailing):
+        expected = "(..., " + ", ".join(map(str, trailing)) + ")" if n else "(...)"
+        raise ValueError(
+            f"{func}: argument '{name}' must have shape {expected}, got shape {_fmt(arr.shape)}")
+    if not np.isfinite(arr).all():
+        raise ValueError(f"{func}: argument '{name}' contains NaN or infinite values")
+    return arr
+
+
+def batch_shape(func: str, **arrays_and_trailing) -> tuple[int, ...]:
+    """Broadcast the leading (batch) dimensions of several validated arguments.
+
+    Call as ``batch_shape("f", p=(p, 1), q=(q, 1))`` where the number is how many trailing
+    dimensions belong to one item.
+    """
+    shapes = {}
+    for name, (arr, n) in arrays_and_trailing.items():
+        shapes[name] = arr.shape[: arr.ndim - n]
+    try:
+        return np.broadcast_shapes(*shapes.values())
+    except ValueError:
+        listed = ", ".join(f"'{k}' has batch shape {_fmt(v)}" for k, v in shapes.items())
+        raise ValueError(f"{func}: incompatible batch shapes: {listed}") from None
+
+
+def require_nonzero(norm: np.ndarray, name: str, func: str, what: str,
+                    where: np.ndarray | None = None) -> None:
+    """Raise if any ``norm`` is zero (where ``where`` is true, if given)."""
+    bad = norm == 0.0
+    if where is not None:
+        bad &= where
+    if bad.any():
+        count = int(np.count_nonzero(bad))
+        raise ValueError(f"{func}: argument '{name}' has {count} item(s) with {what}")

@@ -1,0 +1,90 @@
+"""Vectors and the cross-product matrix (book chapter "Vectors and the cross-product matrix").
+
+Derived in ``book/vectors.ipynb`` from notes §2.1, eq. (2.5)–(2.8).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from rigidmotion._generated import vectors as _gen
+from rigidmotion._validate import as_array
+
+__all__ = ["skew", "vee"]
+
+
+def skew(u):
+    r"""Cross-product (skew-symmetric) matrix :math:`u^\times` of a vector.
+
+    .. math::
+
+        u^\times = \begin{bmatrix} 0 & -u_3 & u_2 \\ u_3 & 0 & -u_1 \\ -u_2 & u_1 & 0
+        \end{bmatrix}, \qquad u^\times v = u \times v
+
+    Notes eq. (2.5); derived in the chapter on vectors from the products of the basis vectors
+    (table 2.1).
+
+    Parameters
+    ----------
+    u : array-like, shape (..., 3)
+        Vector components in one frame.
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+        ``skew(u) @ v == np.cross(u, v)`` for every item of the batch.
+
+    Raises
+    ------
+    ValueError
+        If ``u`` does not have shape (..., 3) or holds NaN or infinite values.
+
+    See Also
+    --------
+    vee : the inverse map.
+
+    Examples
+    --------
+    >>> skew([1.0, 2.0, 3.0])
+    array([[ 0., -3.,  2.],
+           [ 3.,  0., -1.],
+           [-2.,  1.,  0.]])
+    """
+    u = as_array(u, "u", "skew", (3,))
+    out = np.empty(u.shape + (3,))
+    return _gen.skew(u, out)
+
+
+def vee(S):
+    r"""Vector :math:`u` of a cross-product matrix, the inverse of :func:`skew`.
+
+    For a matrix that is not exactly skew-symmetric (for example one with rounding errors),
+    the result is the vector of its skew-symmetric part :math:`(S - S^T)/2`, which is the
+    closest cross-product matrix in the Frobenius norm.
+
+    Parameters
+    ----------
+    S : array-like, shape (..., 3, 3)
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+        ``vee(skew(u)) == u``.
+
+    Raises
+    ------
+    ValueError
+        If ``S`` does not have shape (..., 3, 3) or holds NaN or infinite values.
+
+    See Also
+    --------
+    skew
+
+    Examples
+    --------
+    >>> vee([[0.0, -3.0, 2.0], [3.0, 0.0, -1.0], [-2.0, 1.0, 0.0]])
+    array([1., 2., 3.])
+    """
+    S = as_array(S, "S", "vee", (3, 3))
+    out = np.empty(S.shape[:-1])
+    return _gen.vee(S, out)

@@ -1,0 +1,106 @@
+"""The exporter: printed kernels compute what the expressions say, and the drift check bites."""
+
+from __future__ import annotations
+
+import importlib.util
+import pathlib
+import shutil
+
+import nbformat
+import numpy as np
+import pytest
+import sympy as sp
+from nbclient import NotebookClient
+from nbclient.exceptions import CellExecutionError
+
+from rigidmotion import codegen
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+
+
+def _module(tmp_path):
+    a = sp.Matrix(sp.symbols("a0:3", real=True))
+    t = sp.Symbol("t", real=True)
+    m = codegen.GeneratedModule("demo", notebook="book/demo.ipynb", title="Demo kernels.")
+    m.add("scaled_outer", inputs={"a": a, "t": t},
+          outputs={"M": sp.cos(t) * a * a.T, "n": sp.sqrt(a.dot(a)) + sp.sin(t)},
+          equations="(0.1)", doc="Test kernel.")
+    return m
+
+
+def _load(path):
+    spec = importlib.util.spec_from_file_location("demo_generated", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_export_writes_then_matches(tmp_path, monkeypatch):
+    monkeypatch.setenv("RIGIDMOTION_GENERATED_DIR", str(tmp_path))
+    monkeypatch.setenv("RIGIDMOTION_EXPORT", "1")
+    assert "written" in _module(tmp_path).export()
+    monkeypatch.delenv("RIGIDMOTION_EXPORT")
+    assert "match the committed file" in _module(tmp_path).export()
+
+
+def test_generated_kernel_computes_the_expression_batched(tmp_path, monkeypatch):
+    monkeypatch.setenv("RIGIDMOTION_GENERATED_DIR", str(tmp_path))
+    monkeypatch.setenv("RIGIDMOTION_EXPORT", "1")
+    _module(tmp_path).export()
+    mod = _load(tmp_path / "demo.py")
+    rng = np.random.default_rng(1)
+    a, t = rng.normal(size=(2, 5, 3)), rng.normal(size=(5,))
+    M, n = mod.scaled_outer(a, t, np.empty((2, 5, 3, 3)), np.empty((2, 5)))
+    expected = np.cos(t)[..., None, None] * a[..., :, None] * a[..., None, :]
+    np.testing.assert_allclose(M, expected, rtol=1e-14)
+    np.testing.assert_allclose(n, np.linalg.norm(a, axis=-1) + np.sin(t), rtol=1e-14)
+    assert "import sympy" not in (tmp_path / "demo.py").read_text()
+
+
+def test_drift_is_reported_with_a_diff_and_the_command(tmp_path, monkeypatch):
+    monkeypatch.setenv("RIGIDMOTION_GENERATED_DIR", str(tmp_path))
+    monkeypatch.setenv("RIGIDMOTION_EXPORT", "1")
+    _module(tmp_path).export()
+    monkeypatch.delenv("RIGIDMOTION_EXPORT")
+    path = tmp_path / "demo.py"
+    path.write_text(path.read_text().replace("numpy.cos", "-numpy.cos", 1))
+    with pytest.raises(codegen.GeneratedCodeDrift) as err:
+        _module(tmp_path).export()
+    message = str(err.value)
+    assert "make export" in message
+    assert "--- src/rigidmotion/_generated/demo.py (committed)" in message
+    assert "-numpy.cos" in message
+
+
+def test_missing_generated_file_is_drift(tmp_path, monkeypatch):
+    monkeypatch.setenv("RIGIDMOTION_GENERATED_DIR", str(tmp_path))
+    monkeypatch.delenv("RIGIDMOTION_EXPORT", raising=False)
+    with pytest.raises(codegen.GeneratedCodeDrift, match="make export"):
+        _module(tmp_path).export()
+
+
+def test_outputs_may_only_use_input_symbols():
+    x, y = sp.symbols("x y", real=True)
+    m = codegen.GeneratedModule("demo", notebook="book/demo.ipynb", title="Demo.")
+    with pytest.raises(ValueError, match="not inputs: y"):
+        m.add("f", inputs={"x": x}, outputs={"r": x + y}, equations="(0)", doc="Bad.")
+
+
+def test_a_flipped_sign_in_a_committed_file_fails_its_notebook(tmp_path, monkeypatch):
+    """End to end: nbval runs the notebook; a hand-edited generated file must fail it."""
+    shutil.copytree(ROOT / "src/rigidmotion/_generated", tmp_path / "gen")
+    target = tmp_path / "gen" / "vectors.py"
+    text = target.read_text()
+    assert "= -u_2" in text
+    target.write_text(text.replace("= -u_2", "= u_2", 1))
+    monkeypatch.setenv("RIGIDMOTION_GENERATED_DIR", str(tmp_path / "gen"))
+    monkeypatch.delenv("RIGIDMOTION_EXPORT", raising=False)
+    nb = nbformat.read(ROOT / "book/vectors.ipynb", as_version=4)
+    client = NotebookClient(nb, timeout=300, kernel_name="python3",
+                            resources={"metadata": {"path": str(ROOT / "book")}})
+    with pytest.raises(CellExecutionError) as err:
+        client.execute()
+    message = str(err.value)
+    assert "GeneratedCodeDrift" in message
+    assert "make export" in message
+    assert "-    out_S[..., 0, 1] = u_2" in message

@@ -1,0 +1,69 @@
+"""The stored notebooks are complete references for nbval.
+
+nbval compares each code cell's new outputs with the stored ones, but it silently skips cells
+stored without an execution count, and it cannot compare images. These tests make sure every
+chapter is stored fully executed, top to bottom, with nothing switched off.
+"""
+
+from __future__ import annotations
+
+import json
+import pathlib
+import re
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+NOTEBOOKS = sorted((ROOT / "book").glob("*.ipynb"))
+TOC = (ROOT / "_toc.yml").read_text(encoding="utf-8")
+
+
+def _code_cells(path):
+    nb = json.loads(path.read_text(encoding="utf-8"))
+    return [c for c in nb["cells"] if c["cell_type"] == "code"]
+
+
+def test_there_are_chapters():
+    assert len(NOTEBOOKS) >= 4
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
+def test_every_code_cell_is_stored_executed_in_order(path):
+    cells = [c for c in _code_cells(path) if "".join(c["source"]).strip()]
+    counts = [c["execution_count"] for c in cells]
+    unexecuted = [i for i, n in enumerate(counts) if n is None]
+    assert not unexecuted, f"{path.name}: code cells {unexecuted} are stored unexecuted"
+    assert counts == list(range(1, len(cells) + 1)), (
+        f"{path.name}: execution counts {counts} are not 1..n; re-run it top to bottom "
+        "(make export NB=book/" + path.name + ")")
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
+def test_no_cell_is_skipped_or_ignored(path):
+    for cell in _code_cells(path):
+        src = "".join(cell["source"])
+        assert "NBVAL_SKIP" not in src and "NBVAL_IGNORE_OUTPUT" not in src, (
+            f"{path.name}: a cell switches nbval off:\n{src}")
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
+def test_no_error_and_no_volatile_output(path):
+    for cell in _code_cells(path):
+        for out in cell.get("outputs", []):
+            assert out["output_type"] != "error", f"{path.name}: a stored output is an error"
+            text = json.dumps(out.get("data", out.get("text", "")))
+            assert not re.search(r" at 0x[0-9a-f]{6,}", text), (
+                f"{path.name}: an output holds a memory address, which differs on every run")
+            assert "/tmp/" not in text and "/home/" not in text, (
+                f"{path.name}: an output holds a path of the machine that ran it")
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
+def test_chapter_is_in_the_toc_and_exports(path):
+    assert f"book/{path.stem}" in TOC, f"{path.name} is not listed in _toc.yml"
+    sources = "".join("".join(c["source"]) for c in _code_cells(path))
+    assert ".export()" in sources, f"{path.name} does not export what it derives"
+    last = _code_cells(path)[-1]
+    outputs = "".join("".join(o.get("text", "")) for o in last.get("outputs", []))
+    assert "match the committed file" in outputs, (
+        f"{path.name}: the stored output of the export cell must be the drift check passing")
