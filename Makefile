@@ -8,7 +8,7 @@ VENV   ?= .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: all venv book test unit notebooks lint export clean
+.PHONY: all venv book test unit notebooks lint export clean browser-check chromium
 
 all: book
 
@@ -39,12 +39,27 @@ test: $(STAMP)
 	$(BIN)/ruff check .
 	$(BIN)/pytest
 	$(MAKE) book
+	$(MAKE) browser-check
 
-# Re-run every notebook top to bottom and let each one write its generated module.
+# The rendered book as a reader's browser shows it: math typeset, images and links present.
+# Debian's chromium is installed if missing (as root, with apt-get).
+browser-check: chromium
+	$(BIN)/python tools/check_rendered_book.py --self-test _build/html
+	$(BIN)/python tools/check_rendered_book.py _build/html
+
+chromium:
+	@command -v chromium >/dev/null || { \
+	  if [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null; \
+	  else echo "The browser check needs Debian's chromium: sudo apt-get install chromium"; exit 1; fi; }
+
+# Re-run every notebook top to bottom and let each one write its generated module, then run
+# it again so that the stored output of its export cell is the drift check passing.
 # Also refreshes the stored outputs that nbval compares against. One notebook: NB=book/x.ipynb
 NB ?= book/*.ipynb
 export: $(STAMP)
-	RIGIDMOTION_EXPORT=1 $(BIN)/jupyter nbconvert --to notebook --execute --inplace $(NB)
+	RIGIDMOTION_EXPORT=1 $(BIN)/jupyter execute --inplace $(NB)
+	$(BIN)/jupyter execute --inplace $(NB)
 
 clean:
 	rm -rf _build

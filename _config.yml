@@ -17,7 +17,6 @@ parse:
     - dollarmath
     - colon_fence
     - deflist
-  myst_dmath_double_inline: true
 
 html:
   use_repository_button: false
@@ -43,5 +42,7 @@ sphinx:
     suppress_warnings: []
     mathjax3_config:
       tex:
+        # An undefined macro is an error (shown as mjx-merror), not silently red text.
+        packages: {"[-]": ["noundefined"]}
         macros:
           bm: ["\\boldsymbol{#1}", 1]

@@ -39,11 +39,15 @@ def test_every_code_cell_is_stored_executed_in_order(path):
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
-def test_no_cell_is_skipped_or_ignored(path):
+def test_no_cell_is_skipped_and_only_timings_are_ignored(path):
     for cell in _code_cells(path):
         src = "".join(cell["source"])
-        assert "NBVAL_SKIP" not in src and "NBVAL_IGNORE_OUTPUT" not in src, (
+        assert "NBVAL_SKIP" not in src and "NBVAL_RAISES_EXCEPTION" not in src, (
             f"{path.name}: a cell switches nbval off:\n{src}")
+        if "NBVAL_IGNORE_OUTPUT" in src:
+            # Timings truly vary from run to run; nothing else may hide from the comparison.
+            assert re.search(r"perf_counter|timeit", src) and "assert" not in src, (
+                f"{path.name}: NBVAL_IGNORE_OUTPUT on a cell that is not a timing:\n{src}")
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
@@ -59,11 +63,28 @@ def test_no_error_and_no_volatile_output(path):
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
-def test_chapter_is_in_the_toc_and_exports(path):
+def test_chapter_is_in_the_toc(path):
     assert f"book/{path.stem}" in TOC, f"{path.name} is not listed in _toc.yml"
-    sources = "".join("".join(c["source"]) for c in _code_cells(path))
-    assert ".export()" in sources, f"{path.name} does not export what it derives"
-    last = _code_cells(path)[-1]
-    outputs = "".join("".join(o.get("text", "")) for o in last.get("outputs", []))
+
+
+GENERATING = [p for p in NOTEBOOKS if "GeneratedModule(" in p.read_text(encoding="utf-8")]
+
+
+@pytest.mark.parametrize("path", GENERATING, ids=lambda p: p.name)
+def test_a_chapter_that_generates_code_ends_with_the_drift_check(path):
+    cells = _code_cells(path)
+    sources = "".join("".join(c["source"]) for c in cells)
+    assert ".export()" in sources, f"{path.name} builds a module but never exports it"
+    outputs = "".join("".join(o.get("text", "")) for o in cells[-1].get("outputs", []))
     assert "match the committed file" in outputs, (
         f"{path.name}: the stored output of the export cell must be the drift check passing")
+
+
+def test_every_generated_module_comes_from_a_stored_notebook():
+    generated = ROOT / "src/rigidmotion/_generated"
+    for module in sorted(generated.glob("[!_]*.py")):
+        notebook = ROOT / module.read_text(encoding="utf-8").split()[3]
+        assert notebook.exists(), f"{module.name} comes from {notebook.name}, which is missing"
+        sources = "".join("".join(c["source"]) for c in _code_cells(notebook))
+        assert re.search(rf"GeneratedModule\(\s*[\"']{module.stem}[\"']", sources), (
+            f"{notebook.name} does not build the module {module.stem}")

@@ -51,8 +51,8 @@ def test_generated_modules_say_where_they_come_from():
     assert files, "no generated modules"
     for path in files:
         head = path.read_text(encoding="utf-8").splitlines()[:2]
-        assert re.match(r"# Generated from book/\w+\.ipynb by rigidmotion\.codegen -- do not edit\.",
-                        head[0]), f"{path.name}: missing generated header"
+        header = r"# Generated from book/\w+\.ipynb by rigidmotion\.codegen -- do not edit\."
+        assert re.match(header, head[0]), f"{path.name}: missing generated header"
         notebook = ROOT / head[0].split()[3]
         assert notebook.exists(), f"{path.name} names a notebook that does not exist"
         assert "make export" in head[1]

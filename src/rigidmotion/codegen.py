@@ -236,6 +236,6 @@ class GeneratedModule:
                 fromfile=f"{rel} (committed)", tofile=f"{rel} (derived in {self.notebook})"))
             raise GeneratedCodeDrift(
                 f"{rel} differs from what {self.notebook} derives.\n"
-                f"If the change to the derivation is intended, regenerate with `{REGENERATE_COMMAND}`"
-                f" and commit the result.\n{diff or '(file is missing)'}")
+                "If the change to the derivation is intended, regenerate with "
+                f"`{REGENERATE_COMMAND}` and commit the result.\n{diff or '(file is missing)'}")
         return f"{rel}: {len(self._kernels)} kernels match the committed file"

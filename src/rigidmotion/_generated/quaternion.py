@@ -1,0 +1,149 @@
+# Generated from book/quaternions.ipynb by rigidmotion.codegen -- do not edit.
+# Regenerate with `make export` after changing the notebook.
+"""Quaternions and their product (notes §2.5.1-2.5.2).
+
+Kernels derived in book/quaternions.ipynb. Each takes float arrays whose trailing
+dimensions are given in its docstring and whose leading dimensions broadcast,
+writes every output component into the preallocated ``out`` arrays, and returns
+them. The public, validated functions that call these kernels live in the
+modules of :mod:`rigidmotion`.
+"""
+
+import numpy
+
+__all__ = ["quat_mul", "quat_conj", "quat_norm", "quat_inv", "quat_left", "quat_right"]
+
+
+def quat_mul(p, q, out_pq):
+    """Hamilton product pq of two quaternions [w, x, y, z]. Notes eq. (2.58), (2.62).
+
+    p : array, shape (..., 4)
+    q : array, shape (..., 4)
+    out_pq : array, shape (..., 4)
+    """
+    p_0 = p[..., 0]
+    p_1 = p[..., 1]
+    p_2 = p[..., 2]
+    p_3 = p[..., 3]
+    q_0 = q[..., 0]
+    q_1 = q[..., 1]
+    q_2 = q[..., 2]
+    q_3 = q[..., 3]
+    out_pq[..., 0] = p_0*q_0 - p_1*q_1 - p_2*q_2 - p_3*q_3
+    out_pq[..., 1] = p_0*q_1 + p_1*q_0 + p_2*q_3 - p_3*q_2
+    out_pq[..., 2] = p_0*q_2 - p_1*q_3 + p_2*q_0 + p_3*q_1
+    out_pq[..., 3] = p_0*q_3 + p_1*q_2 - p_2*q_1 + p_3*q_0
+    return out_pq
+
+
+def quat_conj(q, out_q_conj):
+    """Conjugate q* = [s, -v] of a quaternion. Notes eq. (2.64)-(2.65).
+
+    q : array, shape (..., 4)
+    out_q_conj : array, shape (..., 4)
+    """
+    q_0 = q[..., 0]
+    q_1 = q[..., 1]
+    q_2 = q[..., 2]
+    q_3 = q[..., 3]
+    out_q_conj[..., 0] = q_0
+    out_q_conj[..., 1] = -q_1
+    out_q_conj[..., 2] = -q_2
+    out_q_conj[..., 3] = -q_3
+    return out_q_conj
+
+
+def quat_norm(q, out_norm):
+    """Norm ||q|| = sqrt(q q*) of a quaternion. Notes eq. (2.46), (2.66).
+
+    q : array, shape (..., 4)
+    out_norm : array, shape (...)
+    """
+    q_0 = q[..., 0]
+    q_1 = q[..., 1]
+    q_2 = q[..., 2]
+    q_3 = q[..., 3]
+    out_norm[...] = numpy.sqrt(q_0**2 + q_1**2 + q_2**2 + q_3**2)
+    return out_norm
+
+
+def quat_inv(q, out_q_inv):
+    """Inverse q* / ||q||^2 of a non-zero quaternion (the caller checks q != 0). Notes eq. (2.68).
+
+    q : array, shape (..., 4)
+    out_q_inv : array, shape (..., 4)
+    """
+    q_0 = q[..., 0]
+    q_1 = q[..., 1]
+    q_2 = q[..., 2]
+    q_3 = q[..., 3]
+    x0 = (q_0**2 + q_1**2 + q_2**2 + q_3**2)**(-1.0)
+    out_q_inv[..., 0] = q_0*x0
+    out_q_inv[..., 1] = -q_1*x0
+    out_q_inv[..., 2] = -q_2*x0
+    out_q_inv[..., 3] = -q_3*x0
+    return out_q_inv
+
+
+def quat_left(q, out_L):
+    """Left multiplication matrix L(q), with q p = L(q) p. Notes eq. (2.59).
+
+    q : array, shape (..., 4)
+    out_L : array, shape (..., 4, 4)
+    """
+    q_0 = q[..., 0]
+    q_1 = q[..., 1]
+    q_2 = q[..., 2]
+    q_3 = q[..., 3]
+    x0 = -q_1
+    x1 = -q_2
+    x2 = -q_3
+    out_L[..., 0, 0] = q_0
+    out_L[..., 0, 1] = x0
+    out_L[..., 0, 2] = x1
+    out_L[..., 0, 3] = x2
+    out_L[..., 1, 0] = q_1
+    out_L[..., 1, 1] = q_0
+    out_L[..., 1, 2] = x2
+    out_L[..., 1, 3] = q_2
+    out_L[..., 2, 0] = q_2
+    out_L[..., 2, 1] = q_3
+    out_L[..., 2, 2] = q_0
+    out_L[..., 2, 3] = x0
+    out_L[..., 3, 0] = q_3
+    out_L[..., 3, 1] = x1
+    out_L[..., 3, 2] = q_1
+    out_L[..., 3, 3] = q_0
+    return out_L
+
+
+def quat_right(q, out_R):
+    """Right multiplication matrix R(q), with p q = R(q) p. Notes eq. (2.60), corrected.
+
+    q : array, shape (..., 4)
+    out_R : array, shape (..., 4, 4)
+    """
+    q_0 = q[..., 0]
+    q_1 = q[..., 1]
+    q_2 = q[..., 2]
+    q_3 = q[..., 3]
+    x0 = -q_1
+    x1 = -q_2
+    x2 = -q_3
+    out_R[..., 0, 0] = q_0
+    out_R[..., 0, 1] = x0
+    out_R[..., 0, 2] = x1
+    out_R[..., 0, 3] = x2
+    out_R[..., 1, 0] = q_1
+    out_R[..., 1, 1] = q_0
+    out_R[..., 1, 2] = q_3
+    out_R[..., 1, 3] = x1
+    out_R[..., 2, 0] = q_2
+    out_R[..., 2, 1] = x2
+    out_R[..., 2, 2] = q_0
+    out_R[..., 2, 3] = q_1
+    out_R[..., 3, 0] = q_3
+    out_R[..., 3, 1] = q_2
+    out_R[..., 3, 2] = x0
+    out_R[..., 3, 3] = q_0
+    return out_R

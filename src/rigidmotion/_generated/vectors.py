@@ -1,0 +1,56 @@
+# Generated from book/vectors.ipynb by rigidmotion.codegen -- do not edit.
+# Regenerate with `make export` after changing the notebook.
+"""Vectors and the cross-product matrix (notes §2.1).
+
+Kernels derived in book/vectors.ipynb. Each takes float arrays whose trailing
+dimensions are given in its docstring and whose leading dimensions broadcast,
+writes every output component into the preallocated ``out`` arrays, and returns
+them. The public, validated functions that call these kernels live in the
+modules of :mod:`rigidmotion`.
+"""
+
+import numpy
+
+__all__ = ["skew", "vee"]
+
+
+def skew(u, out_S):
+    """Cross-product matrix u^x of u, so that u^x v = u x v. Notes eq. (2.5).
+
+    u : array, shape (..., 3)
+    out_S : array, shape (..., 3, 3)
+    """
+    u_0 = u[..., 0]
+    u_1 = u[..., 1]
+    u_2 = u[..., 2]
+    out_S[..., 0, 0] = 0
+    out_S[..., 0, 1] = -u_2
+    out_S[..., 0, 2] = u_1
+    out_S[..., 1, 0] = u_2
+    out_S[..., 1, 1] = 0
+    out_S[..., 1, 2] = -u_0
+    out_S[..., 2, 0] = -u_1
+    out_S[..., 2, 1] = u_0
+    out_S[..., 2, 2] = 0
+    return out_S
+
+
+def vee(S, out_u):
+    """Vector of the skew-symmetric part (S - S^T)/2 of S; the inverse of skew. Notes eq. (2.5)-(2.6).
+
+    S : array, shape (..., 3, 3)
+    out_u : array, shape (..., 3)
+    """
+    S_00 = S[..., 0, 0]
+    S_01 = S[..., 0, 1]
+    S_02 = S[..., 0, 2]
+    S_10 = S[..., 1, 0]
+    S_11 = S[..., 1, 1]
+    S_12 = S[..., 1, 2]
+    S_20 = S[..., 2, 0]
+    S_21 = S[..., 2, 1]
+    S_22 = S[..., 2, 2]
+    out_u[..., 0] = -1/2*S_12 + (1/2)*S_21
+    out_u[..., 1] = (1/2)*S_02 - 1/2*S_20
+    out_u[..., 2] = -1/2*S_01 + (1/2)*S_10
+    return out_u

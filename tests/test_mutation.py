@@ -1,0 +1,189 @@
+"""Mutation check: a sign flipped in any generated file is caught by an independent test.
+
+For every assignment in every generated kernel we make a mutant in which the right-hand side is
+negated, load it in place of the committed module, and run a battery of checks against
+references that do not use the generated code (numpy's cross product, scipy's Rotation, direct
+formulas). A mutant that does not change what its kernel returns (for example negating ``w``
+before it is squared) is not a fault and is left out; every other mutant must make a check fail.
+"""
+
+from __future__ import annotations
+
+import importlib
+import pathlib
+import re
+import types
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+import rigidmotion as rm
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+GENERATED = ROOT / "src/rigidmotion/_generated"
+RNG = np.random.default_rng(20261213)
+
+
+def _rotations(n):
+    return Rotation.random(n, random_state=12345)
+
+
+def _battery_vectors():
+    u, v = RNG.normal(size=(2, 20, 3))
+    np.testing.assert_allclose(rm.skew(u) @ v[..., None], np.cross(u, v)[..., None], atol=1e-12)
+    S = RNG.normal(size=(20, 3, 3))
+    skew_part = np.stack([S[:, 2, 1] - S[:, 1, 2], S[:, 0, 2] - S[:, 2, 0],
+                          S[:, 1, 0] - S[:, 0, 1]], axis=-1) / 2
+    np.testing.assert_allclose(rm.vee(S), skew_part, atol=1e-12)
+
+
+def _battery_dcm():
+    C = _rotations(20).as_matrix()
+    C = np.concatenate([C, C * 1.1, C + RNG.normal(scale=0.1, size=C.shape)])
+    gram = C @ np.swapaxes(C, -1, -2)
+    expected = np.stack([gram[:, 0, 0] - 1, gram[:, 1, 1] - 1, gram[:, 2, 2] - 1,
+                         gram[:, 0, 1], gram[:, 0, 2], gram[:, 1, 2]], axis=-1)
+    np.testing.assert_allclose(rm.dcm_constraints(C), expected, atol=1e-12)
+    R = _rotations(20).as_matrix()
+    assert rm.is_rotation_matrix(R).all()
+    assert not rm.is_rotation_matrix(-R).any()  # det -1, all six constraints hold
+
+
+def _battery_axis_angle():
+    rotvec = _rotations(20).as_rotvec()
+    angle = np.linalg.norm(rotvec, axis=-1)
+    axis = rotvec / angle[:, None]
+    R_ref = Rotation.from_rotvec(rotvec).as_matrix()  # scipy's matrices are active
+    np.testing.assert_allclose(rm.rotation_matrix_from_axis_angle(axis, angle), R_ref, atol=1e-12)
+    np.testing.assert_allclose(rm.dcm_from_axis_angle(axis, angle),
+                               np.swapaxes(R_ref, -1, -2), atol=1e-12)
+    got_axis, got_angle = rm.axis_angle_from_dcm(np.swapaxes(R_ref, -1, -2))
+    np.testing.assert_allclose(got_axis * got_angle[:, None], rotvec, atol=1e-10)
+    near_pi = np.pi - 1e-3
+    got_axis, got_angle = rm.axis_angle_from_dcm(
+        np.swapaxes(Rotation.from_rotvec(axis * near_pi).as_matrix(), -1, -2))
+    np.testing.assert_allclose(got_axis * got_angle[:, None], axis * near_pi, atol=1e-10)
+
+
+def _grassmann(p, q):
+    s, v, t, u = p[..., :1], p[..., 1:], q[..., :1], q[..., 1:]
+    scalar = s * t - np.sum(v * u, axis=-1, keepdims=True)
+    return np.concatenate([scalar, s * u + t * v + np.cross(v, u)], axis=-1)
+
+
+def _battery_quaternion():
+    p, q = RNG.normal(size=(2, 20, 4))
+    np.testing.assert_allclose(rm.quat_mul(p, q), _grassmann(p, q), atol=1e-12)
+    conj = q * np.array([1.0, -1.0, -1.0, -1.0])
+    np.testing.assert_allclose(rm.quat_conj(q), conj, atol=1e-12)
+    np.testing.assert_allclose(rm.quat_norm(q), np.linalg.norm(q, axis=-1), atol=1e-12)
+    np.testing.assert_allclose(rm.quat_inv(q), conj / np.sum(q * q, axis=-1)[:, None], atol=1e-12)
+    np.testing.assert_allclose(rm.quat_left(p) @ q[..., None], _grassmann(p, q)[..., None],
+                               atol=1e-12)
+    np.testing.assert_allclose(rm.quat_right(q) @ p[..., None], _grassmann(p, q)[..., None],
+                               atol=1e-12)
+
+
+def _battery_from(test_module):
+    """The ``mutation_battery`` that a chapter's own test file defines."""
+    return lambda: importlib.import_module(test_module).mutation_battery()
+
+
+BATTERIES = {
+    "vectors": ("rigidmotion.vectors", _battery_vectors),
+    "dcm": ("rigidmotion.dcm", _battery_dcm),
+    "axis_angle": ("rigidmotion.axis_angle", _battery_axis_angle),
+    "quaternion": ("rigidmotion.quaternion", _battery_quaternion),
+    "euler": ("rigidmotion.euler", _battery_from("test_euler")),
+    "quaternion_rotation": ("rigidmotion.quaternion_rotation",
+                            _battery_from("test_quaternion_rotation")),
+    "euler_parameters": ("rigidmotion.euler_parameters", _battery_from("test_euler_parameters")),
+    "transforms": ("rigidmotion.transforms", _battery_from("test_transforms")),
+}
+
+_ASSIGN = re.compile(r"^(    \w+(?:\[[^\]]*\])?) = (.+)$")
+_SHAPE = re.compile(r"^    (\w+) : array, shape \(([^)]*)\)$", re.M)
+
+
+def _mutants(source):
+    """(line number, mutated source) for every non-constant assignment inside a kernel."""
+    lines = source.splitlines(keepends=True)
+    inside = False
+    for i, line in enumerate(lines):
+        if line.startswith("def "):
+            inside = True
+            continue
+        match = _ASSIGN.match(line.rstrip("\n"))
+        if inside and match and not re.fullmatch(r"[-+]?[\d.]+", match.group(2)):
+            mutated = f"{match.group(1)} = -({match.group(2)})\n"
+            yield i + 1, "".join(lines[:i] + [mutated] + lines[i + 1:])
+
+
+def _load(source, name):
+    module = types.ModuleType(name)
+    exec(compile(source, name, "exec"), module.__dict__)
+    return module
+
+
+def _kernel_outputs(module, reference):
+    """Outputs of every kernel of ``module`` on fixed random inputs of the documented shapes."""
+    results = {}
+    for name in reference.__all__:
+        kernel = getattr(module, name)
+        shapes = _SHAPE.findall(getattr(reference, name).__doc__)
+        args = []
+        rng = np.random.default_rng(7)
+        for arg, spec in shapes:
+            dims = tuple(int(d) for d in spec.replace("...", "").split(",") if d.strip())
+            array = rng.uniform(0.2, 1.0, size=(6,) + dims)
+            args.append(np.empty_like(array) if arg.startswith("out_") else array)
+        with np.errstate(all="ignore"):
+            out = kernel(*args)
+        outs = out if isinstance(out, tuple) else (out,)
+        results[name] = [np.array(o, copy=True) for o in outs]
+    return results
+
+
+def _same(a, b):
+    return all(np.allclose(x, y, equal_nan=True)
+               for k in a for x, y in zip(a[k], b[k], strict=True))
+
+
+@pytest.mark.parametrize("stem", sorted(BATTERIES))
+def test_batteries_pass_on_the_committed_code(stem):
+    BATTERIES[stem][1]()
+
+
+@pytest.mark.parametrize("stem", sorted(BATTERIES))
+def test_every_flipped_sign_is_caught(stem, monkeypatch):
+    public_name, battery = BATTERIES[stem]
+    public = importlib.import_module(public_name)
+    reference = public._gen
+    source = (GENERATED / f"{stem}.py").read_text(encoding="utf-8")
+    baseline = _kernel_outputs(reference, reference)
+    survivors, tried = [], 0
+    for line, mutated in _mutants(source):
+        mutant = _load(mutated, f"mutant_{stem}_{line}")
+        if _same(_kernel_outputs(mutant, reference), baseline):
+            continue  # an equivalent mutant: the kernel still returns the same values
+        tried += 1
+        monkeypatch.setattr(public, "_gen", mutant)
+        try:
+            with np.errstate(all="ignore"):
+                battery()
+        except (AssertionError, ValueError):
+            pass
+        else:
+            survivors.append(line)
+        finally:
+            monkeypatch.setattr(public, "_gen", reference)
+    assert tried > 0, f"no mutants of {stem}.py were tried"
+    assert not survivors, (
+        f"{len(survivors)} of {tried} sign flips in src/rigidmotion/_generated/{stem}.py "
+        f"went unnoticed, at lines {survivors}")
+
+
+def test_every_generated_module_has_a_battery():
+    stems = sorted(p.stem for p in GENERATED.glob("[!_]*.py"))
+    assert stems == sorted(BATTERIES), "a generated module has no mutation battery"
