@@ -4,6 +4,8 @@ author: "The rigidmotion authors"
 copyright: "2026"
 logo: ""
 only_build_toc_files: true
+bibtex_bibfiles:
+  - book/references.bib
 exclude_patterns: [_build, .venv, "**.ipynb_checkpoints", README.md]
 
 # The notebooks are executed by the test suite (nbval) against their stored outputs;
@@ -34,6 +36,8 @@ sphinx:
     - sphinx-mathjax-offline
   config:
     nitpicky: true
+    bibtex_reference_style: author_year
+    nb_render_markdown_format: myst
     numfig: true
     math_numfig: true
     math_eqref_format: "({number})"

@@ -1,4 +1,4 @@
-# Table of contents (Jupyter Book 1.x, sphinx-external-toc).
+# Table of contents (Jupyter Book 1.x, sphinx-external-toc). Chapters are numbered across parts.
 format: jb-book
 root: book/intro
 parts:
@@ -11,8 +11,17 @@ parts:
     chapters:
       - file: book/vectors
       - file: book/dcm
+      - file: book/euler_angles
       - file: book/axis_angle
       - file: book/quaternions
+      - file: book/quaternion_rotation
+      - file: book/euler_parameters
+  - caption: Rigid motion
+    numbered: true
+    chapters:
+      - file: book/transforms
   - caption: Reference
     chapters:
+      - file: book/notation
       - file: book/glossary
+      - file: book/references

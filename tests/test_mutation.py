@@ -66,6 +66,13 @@ def _battery_axis_angle():
     np.testing.assert_allclose(got_axis * got_angle[:, None], axis * near_pi, atol=1e-10)
 
 
+def _battery_axis_angle_all():
+    _battery_axis_angle()
+    # Half turns about the coordinate axes: only there does the branch for angles near pi
+    # depend on every diagonal entry of the symmetric part.
+    importlib.import_module("test_axis_angle").mutation_battery()
+
+
 def _grassmann(p, q):
     s, v, t, u = p[..., :1], p[..., 1:], q[..., :1], q[..., 1:]
     scalar = s * t - np.sum(v * u, axis=-1, keepdims=True)
@@ -93,7 +100,7 @@ def _battery_from(test_module):
 BATTERIES = {
     "vectors": ("rigidmotion.vectors", _battery_vectors),
     "dcm": ("rigidmotion.dcm", _battery_dcm),
-    "axis_angle": ("rigidmotion.axis_angle", _battery_axis_angle),
+    "axis_angle": ("rigidmotion.axis_angle", _battery_axis_angle_all),
     "quaternion": ("rigidmotion.quaternion", _battery_quaternion),
     "euler": ("rigidmotion.euler", _battery_from("test_euler")),
     "quaternion_rotation": ("rigidmotion.quaternion_rotation",

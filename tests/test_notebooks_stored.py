@@ -58,6 +58,10 @@ def test_no_error_and_no_volatile_output(path):
             text = json.dumps(out.get("data", out.get("text", "")))
             assert not re.search(r" at 0x[0-9a-f]{6,}", text), (
                 f"{path.name}: an output holds a memory address, which differs on every run")
+            data = out.get("data", {})
+            assert not ("image/png" in data and "text/latex" in data), (
+                f"{path.name}: a sympy expression is stored as a PNG; use "
+                "sp.init_printing(use_latex='mathjax') so the book typesets it")
             assert "/tmp/" not in text and "/home/" not in text, (
                 f"{path.name}: an output holds a path of the machine that ran it")
 

@@ -21,6 +21,11 @@ from rigidmotion.axis_angle import (
     rotation_matrix_from_axis_angle,
 )
 from rigidmotion.dcm import dcm_constraints, is_rotation_matrix
+from rigidmotion.euler_parameters import (
+    dcm_from_quat,
+    quat_from_dcm,
+    rotation_matrix_from_quat,
+)
 from rigidmotion.quaternion import (
     quat_conj,
     quat_inv,
@@ -29,22 +34,37 @@ from rigidmotion.quaternion import (
     quat_norm,
     quat_right,
 )
+from rigidmotion.quaternion_rotation import (
+    axis_angle_from_quat,
+    quat_from_axis_angle,
+    quat_rotate,
+)
+from rigidmotion.transforms import transform, transform_inv, transform_point
 from rigidmotion.vectors import skew, vee
 
 __version__ = "0.1.0"
 
 __all__ = [
     "axis_angle_from_dcm",
+    "axis_angle_from_quat",
     "dcm_constraints",
     "dcm_from_axis_angle",
+    "dcm_from_quat",
     "is_rotation_matrix",
     "quat_conj",
+    "quat_from_axis_angle",
+    "quat_from_dcm",
     "quat_inv",
     "quat_left",
     "quat_mul",
     "quat_norm",
     "quat_right",
+    "quat_rotate",
     "rotation_matrix_from_axis_angle",
+    "rotation_matrix_from_quat",
     "skew",
+    "transform",
+    "transform_inv",
+    "transform_point",
     "vee",
 ]

@@ -1,0 +1,125 @@
+# Generated from book/axis_angle.ipynb by rigidmotion.codegen -- do not edit.
+# Regenerate with `make export` after changing the notebook.
+"""Euler axis/angle and the Rodrigues formula (notes §2.4).
+
+Kernels derived in book/axis_angle.ipynb. Each takes float arrays whose trailing
+dimensions are given in its docstring and whose leading dimensions broadcast,
+writes every output component into the preallocated ``out`` arrays, and returns
+them. The public, validated functions that call these kernels live in the
+modules of :mod:`rigidmotion`.
+"""
+
+import numpy
+
+__all__ = ["rotation_matrix_from_axis_angle", "dcm_from_axis_angle", "axis_angle_terms"]
+
+
+def rotation_matrix_from_axis_angle(e, phi, out_R):
+    """Active vector rotation matrix R_ba about the unit axis e by the angle phi. Notes eq. (2.31)-(2.33).
+
+    e : array, shape (..., 3)
+    phi : array, shape (...)
+    out_R : array, shape (..., 3, 3)
+    """
+    e_0 = e[..., 0]
+    e_1 = e[..., 1]
+    e_2 = e[..., 2]
+    phi = phi[...]
+    x0 = numpy.cos(phi)
+    x1 = 1 - x0
+    x2 = numpy.sin(phi)
+    x3 = e_2*x2
+    x4 = e_0*x1
+    x5 = e_1*x4
+    x6 = e_1*x2
+    x7 = e_2*x4
+    x8 = e_0*x2
+    out_R[..., 0, 0] = e_0**2*x1 + x0
+    out_R[..., 0, 1] = -x3 + x5
+    out_R[..., 0, 2] = x6 + x7
+    out_R[..., 1, 0] = x3 + x5
+    out_R[..., 1, 1] = e_1**2*x1 + x0
+    out_R[..., 1, 2] = e_1*e_2*x1 - x8
+    out_R[..., 2, 0] = -x6 + x7
+    out_R[..., 2, 1] = e_1*e_2*x1 + x8
+    out_R[..., 2, 2] = e_2**2*x1 + x0
+    return out_R
+
+
+def dcm_from_axis_angle(e, phi, out_C):
+    """Passive direction cosine matrix C_ba = R_ba^T for the unit axis e and angle phi. Notes eq. (2.34)-(2.35).
+
+    e : array, shape (..., 3)
+    phi : array, shape (...)
+    out_C : array, shape (..., 3, 3)
+    """
+    e_0 = e[..., 0]
+    e_1 = e[..., 1]
+    e_2 = e[..., 2]
+    phi = phi[...]
+    x0 = numpy.cos(phi)
+    x1 = 1 - x0
+    x2 = numpy.sin(phi)
+    x3 = e_2*x2
+    x4 = e_0*x1
+    x5 = e_1*x4
+    x6 = e_1*x2
+    x7 = e_2*x4
+    x8 = e_0*x2
+    out_C[..., 0, 0] = e_0**2*x1 + x0
+    out_C[..., 0, 1] = x3 + x5
+    out_C[..., 0, 2] = -x6 + x7
+    out_C[..., 1, 0] = -x3 + x5
+    out_C[..., 1, 1] = e_1**2*x1 + x0
+    out_C[..., 1, 2] = e_1*e_2*x1 + x8
+    out_C[..., 2, 0] = x6 + x7
+    out_C[..., 2, 1] = e_1*e_2*x1 - x8
+    out_C[..., 2, 2] = e_2**2*x1 + x0
+    return out_C
+
+
+def axis_angle_terms(C, out_sin_axis, out_cos_angle, out_sym):
+    """sin(Phi) e, cos(Phi) and (1 - cos(Phi)) e e^T of a direction cosine matrix C. Notes eq. (2.36)-(2.38).
+
+    C : array, shape (..., 3, 3)
+    out_sin_axis : array, shape (..., 3)
+    out_cos_angle : array, shape (...)
+    out_sym : array, shape (..., 3, 3)
+    """
+    C_00 = C[..., 0, 0]
+    C_01 = C[..., 0, 1]
+    C_02 = C[..., 0, 2]
+    C_10 = C[..., 1, 0]
+    C_11 = C[..., 1, 1]
+    C_12 = C[..., 1, 2]
+    C_20 = C[..., 2, 0]
+    C_21 = C[..., 2, 1]
+    C_22 = C[..., 2, 2]
+    x0 = (1/2)*C_12
+    x1 = (1/2)*C_21
+    x2 = (1/2)*C_02
+    x3 = (1/2)*C_01
+    x4 = (1/2)*C_10
+    x5 = (1/2)*C_11
+    x6 = (1/2)*C_00
+    x7 = (1/2)*C_22
+    x8 = x6 + x7 - 1/2
+    x9 = -x5
+    x10 = x6 - x7
+    x11 = x3 + x4
+    x12 = (1/2)*C_20 + x2
+    x13 = x0 + x1
+    out_sin_axis[..., 0] = x0 - x1
+    out_sin_axis[..., 1] = (1/2)*C_20 - x2
+    out_sin_axis[..., 2] = x3 - x4
+    out_cos_angle[...] = x5 + x8
+    out_sym[..., 0, 0] = x10 + x9 + 1/2
+    out_sym[..., 0, 1] = x11
+    out_sym[..., 0, 2] = x12
+    out_sym[..., 1, 0] = x11
+    out_sym[..., 1, 1] = -x8 - x9
+    out_sym[..., 1, 2] = x13
+    out_sym[..., 2, 0] = x12
+    out_sym[..., 2, 1] = x13
+    out_sym[..., 2, 2] = -x10 - x5 + 1/2
+    return out_sin_axis, out_cos_angle, out_sym

@@ -1,0 +1,79 @@
+# Generated from book/quaternion_rotation.ipynb by rigidmotion.codegen -- do not edit.
+# Regenerate with `make export` after changing the notebook.
+"""Rotation by quaternions (notes §2.5.3).
+
+Kernels derived in book/quaternion_rotation.ipynb. Each takes float arrays whose trailing
+dimensions are given in its docstring and whose leading dimensions broadcast,
+writes every output component into the preallocated ``out`` arrays, and returns
+them. The public, validated functions that call these kernels live in the
+modules of :mod:`rigidmotion`.
+"""
+
+import numpy
+
+__all__ = ["quat_from_axis_angle", "axis_angle_from_quat", "quat_rotate"]
+
+
+def quat_from_axis_angle(axis, angle, out_q):
+    """Unit quaternion [cos(angle/2), sin(angle/2) axis] of a rotation about a unit axis. Notes eq. (2.78).
+
+    axis : array, shape (..., 3)
+    angle : array, shape (...)
+    out_q : array, shape (..., 4)
+    """
+    axis_0 = axis[..., 0]
+    axis_1 = axis[..., 1]
+    axis_2 = axis[..., 2]
+    angle = angle[...]
+    x0 = (1/2)*angle
+    x1 = numpy.sin(x0)
+    out_q[..., 0] = numpy.cos(x0)
+    out_q[..., 1] = axis_0*x1
+    out_q[..., 2] = axis_1*x1
+    out_q[..., 3] = axis_2*x1
+    return out_q
+
+
+def axis_angle_from_quat(q, out_axis, out_angle):
+    """Axis q_v/|q_v| and angle 2 atan2(|q_v|, q_0) of a quaternion with q_0 >= 0. Notes eq. (2.81)-(2.82).
+
+    q : array, shape (..., 4)
+    out_axis : array, shape (..., 3)
+    out_angle : array, shape (...)
+    """
+    q_0 = q[..., 0]
+    q_1 = q[..., 1]
+    q_2 = q[..., 2]
+    q_3 = q[..., 3]
+    x0 = numpy.sqrt(q_1**2 + q_2**2 + q_3**2)
+    x1 = x0**(-1.0)
+    out_axis[..., 0] = q_1*x1
+    out_axis[..., 1] = q_2*x1
+    out_axis[..., 2] = q_3*x1
+    out_angle[...] = 2*numpy.arctan2(x0, q_0)
+    return out_axis, out_angle
+
+
+def quat_rotate(q, v, out_v):
+    """Vector part of q v q* for a unit quaternion q, as v + w t + q_v x t, t = 2 q_v x v. Notes eq. (2.78), (2.80).
+
+    q : array, shape (..., 4)
+    v : array, shape (..., 3)
+    out_v : array, shape (..., 3)
+    """
+    q_0 = q[..., 0]
+    q_1 = q[..., 1]
+    q_2 = q[..., 2]
+    q_3 = q[..., 3]
+    v_0 = v[..., 0]
+    v_1 = v[..., 1]
+    v_2 = v[..., 2]
+    x0 = 2*q_2
+    x1 = 2*v_1
+    x2 = -q_3*x1 + v_2*x0
+    x3 = q_1*x1 - v_0*x0
+    x4 = -2*q_1*v_2 + 2*q_3*v_0
+    out_v[..., 0] = q_0*x2 + q_2*x3 - q_3*x4 + v_0
+    out_v[..., 1] = q_0*x4 - q_1*x3 + q_3*x2 + v_1
+    out_v[..., 2] = q_0*x3 + q_1*x4 - q_2*x2 + v_2
+    return out_v

@@ -1,0 +1,268 @@
+"""Euler axis/angle and the Rodrigues formula (book chapter "Euler axis/angle and the Rodrigues
+formula").
+
+Derived in ``book/axis_angle.ipynb`` from notes §2.4, eq. (2.26)–(2.41).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from rigidmotion._generated import axis_angle as _gen
+from rigidmotion._validate import as_array, batch_shape, require_nonzero
+
+__all__ = ["axis_angle_from_dcm", "dcm_from_axis_angle", "rotation_matrix_from_axis_angle"]
+
+
+def _norm(v):
+    """Euclidean norm over the last axis (of length 3) without overflow or underflow.
+
+    ``np.linalg.norm`` squares the components, which underflows for components below ~1e-154
+    (and overflows above ~1e154); ``hypot`` does not.
+    """
+    return np.hypot(np.hypot(v[..., 0], v[..., 1]), v[..., 2])
+
+
+def _unit_axis(axis, angle, func: str):
+    """Validate, broadcast and normalise ``axis``; broadcast ``angle``.
+
+    Returns the unit axes, shape ``batch + (3,)``, and the angles, shape ``batch``. A zero axis
+    is accepted only with a zero angle (the rotation is then the identity whatever the axis)
+    and is replaced by ``[1, 0, 0]``.
+    """
+    axis = as_array(axis, "axis", func, (3,))
+    angle = as_array(angle, "angle", func, ())
+    shape = batch_shape(func, axis=(axis, 1), angle=(angle, 0))
+    axis = np.broadcast_to(axis, shape + (3,))
+    angle = np.broadcast_to(angle, shape)
+    # Divide by the largest component before taking the norm, so that the sum of squares can
+    # neither overflow (|axis| ~ 1e200) nor underflow (|axis| ~ 1e-200) on the way to the unit
+    # vector.
+    scale = np.max(np.abs(axis), axis=-1)
+    zero = scale == 0.0
+    require_nonzero(scale, "axis", func, "zero norm and a non-zero angle", where=angle != 0.0)
+    scaled = np.where(zero[..., None], np.array([1.0, 0.0, 0.0]),
+                      axis / np.where(zero, 1.0, scale)[..., None])
+    return scaled / np.linalg.norm(scaled, axis=-1, keepdims=True), angle
+
+
+def rotation_matrix_from_axis_angle(axis, angle):
+    r"""Active vector rotation matrix :math:`R_{ba}` of a rotation by ``angle`` about ``axis``.
+
+    .. math::
+
+        R_{ba} = \cos\Phi\, E_3 + (1 - \cos\Phi)\, e e^\mathsf{T} + \sin\Phi\, e^\times,
+        \qquad b = R_{ba}\, a
+
+    Notes eq. (2.31)–(2.33), the matrix form of the Rodrigues formula (2.28). The rotation is
+    *active*: it turns a vector within one frame, right-handed about ``axis`` (a positive angle
+    turns counter-clockwise when the axis points at the viewer). It equals the matrix
+    exponential :math:`\exp(\Phi e^\times)`.
+
+    Parameters
+    ----------
+    axis : array-like, shape (..., 3)
+        Rotation axis :math:`e`. It need not be a unit vector: it is normalised first. A zero
+        axis is allowed only with a zero angle, and then gives the identity.
+    angle : array-like, shape (...)
+        Rotation angle :math:`\Phi` in radians, any real value.
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+        :math:`R_{ba}`, where ``...`` is the broadcast of the batch shapes of ``axis`` and
+        ``angle``.
+
+    Raises
+    ------
+    ValueError
+        If ``axis`` is not of shape (..., 3), the batch shapes do not broadcast, a value is
+        NaN or infinite, or an axis is zero while its angle is not.
+
+    See Also
+    --------
+    dcm_from_axis_angle : the passive direction cosine matrix, its transpose.
+    axis_angle_from_dcm : the inverse problem.
+
+    Examples
+    --------
+    >>> R = rotation_matrix_from_axis_angle([0.0, 0.0, 2.0], np.pi / 2)
+    >>> R.round(12) + 0.0
+    array([[ 0., -1.,  0.],
+           [ 1.,  0.,  0.],
+           [ 0.,  0.,  1.]])
+    >>> (R @ [1.0, 0.0, 0.0]).round(12) + 0.0
+    array([0., 1., 0.])
+    >>> rotation_matrix_from_axis_angle([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]], [0.1, 0.2, 0.3]).shape
+    Traceback (most recent call last):
+    ...
+    ValueError: rotation_matrix_from_axis_angle: incompatible batch shapes:
+        'axis' has batch shape (2,), 'angle' has batch shape (3,)
+    """
+    e, phi = _unit_axis(axis, angle, "rotation_matrix_from_axis_angle")
+    out = np.empty(phi.shape + (3, 3))
+    return _gen.rotation_matrix_from_axis_angle(e, phi, out)
+
+
+def dcm_from_axis_angle(axis, angle):
+    r"""Passive direction cosine matrix :math:`C_{ba}` of an Euler axis and angle.
+
+    .. math::
+
+        C_{ba} = R_{ba}^\mathsf{T}
+        = \cos\Phi\, E_3 + (1 - \cos\Phi)\, e e^\mathsf{T} - \sin\Phi\, e^\times,
+        \qquad u_b = C_{ba}\, u_a
+
+    Notes eq. (2.34)–(2.35). Frame :math:`S_b` is frame :math:`S_a` turned (actively) by
+    :math:`\Phi` about :math:`e`, whose components are given in :math:`S_a` (and are the same in
+    :math:`S_b`). The matrix is *passive*: it maps the components of a fixed vector in frame a
+    to its components in frame b.
+
+    Parameters
+    ----------
+    axis : array-like, shape (..., 3)
+        Euler axis :math:`e`. It need not be a unit vector: it is normalised first. A zero axis
+        is allowed only with a zero angle, and then gives the identity.
+    angle : array-like, shape (...)
+        Euler angle :math:`\Phi` in radians, any real value.
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+        :math:`C_{ba}`, where ``...`` is the broadcast of the batch shapes of ``axis`` and
+        ``angle``.
+
+    Raises
+    ------
+    ValueError
+        If ``axis`` is not of shape (..., 3), the batch shapes do not broadcast, a value is
+        NaN or infinite, or an axis is zero while its angle is not.
+
+    See Also
+    --------
+    rotation_matrix_from_axis_angle : the active rotation matrix, its transpose.
+    axis_angle_from_dcm : the inverse problem.
+
+    Examples
+    --------
+    >>> C = dcm_from_axis_angle([0.0, 0.0, 1.0], np.pi / 2)
+    >>> C.round(12) + 0.0
+    array([[ 0.,  1.,  0.],
+           [-1.,  0.,  0.],
+           [ 0.,  0.,  1.]])
+
+    The x axis of frame a, seen from frame b (turned by 90 degrees about z), is minus its y axis:
+
+    >>> (C @ [1.0, 0.0, 0.0]).round(12) + 0.0
+    array([ 0., -1.,  0.])
+    >>> dcm_from_axis_angle([0.0, 0.0, 0.0], 0.3)
+    Traceback (most recent call last):
+    ...
+    ValueError: dcm_from_axis_angle: argument 'axis' has 1 item(s) with zero norm
+        and a non-zero angle
+    """
+    e, phi = _unit_axis(axis, angle, "dcm_from_axis_angle")
+    out = np.empty(phi.shape + (3, 3))
+    return _gen.dcm_from_axis_angle(e, phi, out)
+
+
+def axis_angle_from_dcm(C):
+    r"""Euler axis and angle of a direction cosine matrix :math:`C_{ba}`, the inverse problem.
+
+    The derived quantities (notes eq. (2.36)–(2.38))
+
+    .. math::
+
+        \cos\Phi = \tfrac12(\operatorname{tr} C - 1), \qquad
+        \sin\Phi\, e = \tfrac12 \begin{bmatrix} C_{23} - C_{32} \\ C_{31} - C_{13} \\
+        C_{12} - C_{21} \end{bmatrix}, \qquad
+        \tfrac12 (C + C^\mathsf{T}) - \cos\Phi\, E_3 = (1 - \cos\Phi)\, e e^\mathsf{T}
+
+    are combined so that the result is accurate for every angle: the angle is
+    :math:`\Phi = \operatorname{atan2}(|\sin\Phi\, e|, \cos\Phi)` (``arccos`` of the trace
+    loses half the digits near 0 and near :math:`\pi`); for :math:`\Phi \le \pi/2` the axis is
+    :math:`\sin\Phi\, e` normalised; for :math:`\Phi > \pi/2` it is the column of
+    :math:`(1 - \cos\Phi)\, e e^\mathsf{T}` with the largest diagonal entry, normalised, with
+    its sign chosen to agree with :math:`\sin\Phi\, e`. The rotation vector
+    ``axis * angle`` is then accurate to a few units of rounding for every angle.
+
+    Parameters
+    ----------
+    C : array-like, shape (..., 3, 3)
+        Direction cosine matrices (passive, :math:`u_b = C_{ba} u_a`). They are assumed to be
+        rotation matrices (orthonormal with determinant +1); this is not checked. For a matrix
+        that is only close to one, the result is that of a nearby rotation.
+
+    Returns
+    -------
+    axis : ndarray, shape (..., 3)
+        Unit Euler axis :math:`e`, components in frame a. Where the angle is exactly 0 the
+        axis is undetermined (notes: :math:`\operatorname{tr} C = 3`) and ``[1, 0, 0]`` is
+        returned. At :math:`\Phi = \pi` the axes :math:`e` and :math:`-e` give the same matrix
+        (notes eq. (2.38)) and either may be returned.
+    angle : ndarray, shape (...)
+        Euler angle :math:`\Phi` in :math:`[0, \pi]`, radians.
+
+    Raises
+    ------
+    ValueError
+        If ``C`` is not of shape (..., 3, 3) or holds NaN or infinite values.
+
+    See Also
+    --------
+    dcm_from_axis_angle : the forward map; ``dcm_from_axis_angle(*axis_angle_from_dcm(C))``
+        returns ``C`` for a rotation matrix ``C``.
+    rotation_matrix_from_axis_angle : the active rotation matrix; pass ``R.T`` here for the
+        axis and angle of an active ``R``.
+
+    Examples
+    --------
+    >>> axis, angle = axis_angle_from_dcm(dcm_from_axis_angle([0.0, 0.0, 2.0], 0.5))
+    >>> axis, round(float(angle), 12)
+    (array([0., 0., 1.]), 0.5)
+    >>> axis_angle_from_dcm(np.eye(3))
+    (array([1., 0., 0.]), array(0.))
+    """
+    C = as_array(C, "C", "axis_angle_from_dcm", (3, 3))
+    shape = C.shape[:-2]
+    w = np.empty(shape + (3,))       # sin(Phi) e                     (2.37)
+    c = np.empty(shape)              # cos(Phi)                       (2.36)
+    B = np.empty(shape + (3, 3))     # (1 - cos(Phi)) e e^T           (2.38) at Phi = pi
+    _gen.axis_angle_terms(C, w, c, B)
+
+    s = _norm(w)                     # sin(Phi) >= 0, since Phi is taken in [0, pi]
+    # The angle from both its sine and its cosine. arccos(c) alone is ill-conditioned at
+    # c = +-1: d(arccos c)/dc = -1/sin(Phi), so a rounding error of 1e-16 in c becomes an
+    # error of ~1e-8 in Phi near 0 and pi (cos(1e-8) rounds to exactly 1.0). atan2 uses the
+    # better-conditioned of the two at every angle.
+    angle = np.asarray(np.arctan2(s, c))
+
+    # Candidate 1, w / |w|. The entries of C carry absolute rounding errors of ~1e-16, hence so
+    # does w, and the direction w / |w| has an error of ~1e-16 / sin(Phi): fine away from pi
+    # (near 0 the error grows too, but the rotation vector axis * angle keeps an absolute
+    # error of ~1e-16 * Phi / sin(Phi)), useless near pi where sin(Phi) -> 0.
+    small = s == 0.0
+    from_w = np.divide(w, s[..., None], out=np.zeros_like(w), where=~small[..., None])
+
+    # Candidate 2, from B = (1 - cos Phi) e e^T: its column k is (1 - cos Phi) e_k e. Take the
+    # column of the largest diagonal entry (1 - cos Phi) e_k^2, which is at least a third of
+    # trace B = 1 - cos Phi, so the column has norm >= (1 - cos Phi) / sqrt(3) and its direction
+    # carries an error of only ~1e-16 whenever cos Phi < 0. B fixes e only up to sign; take the
+    # sign of w, which is still reliable there (it fails only within ~1e-16 of pi, where e and
+    # -e describe the same rotation, notes eq. (2.38)).
+    k = np.argmax(np.diagonal(B, axis1=-2, axis2=-1), axis=-1)
+    col = np.take_along_axis(B, np.broadcast_to(k[..., None, None], shape + (3, 1)), axis=-1)
+    col = col[..., 0]
+    norm = _norm(col)
+    from_b = np.divide(col, norm[..., None], out=np.zeros_like(col),
+                       where=(norm > 0.0)[..., None])
+    from_b = np.where((np.sum(from_b * w, axis=-1) < 0.0)[..., None], -from_b, from_b)
+
+    # The switch at cos Phi = 0 (Phi = pi/2) is where both candidates are equally good
+    # (errors ~1e-16 each); any fixed threshold closer to pi would leave an error of
+    # ~1e-16 / sin(threshold) just below it. For cos Phi < 0, trace B = 1 - cos Phi > 1 for
+    # every 3x3 input, so the column of candidate 2 is never zero there.
+    axis = np.where((c < 0.0)[..., None], from_b, from_w)
+    # Phi = 0 exactly (s = 0, cos Phi >= 0): C = E_3 and every axis is right (notes: tr C = 3).
+    axis = np.where((small & (c >= 0.0))[..., None], np.array([1.0, 0.0, 0.0]), axis)
+    return axis, angle

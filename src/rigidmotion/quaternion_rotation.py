@@ -1,0 +1,243 @@
+"""Rotation by quaternions (book chapter "Rotation by quaternions").
+
+Derived in ``book/quaternion_rotation.ipynb`` from notes §2.5.3, eq. (2.72)–(2.82) and
+theorem 2.7, with the proofs of chapter 3, §3.1–3.2.
+
+Quaternions are Hamilton quaternions stored scalar first, ``[w, x, y, z]``. The rotations are
+*active*: ``quat_rotate(q, v)`` turns the vector ``v`` within one frame, right-handed about the
+axis of ``q``, exactly as the rotation matrix ``rotation_matrix_from_axis_angle`` does.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from rigidmotion._generated import quaternion_rotation as _gen
+from rigidmotion._validate import as_array, batch_shape, require_nonzero
+
+__all__ = ["axis_angle_from_quat", "quat_from_axis_angle", "quat_rotate"]
+
+_X_AXIS = np.array([1.0, 0.0, 0.0])
+
+
+def _scaled_by_max(x: np.ndarray):
+    """``x / max|x_i|`` along the last axis, and a mask of the items that are all zero.
+
+    Dividing by the largest component first keeps the sum of squares of the next step from
+    overflowing (components ~1e200) or underflowing (~1e-200), so the norm that follows is
+    accurate over the whole float range. All-zero items are returned unchanged.
+    """
+    scale = np.max(np.abs(x), axis=-1)
+    zero = scale == 0.0
+    return x / np.where(zero, 1.0, scale)[..., None], zero
+
+
+def _unit_quaternion(q, func: str) -> np.ndarray:
+    """Validate ``q`` (shape (..., 4)) and return ``q / |q|``; a zero quaternion raises."""
+    q = as_array(q, "q", func, (4,))
+    scaled, zero = _scaled_by_max(q)
+    require_nonzero(np.where(zero, 0.0, 1.0), "q", func, "zero norm (it defines no rotation)")
+    return scaled / np.linalg.norm(scaled, axis=-1, keepdims=True)
+
+
+def quat_from_axis_angle(axis, angle):
+    r"""Unit quaternion of the rotation by ``angle`` about ``axis`` (theorem 2.7).
+
+    .. math::
+
+        q = \left[\cos\frac{\Phi}{2},\ \sin\frac{\Phi}{2}\,e\right]
+          = \cos\frac{\Phi}{2} + \sin\frac{\Phi}{2}\,(e_x i + e_y j + e_z k)
+
+    Notes eq. (2.78). The half angle is what makes the two-sided product
+    :math:`b = q a q^*` turn the vector :math:`a` by the whole angle :math:`\Phi`
+    (notes eq. 2.79). The rotation is active and right-handed about ``axis``. ``q`` and
+    ``-q`` describe the same rotation; this function returns the form of (2.78) as it is, so
+    ``w < 0`` for angles in :math:`(\pi, 3\pi)` (mod :math:`4\pi`).
+
+    Parameters
+    ----------
+    axis : array-like, shape (..., 3)
+        Rotation axis :math:`e`. It need not be a unit vector: it is normalised first. A zero
+        axis is allowed only with a zero angle, and then gives the identity ``[1, 0, 0, 0]``.
+    angle : array-like, shape (...)
+        Rotation angle :math:`\Phi` in radians, any real value.
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+        ``[w, x, y, z]`` (scalar first), of unit norm; ``...`` is the broadcast of the batch
+        shapes of ``axis`` and ``angle``.
+
+    Raises
+    ------
+    ValueError
+        If ``axis`` is not of shape (..., 3), the batch shapes do not broadcast, a value is
+        NaN or infinite, or an axis is zero while its angle is not.
+
+    See Also
+    --------
+    axis_angle_from_quat : the inverse map.
+    quat_rotate : rotate vectors by the quaternion.
+
+    Examples
+    --------
+    >>> quat_from_axis_angle([0.0, 0.0, 2.0], np.pi)
+    array([6.123234e-17, 0.000000e+00, 0.000000e+00, 1.000000e+00])
+    >>> quat_from_axis_angle([[1.0, 0.0, 0.0], [0.0, 0.0, 0.0]], 0.0)
+    array([[1., 0., 0., 0.],
+           [1., 0., 0., 0.]])
+    """
+    func = "quat_from_axis_angle"
+    axis = as_array(axis, "axis", func, (3,))
+    angle = as_array(angle, "angle", func, ())
+    shape = batch_shape(func, axis=(axis, 1), angle=(angle, 0))
+    axis = np.broadcast_to(axis, shape + (3,))
+    angle = np.broadcast_to(angle, shape)
+    scaled, zero = _scaled_by_max(axis)
+    require_nonzero(np.where(zero, 0.0, 1.0), "axis", func, "zero norm and a non-zero angle",
+                    where=angle != 0.0)
+    # A zero axis comes only with a zero angle, where sin(angle/2) = 0 makes any axis give the
+    # identity; [1, 0, 0] stands in for it.
+    scaled = np.where(zero[..., None], _X_AXIS, scaled)
+    unit = scaled / np.linalg.norm(scaled, axis=-1, keepdims=True)
+    out = np.empty(shape + (4,))
+    return _gen.quat_from_axis_angle(unit, angle, out)
+
+
+def axis_angle_from_quat(q):
+    r"""Euler axis and angle of the rotation described by a quaternion, angle in :math:`[0, \pi]`.
+
+    .. math::
+
+        \Phi = 2\,\operatorname{atan2}\!\left(\lVert \mathbf{q}_v \rVert,\ w\right), \qquad
+        e = \frac{\mathbf{q}_v}{\lVert \mathbf{q}_v \rVert}
+        \qquad (q = [w, \mathbf{q}_v],\ w \ge 0)
+
+    The notes give :math:`\Phi/2 = \cos^{-1} q_0` and
+    :math:`e = \mathbf{q}/\sin(\cos^{-1} q_0)` (eq. 2.81–2.82). They are the same map for a unit
+    quaternion, but near :math:`\Phi = 0` the :math:`\cos^{-1}` form has a relative error of
+    about :math:`4\delta/\Phi^2` for a rounding error :math:`\delta` in :math:`q_0` (at
+    :math:`\Phi = 10^{-8}` it returns exactly 0 and its axis formula divides by zero); the
+    ``atan2`` form used here is accurate to a few ulp for every angle. ``q`` and ``-q`` are the
+    same rotation, so ``q`` is first flipped to ``w >= 0``, which puts the angle in
+    :math:`[0, \pi]`.
+
+    Parameters
+    ----------
+    q : array-like, shape (..., 4)
+        Quaternion ``[w, x, y, z]`` (scalar first). It need not be a unit quaternion: it is
+        normalised first (the result depends only on the direction of ``q``). It must not be
+        zero.
+
+    Returns
+    -------
+    axis : ndarray, shape (..., 3)
+        Unit rotation axis. Where the rotation is the identity (vector part exactly zero) the
+        axis is undefined and ``[1, 0, 0]`` is returned. At an angle of exactly :math:`\pi`
+        (``w == 0``) the axes :math:`e` and :math:`-e` give the same rotation; the one returned
+        is the vector part of ``q`` as given.
+    angle : ndarray, shape (...)
+        Rotation angle in :math:`[0, \pi]`, radians.
+
+    Raises
+    ------
+    ValueError
+        If ``q`` is not of shape (..., 4), holds NaN or infinite values, or is zero.
+
+    See Also
+    --------
+    quat_from_axis_angle : the inverse map.
+
+    Examples
+    --------
+    >>> axis, angle = axis_angle_from_quat([np.cos(0.25), 0.0, 0.0, np.sin(0.25)])
+    >>> axis, round(float(angle), 15)
+    (array([0., 0., 1.]), 0.5)
+
+    ``-q`` gives the same rotation, with the angle still in :math:`[0, \pi]`:
+
+    >>> axis, angle = axis_angle_from_quat([-np.cos(0.25), 0.0, 0.0, -np.sin(0.25)])
+    >>> axis + 0.0, round(float(angle), 15)
+    (array([0., 0., 1.]), 0.5)
+    >>> axis_angle_from_quat([2.0, 0.0, 0.0, 0.0])
+    (array([1., 0., 0.]), array(0.))
+    """
+    func = "axis_angle_from_quat"
+    q = _unit_quaternion(q, func)
+    q = np.where(q[..., :1] < 0.0, -q, q)  # q and -q are one rotation: choose w >= 0
+    # Both outputs are invariant under q -> lambda q (lambda > 0). Dividing by the largest
+    # component of the vector part (but by no less than 1e-300, so that w / scale <= 1e300
+    # cannot overflow) makes |q_v| of order one, so the norm in the kernel neither underflows
+    # for tiny angles (|q_v| ~ 1e-200) nor loses the direction of the axis.
+    scale = np.maximum(np.max(np.abs(q[..., 1:]), axis=-1), 1e-300)
+    q = q / scale[..., None]
+    identity = np.all(q[..., 1:] == 0.0, axis=-1)
+    axis = np.empty(q.shape[:-1] + (3,))
+    angle = np.empty(q.shape[:-1])
+    with np.errstate(divide="ignore", invalid="ignore"):  # the axis is 0/0 at the identity
+        _gen.axis_angle_from_quat(q, axis, angle)
+    return np.where(identity[..., None], _X_AXIS, axis), angle
+
+
+def quat_rotate(q, v):
+    r"""Rotate vectors by a quaternion: :math:`b = q\,v\,q^*` (theorem 2.7).
+
+    .. math::
+
+        \mathbf{b} = \mathbf{v} + w\,\mathbf{t} + \mathbf{q}_v \times \mathbf{t},
+        \qquad \mathbf{t} = 2\,\mathbf{q}_v \times \mathbf{v}, \qquad q = [w, \mathbf{q}_v]
+
+    Notes eq. (2.78) and (2.80). The vector part of the two-sided product
+    :math:`q\,[0, \mathbf{v}]\,q^*` is, for a unit quaternion,
+    :math:`\mathbf{v} + 2w\,\mathbf{q}_v\times\mathbf{v}
+    + 2\,\mathbf{q}_v\times(\mathbf{q}_v\times\mathbf{v})` (derived in the chapter), evaluated
+    here with two cross products. The rotation is active: it turns ``v`` within one frame, by
+    the angle of ``q`` right-handed about its axis, and equals the Rodrigues formula. ``q`` and
+    ``-q`` give the same result.
+
+    Parameters
+    ----------
+    q : array-like, shape (..., 4)
+        Quaternion ``[w, x, y, z]`` (scalar first). It need not be a unit quaternion: it is
+        normalised first. It must not be zero.
+    v : array-like, shape (..., 3)
+        Vectors to rotate.
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+        The rotated vectors; ``...`` is the broadcast of the batch shapes of ``q`` and ``v``.
+
+    Raises
+    ------
+    ValueError
+        If ``q`` is not of shape (..., 4) or ``v`` not of shape (..., 3), the batch shapes do
+        not broadcast, a value is NaN or infinite, or ``q`` is zero.
+
+    See Also
+    --------
+    quat_from_axis_angle : the quaternion of an axis and angle.
+
+    Examples
+    --------
+    A quarter turn about z takes x to y:
+
+    >>> q = quat_from_axis_angle([0.0, 0.0, 1.0], np.pi / 2)
+    >>> quat_rotate(q, [1.0, 0.0, 0.0]).round(12) + 0.0
+    array([0., 1., 0.])
+    >>> quat_rotate([2.0, 0.0, 0.0, 0.0], [[1.0, 2.0, 3.0], [4.0, 5.0, 6.0]])
+    array([[1., 2., 3.],
+           [4., 5., 6.]])
+    >>> quat_rotate([0.0, 0.0, 0.0, 0.0], [1.0, 2.0, 3.0])
+    Traceback (most recent call last):
+    ...
+    ValueError: quat_rotate: argument 'q' has 1 item(s) with zero norm (it defines no rotation)
+    """
+    func = "quat_rotate"
+    q = _unit_quaternion(q, func)
+    v = as_array(v, "v", func, (3,))
+    shape = batch_shape(func, q=(q, 1), v=(v, 1))
+    q = np.broadcast_to(q, shape + (4,))
+    v = np.broadcast_to(v, shape + (3,))
+    out = np.empty(shape + (3,))
+    return _gen.quat_rotate(q, v, out)
