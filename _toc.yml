@@ -22,6 +22,7 @@ parts:
       - file: book/transforms
   - caption: Reference
     chapters:
+      - file: book/api_map
       - file: book/notation
       - file: book/glossary
       - file: book/references

@@ -21,6 +21,14 @@ from rigidmotion.axis_angle import (
     rotation_matrix_from_axis_angle,
 )
 from rigidmotion.dcm import dcm_constraints, is_rotation_matrix
+from rigidmotion.euler import (
+    GimbalLockWarning,  # noqa: F401  (a class, importable here; __all__ lists functions)
+    dcm_from_euler,
+    dcm_x,
+    dcm_y,
+    dcm_z,
+    euler_from_dcm,
+)
 from rigidmotion.euler_parameters import (
     dcm_from_quat,
     quat_from_dcm,
@@ -49,7 +57,12 @@ __all__ = [
     "axis_angle_from_quat",
     "dcm_constraints",
     "dcm_from_axis_angle",
+    "dcm_from_euler",
     "dcm_from_quat",
+    "dcm_x",
+    "dcm_y",
+    "dcm_z",
+    "euler_from_dcm",
     "is_rotation_matrix",
     "quat_conj",
     "quat_from_axis_angle",

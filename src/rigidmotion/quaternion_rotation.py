@@ -114,7 +114,7 @@ def axis_angle_from_quat(q):
         \qquad (q = [w, \mathbf{q}_v],\ w \ge 0)
 
     The notes give :math:`\Phi/2 = \cos^{-1} q_0` and
-    :math:`e = \mathbf{q}/\sin(\cos^{-1} q_0)` (eq. 2.81–2.82). They are the same map for a unit
+    :math:`e = \mathbf{q}/\sin(\cos^{-1} q_0)` (eq. (2.81)–(2.82)). They are the same map for a unit
     quaternion, but near :math:`\Phi = 0` the :math:`\cos^{-1}` form has a relative error of
     about :math:`4\delta/\Phi^2` for a rounding error :math:`\delta` in :math:`q_0` (at
     :math:`\Phi = 10^{-8}` it returns exactly 0 and its axis formula divides by zero); the
