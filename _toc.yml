@@ -20,6 +20,10 @@ parts:
     numbered: true
     chapters:
       - file: book/transforms
+  - caption: Proofs and practice
+    numbered: true
+    chapters:
+      - file: book/proofs
   - caption: Reference
     chapters:
       - file: book/api_map
