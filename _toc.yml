@@ -6,6 +6,10 @@ parts:
     chapters:
       - file: book/setup
       - file: book/conventions
+  - caption: The problem
+    numbered: true
+    chapters:
+      - file: book/slam_problem
   - caption: Rotations
     numbered: true
     chapters:

@@ -107,6 +107,7 @@ BATTERIES = {
                             _battery_from("test_quaternion_rotation")),
     "euler_parameters": ("rigidmotion.euler_parameters", _battery_from("test_euler_parameters")),
     "transforms": ("rigidmotion.transforms", _battery_from("test_transforms")),
+    "planar_slam": ("rigidmotion.planar_slam", _battery_from("test_planar_slam")),
 }
 
 _ASSIGN = re.compile(r"^(    \w+(?:\[[^\]]*\])?) = (.+)$")

@@ -34,6 +34,12 @@ from rigidmotion.euler_parameters import (
     quat_from_dcm,
     rotation_matrix_from_quat,
 )
+from rigidmotion.planar_slam import (
+    planar_motion,
+    planar_motion_jacobians,
+    range_bearing,
+    range_bearing_jacobians,
+)
 from rigidmotion.quaternion import (
     quat_conj,
     quat_inv,
@@ -64,6 +70,8 @@ __all__ = [
     "dcm_z",
     "euler_from_dcm",
     "is_rotation_matrix",
+    "planar_motion",
+    "planar_motion_jacobians",
     "quat_conj",
     "quat_from_axis_angle",
     "quat_from_dcm",
@@ -73,6 +81,8 @@ __all__ = [
     "quat_norm",
     "quat_right",
     "quat_rotate",
+    "range_bearing",
+    "range_bearing_jacobians",
     "rotation_matrix_from_axis_angle",
     "rotation_matrix_from_quat",
     "skew",
