@@ -14,12 +14,15 @@ all: book
 
 venv: $(STAMP)
 
-$(STAMP): requirements.txt pyproject.toml
+$(STAMP): requirements.txt requirements-sophus.txt pyproject.toml
 	$(PYTHON) -c 'import sys; assert sys.version_info[:2] == (3, 11), "Python 3.11 is required, found " + sys.version'
 	$(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --upgrade "pip==25.3"
+	$(BIN)/python -m pip install --quiet --upgrade "pip==26.3"
 	$(BIN)/python -m pip install --quiet -r requirements.txt
 	$(BIN)/python -m pip install --quiet --no-deps --no-build-isolation -e .
+	# Sophus's Python bindings need numpy 1: a side interpreter for the conventions atlas.
+	$(PYTHON) -m venv $(VENV)-sophus
+	$(VENV)-sophus/bin/python -m pip install --quiet -r requirements-sophus.txt
 	touch $@
 
 book: $(STAMP)
