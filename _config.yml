@@ -34,6 +34,7 @@ sphinx:
   # MathJax is served from the build itself (_static/mathjax), never from a CDN.
   extra_extensions:
     - sphinx-mathjax-offline
+    - sphinx_proof
   config:
     nitpicky: true
     bibtex_reference_style: author_year

@@ -28,6 +28,8 @@ parts:
     numbered: true
     chapters:
       - file: book/proofs
+      - file: book/conventions_atlas
+      - file: book/eigen_to_numpy
   - caption: Reference
     chapters:
       - file: book/api_map
