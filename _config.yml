@@ -37,6 +37,8 @@ sphinx:
     - sphinx_proof
   config:
     nitpicky: true
+    html_static_path: ["book/_static"]
+    html_css_files: ["rigidmotion.css"]
     bibtex_reference_style: author_year
     nb_render_markdown_format: myst
     numfig: true
