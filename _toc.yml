@@ -30,6 +30,10 @@ parts:
       - file: book/proofs
       - file: book/conventions_atlas
       - file: book/eigen_to_numpy
+  - caption: Appendices
+    chapters:
+      - file: book/ledger
+      - file: book/errata
   - caption: Reference
     chapters:
       - file: book/api_map
