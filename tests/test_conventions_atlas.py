@@ -1,0 +1,460 @@
+"""The conventions stated in book/conventions_atlas.ipynb, asserted on the libraries themselves.
+
+Each test states one convention of one library and checks it by calling that library (scipy,
+Eigen through eigenpy, Sophus through sophuspy, transforms3d, pytransform3d, numpy-quaternion)
+or this package; Sophus in its own interpreter, ``.venv-sophus`` (see the Sophus section). If
+a library changed a convention, or the chapter stated one wrongly, a test here fails. The
+references are exact matrices of quarter turns, scipy's ``Rotation`` (active matrices,
+scalar-last quaternions), ``scipy.linalg.expm`` and the scalar-vector form of the quaternion
+products, written out here.
+"""
+
+from __future__ import annotations
+
+import inspect
+import json
+import os
+import subprocess
+from pathlib import Path
+
+import eigenpy
+import numpy as np
+import pytest
+import quaternion  # numpy-quaternion
+import transforms3d as t3d
+from pytransform3d import rotations as pr
+from pytransform3d import transformations as ptr
+from scipy.linalg import expm
+from scipy.spatial.transform import Rotation
+
+import rigidmotion as rm
+from rigidmotion import euler as rme
+
+X, Y, Z = np.eye(3)
+S = np.sqrt(0.5)
+Q90Z = np.array([S, 0.0, 0.0, S])                  # a quarter turn about z, [w, x, y, z]
+UNITS = {"1": [1.0, 0, 0, 0], "i": [0, 1.0, 0, 0], "j": [0, 0, 1.0, 0], "k": [0, 0, 0, 1.0]}
+HALF_TURN_X = np.diag([1.0, -1.0, -1.0])
+RNG = np.random.default_rng(20261213)
+
+
+def _unit_quats(n):
+    q = RNG.standard_normal((n, 4))
+    return q / np.linalg.norm(q, axis=-1, keepdims=True)
+
+
+def _xyzw(q):
+    return np.roll(q, -1, axis=-1)
+
+
+def _wxyz(q):
+    return np.roll(q, 1, axis=-1)
+
+
+def _hamilton(p, q):
+    """[s, v][t, u] = [st - v.u, s u + t v + v x u], scalar first."""
+    s, v, t, u = p[..., :1], p[..., 1:], q[..., :1], q[..., 1:]
+    return np.concatenate([s * t - np.sum(v * u, axis=-1, keepdims=True),
+                           s * u + t * v + np.cross(v, u)], axis=-1)
+
+
+def _flipped(p, q):
+    """The JPL (flipped) product: the sign of the cross product is reversed, i j = -k."""
+    s, v, t, u = p[..., :1], p[..., 1:], q[..., :1], q[..., 1:]
+    return np.concatenate([s * t - np.sum(v * u, axis=-1, keepdims=True),
+                           s * u + t * v - np.cross(v, u)], axis=-1)
+
+
+def _jpl_dcm(qbar):
+    """JPL attitude matrix of a scalar-last quaternion: (2 q4^2 - 1) E - 2 q4 [q x] + 2 q q^T."""
+    v, q4 = qbar[:3], qbar[3]
+    cross = np.array([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]])
+    return (2 * q4**2 - 1) * np.eye(3) - 2 * q4 * cross + 2 * np.outer(v, v)
+
+
+def _elementary(axis, angle):
+    """Active rotation about a coordinate axis, from cos and sin (no library)."""
+    c, s = np.cos(angle), np.sin(angle)
+    m = np.eye(3)
+    a, b = [(1, 2), (2, 0), (0, 1)][axis]
+    m[a, a], m[a, b], m[b, a], m[b, b] = c, -s, s, c
+    return m
+
+
+# -- this package ------------------------------------------------------------------------------
+
+def test_package_is_scalar_first_hamilton_with_both_matrices():
+    q = rm.quat_from_axis_angle(Z, np.pi / 2)
+    np.testing.assert_allclose(q, Q90Z, atol=1e-15)
+    np.testing.assert_allclose(rm.rotation_matrix_from_quat(q) @ X, Y, atol=1e-15)   # active
+    np.testing.assert_allclose(rm.dcm_from_quat(q) @ X, -Y, atol=1e-15)              # passive
+    np.testing.assert_allclose(rm.quat_rotate(q, X), Y, atol=1e-15)
+    np.testing.assert_array_equal(rm.quat_mul(UNITS["i"], UNITS["j"]), UNITS["k"])
+
+
+def test_dcm_from_quat_is_scipy_matrix_transposed():
+    q = _unit_quats(200)
+    scipy_R = Rotation.from_quat(_xyzw(q)).as_matrix()
+    np.testing.assert_allclose(rm.dcm_from_quat(q), np.swapaxes(scipy_R, -1, -2), atol=1e-14)
+    np.testing.assert_allclose(rm.rotation_matrix_from_quat(q), scipy_R, atol=1e-14)
+
+
+def test_quat_mul_is_scipy_composition_with_the_same_sign():
+    p, q = _unit_quats(50), _unit_quats(50)
+    composed = (Rotation.from_quat(_xyzw(p)) * Rotation.from_quat(_xyzw(q))).as_quat()
+    np.testing.assert_allclose(_wxyz(composed), rm.quat_mul(p, q), atol=1e-14)
+
+
+def test_composition_orders_for_frames_and_for_vectors():
+    q_ba = rm.quat_from_axis_angle(Z, np.pi / 2)      # S_b: S_a turned about z_a
+    q_cb = rm.quat_from_axis_angle(X, np.pi / 2)      # S_c: S_b turned about x_b
+    # rows: the axes of S_c in S_a, from the geometry (x_c = y_a, y_c = z_a, z_c = x_a)
+    C_ca = np.array([[0.0, 1, 0], [0, 0, 1], [1, 0, 0]])
+    C_ba, C_cb = rm.dcm_from_quat(q_ba), rm.dcm_from_quat(q_cb)
+    np.testing.assert_allclose(C_cb @ C_ba, C_ca, atol=1e-15)
+    np.testing.assert_allclose(rm.dcm_from_quat(rm.quat_mul(q_ba, q_cb)), C_ca, atol=1e-15)
+    assert not np.allclose(rm.dcm_from_quat(rm.quat_mul(q_cb, q_ba)), C_ca)
+    # vectors in one frame: x -> y (about z), then y -> z (about the fixed x)
+    R_ba, R_cb = rm.rotation_matrix_from_quat(q_ba), rm.rotation_matrix_from_quat(q_cb)
+    np.testing.assert_allclose(R_cb @ R_ba @ X, Z, atol=1e-15)
+    np.testing.assert_allclose(rm.quat_rotate(rm.quat_mul(q_cb, q_ba), X), Z, atol=1e-15)
+    np.testing.assert_allclose(rm.quat_rotate(rm.quat_mul(q_ba, q_cb), X), Y, atol=1e-15)
+
+
+def test_dcm_from_euler_is_scipy_intrinsic_transposed_for_every_sequence():
+    angles = RNG.uniform(-np.pi, np.pi, (20, 3))
+    for seq in rme.EULER_SEQUENCES:
+        scipy_R = Rotation.from_euler(seq.upper(), angles).as_matrix()
+        np.testing.assert_allclose(rme.dcm_from_euler(angles, seq),
+                                   np.swapaxes(scipy_R, -1, -2), atol=1e-13, err_msg=seq)
+
+
+# -- the JPL (flipped) product -----------------------------------------------------------------
+
+def test_flipped_product_is_hamilton_with_swapped_factors():
+    p, q = RNG.standard_normal((2, 30, 4))
+    np.testing.assert_allclose(_flipped(p, q), rm.quat_mul(q, p), atol=1e-13)
+    conj = np.array([1.0, -1, -1, -1])
+    np.testing.assert_allclose(_flipped(p, q), rm.quat_mul(p * conj, q * conj) * conj,
+                               atol=1e-13)
+
+
+def test_flipped_units_and_hamilton_rule():
+    i, j, k = (np.array(UNITS[u]) for u in "ijk")
+    np.testing.assert_array_equal(_flipped(i, j), -k)
+    np.testing.assert_array_equal(_flipped(_flipped(i, j), k), UNITS["1"])       # ijk = +1
+    np.testing.assert_array_equal(rm.quat_mul(rm.quat_mul(i, j), k), -np.array(UNITS["1"]))
+
+
+def test_jpl_matrix_is_the_package_dcm_and_composes_like_matrices():
+    p, q = _unit_quats(2)
+    np.testing.assert_allclose(_jpl_dcm(_xyzw(p)), rm.dcm_from_quat(p), atol=1e-14)
+    pq = _flipped(p, q)
+    np.testing.assert_allclose(_jpl_dcm(_xyzw(pq)), _jpl_dcm(_xyzw(p)) @ _jpl_dcm(_xyzw(q)),
+                               atol=1e-14)
+
+
+# -- scipy -------------------------------------------------------------------------------------
+
+def test_scipy_quaternions_are_scalar_last_unless_asked():
+    r = Rotation.from_rotvec(np.pi / 2 * Z)
+    np.testing.assert_allclose(r.as_quat(), _xyzw(Q90Z), atol=1e-15)
+    np.testing.assert_allclose(r.as_quat(scalar_first=True), Q90Z, atol=1e-15)
+    np.testing.assert_allclose(Rotation.from_quat(UNITS["1"]).as_matrix(), HALF_TURN_X,
+                               atol=1e-15)
+    np.testing.assert_allclose(Rotation.from_quat(UNITS["1"], scalar_first=True).as_matrix(),
+                               np.eye(3), atol=1e-15)
+
+
+def test_scipy_matrices_are_active():
+    r = Rotation.from_quat(_xyzw(Q90Z))
+    np.testing.assert_allclose(r.as_matrix() @ X, Y, atol=1e-15)
+    np.testing.assert_allclose(r.apply(X), Y, atol=1e-15)
+
+
+def test_scipy_product_is_hamilton_and_applies_the_right_factor_first():
+    i, j = (Rotation.from_quat(_xyzw(np.array(UNITS[u]))) for u in "ij")
+    np.testing.assert_allclose((i * j).as_quat(), _xyzw(np.array(UNITS["k"])), atol=1e-15)
+    a, b = Rotation.from_rotvec(RNG.standard_normal((2, 3)))
+    v = RNG.standard_normal(3)
+    np.testing.assert_allclose((a * b).apply(v), a.apply(b.apply(v)), atol=1e-14)
+
+
+def test_scipy_uppercase_is_intrinsic_lowercase_extrinsic():
+    a = np.radians([-30.0, 20.0, 10.0])
+    product = _elementary(2, a[0]) @ _elementary(0, a[1]) @ _elementary(1, a[2])
+    np.testing.assert_allclose(Rotation.from_euler("ZXY", a).as_matrix(), product, atol=1e-15)
+    np.testing.assert_allclose(Rotation.from_euler("yxz", a[::-1]).as_matrix(), product,
+                               atol=1e-15)
+    reverse = _elementary(1, a[2]) @ _elementary(0, a[1]) @ _elementary(2, a[0])
+    np.testing.assert_allclose(Rotation.from_euler("zxy", a).as_matrix(), reverse, atol=1e-15)
+
+
+def test_scipy_as_quat_keeps_the_sign_unless_canonical():
+    q = _xyzw(rm.quat_from_axis_angle([1.0, 2.0, 2.0], 0.7))
+    minus = Rotation.from_quat(-q)
+    np.testing.assert_allclose(minus.as_quat(), -q, atol=1e-15)
+    np.testing.assert_allclose(minus.as_quat(canonical=True), q, atol=1e-15)
+
+
+# -- Eigen (eigenpy) ---------------------------------------------------------------------------
+
+def test_eigen_constructor_is_scalar_first_and_storage_scalar_last():
+    w, x, y, z = 0.5, 0.1, 0.7, -0.5
+    e = eigenpy.Quaternion(w, x, y, z)
+    np.testing.assert_array_equal(e.coeffs(), [x, y, z, w])
+    assert (e.w, e.x, e.y, e.z) == (w, x, y, z)
+    assert e[0] == x and e[3] == w
+    # the 4-vector constructor reads the storage order
+    np.testing.assert_array_equal(eigenpy.Quaternion(np.array([x, y, z, w])).coeffs(),
+                                  [x, y, z, w])
+    np.testing.assert_allclose(eigenpy.Quaternion(np.array(UNITS["1"])).toRotationMatrix(),
+                               HALF_TURN_X, atol=1e-15)
+
+
+def test_eigen_matrices_and_rotations_are_active():
+    e = eigenpy.Quaternion(*Q90Z)
+    np.testing.assert_allclose(e.toRotationMatrix() @ X, Y, atol=1e-15)
+    np.testing.assert_allclose(e * X, Y, atol=1e-15)
+    np.testing.assert_allclose(eigenpy.AngleAxis(np.pi / 2, Z).toRotationMatrix() @ X, Y,
+                               atol=1e-15)
+    q = rm.quat_from_axis_angle([1.0, 2.0, 2.0], 0.7)
+    np.testing.assert_allclose(eigenpy.Quaternion(*q).toRotationMatrix(),
+                               rm.rotation_matrix_from_quat(q), atol=1e-15)
+
+
+def test_eigen_product_is_hamilton():
+    i, j = (eigenpy.Quaternion(*UNITS[u]) for u in "ij")
+    np.testing.assert_array_equal((i * j).coeffs(), _xyzw(np.array(UNITS["k"])))
+    p, q = _unit_quats(2)
+    ep, eq = eigenpy.Quaternion(*p), eigenpy.Quaternion(*q)
+    np.testing.assert_allclose((ep * eq).coeffs(), _xyzw(rm.quat_mul(p, q)), atol=1e-15)
+    np.testing.assert_allclose((ep * eq).toRotationMatrix(),
+                               ep.toRotationMatrix() @ eq.toRotationMatrix(), atol=1e-14)
+
+
+def test_eigen_euler_angles_are_intrinsic_with_the_first_angle_in_0_pi():
+    a = np.radians([-30.0, 20.0, 10.0])
+    R = Rotation.from_euler("ZXY", a).as_matrix()
+    np.testing.assert_allclose(eigenpy.fromEulerAngles(a, 2, 0, 1), R, atol=1e-15)
+    np.testing.assert_allclose(np.degrees(eigenpy.toEulerAngles(R, 2, 0, 1)),
+                               [150.0, 160.0, -170.0], atol=1e-10)
+    for Rm in Rotation.random(300, rng=RNG).as_matrix():
+        for axes in [(2, 0, 1), (2, 0, 2)]:
+            angles = eigenpy.toEulerAngles(Rm, *axes)
+            assert 0.0 <= angles[0] <= np.pi
+            np.testing.assert_allclose(eigenpy.fromEulerAngles(angles, *axes), Rm, atol=1e-12)
+
+
+# -- transforms3d ------------------------------------------------------------------------------
+
+def test_transforms3d_is_scalar_first_active_hamilton():
+    np.testing.assert_allclose(t3d.quaternions.quat2mat(UNITS["1"]), np.eye(3), atol=1e-15)
+    np.testing.assert_allclose(t3d.quaternions.axangle2quat(Z, np.pi / 2), Q90Z, atol=1e-15)
+    np.testing.assert_allclose(t3d.quaternions.quat2mat(Q90Z) @ X, Y, atol=1e-15)
+    np.testing.assert_allclose(t3d.quaternions.rotate_vector(X, Q90Z), Y, atol=1e-15)
+    np.testing.assert_array_equal(t3d.quaternions.qmult(UNITS["i"], UNITS["j"]), UNITS["k"])
+
+
+def test_transforms3d_euler_axes_strings():
+    a = np.radians([-30.0, 20.0, 10.0])
+    assert inspect.signature(t3d.euler.euler2mat).parameters["axes"].default == "sxyz"
+    np.testing.assert_allclose(t3d.euler.euler2mat(*a), Rotation.from_euler("xyz", a).as_matrix(),
+                               atol=1e-15)
+    np.testing.assert_allclose(t3d.euler.euler2mat(*a, axes="rzxy"),
+                               Rotation.from_euler("ZXY", a).as_matrix(), atol=1e-15)
+    np.testing.assert_allclose(t3d.euler.euler2mat(*a, axes="szxy"),
+                               Rotation.from_euler("zxy", a).as_matrix(), atol=1e-15)
+    np.testing.assert_allclose(t3d.euler.mat2euler(Rotation.from_euler("ZXY", a).as_matrix(),
+                                                   "rzxy"), a, atol=1e-14)
+
+
+# -- pytransform3d -----------------------------------------------------------------------------
+
+def test_pytransform3d_is_scalar_first_active_hamilton():
+    np.testing.assert_allclose(pr.matrix_from_quaternion(UNITS["1"]), np.eye(3), atol=1e-15)
+    np.testing.assert_allclose(pr.quaternion_from_axis_angle([*Z, np.pi / 2]), Q90Z, atol=1e-15)
+    np.testing.assert_allclose(pr.matrix_from_quaternion(Q90Z) @ X, Y, atol=1e-15)
+    np.testing.assert_allclose(pr.q_prod_vector(Q90Z, X), Y, atol=1e-15)
+    np.testing.assert_allclose(pr.concatenate_quaternions(UNITS["i"], UNITS["j"]), UNITS["k"],
+                               atol=1e-15)
+
+
+def test_pytransform3d_euler_flag_and_passive_matrices():
+    a = np.radians([-30.0, 20.0, 10.0])
+    np.testing.assert_allclose(pr.matrix_from_euler(a, 2, 0, 1, extrinsic=False),
+                               Rotation.from_euler("ZXY", a).as_matrix(), atol=1e-15)
+    np.testing.assert_allclose(pr.matrix_from_euler(a, 2, 0, 1, extrinsic=True),
+                               Rotation.from_euler("zxy", a).as_matrix(), atol=1e-15)
+    np.testing.assert_allclose(pr.passive_matrix_from_angle(2, 0.3), rme.dcm_z(0.3), atol=1e-15)
+    np.testing.assert_allclose(pr.active_matrix_from_angle(2, 0.3), rme.dcm_z(0.3).T,
+                               atol=1e-15)
+    q = rm.quat_from_axis_angle([1.0, 2.0, 2.0], 0.7)
+    np.testing.assert_allclose(pr.quaternion_xyzw_from_wxyz(q), _xyzw(q), atol=1e-15)
+
+
+# -- numpy-quaternion --------------------------------------------------------------------------
+
+def test_numpy_quaternion_is_scalar_first_active_hamilton():
+    n = np.quaternion(*Q90Z)
+    np.testing.assert_array_equal(quaternion.as_float_array(n), Q90Z)
+    assert n.w == Q90Z[0] and n.z == Q90Z[3]
+    np.testing.assert_allclose(quaternion.as_rotation_matrix(n) @ X, Y, atol=1e-15)
+    np.testing.assert_allclose(quaternion.rotate_vectors(n, X), Y, atol=1e-15)
+    ij = np.quaternion(*UNITS["i"]) * np.quaternion(*UNITS["j"])
+    np.testing.assert_array_equal(quaternion.as_float_array(ij), UNITS["k"])
+    np.testing.assert_allclose(
+        quaternion.as_float_array(quaternion.from_rotation_vector(np.pi / 2 * Z)), Q90Z,
+        atol=1e-15)
+
+
+# -- Sophus (sophuspy) -------------------------------------------------------------------------
+# sophuspy 1.2.0 was built against numpy 1 and crashes under numpy 2, so it lives in a side
+# interpreter (.venv-sophus, created by `make venv` from requirements-sophus.txt): each test runs
+# a small program there that prints its results as JSON, and compares them here.
+
+SOPHUS_PYTHON = Path(os.environ.get("RIGIDMOTION_SOPHUS_PYTHON")
+                     or Path(__file__).resolve().parent.parent / ".venv-sophus" / "bin" / "python")
+SOPHUS_PRELUDE = """
+import json, sys
+import numpy as np
+import sophuspy
+inp = {k: np.array(v, dtype=float) for k, v in json.load(sys.stdin).items()}
+def emit(**results):
+    print(json.dumps(results, default=lambda a: np.asarray(a, dtype=float).tolist()))
+"""
+
+
+def _sophus(program, **inputs):
+    """Run ``program`` (ending in ``emit(...)``) in the Sophus interpreter; return its results."""
+    if not SOPHUS_PYTHON.is_file():
+        pytest.fail(f"no Sophus interpreter at {SOPHUS_PYTHON}: run `make venv` to create "
+                    ".venv-sophus (numpy 1 + sophuspy), or set RIGIDMOTION_SOPHUS_PYTHON to "
+                    "such an interpreter", pytrace=False)
+    child = subprocess.run(
+        [str(SOPHUS_PYTHON), "-c", SOPHUS_PRELUDE + program], capture_output=True, text=True,
+        timeout=120,
+        input=json.dumps({k: np.asarray(v, dtype=float).tolist() for k, v in inputs.items()}))
+    assert child.returncode == 0, (f"the Sophus program failed (exit status "
+                                   f"{child.returncode}):\n{child.stderr}")
+    out = json.loads(child.stdout.strip().splitlines()[-1])
+    return {k: v if isinstance(v, str) else np.array(v, dtype=float) for k, v in out.items()}
+
+
+def _rotvecs(n):
+    """Rotation vectors with angles in (0.1, 3.0), below pi, so that log returns them."""
+    axes = RNG.standard_normal((n, 3))
+    angles = RNG.uniform(0.1, 3.0, n)
+    return angles[:, None] * axes / np.linalg.norm(axes, axis=-1, keepdims=True)
+
+
+def _hat3(w):
+    return np.array([[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]])
+
+
+def test_sophus_side_interpreter_has_sophuspy_with_numpy_1():
+    out = _sophus("""
+from importlib.metadata import version
+emit(sophuspy=version("sophuspy"), numpy=version("numpy"))
+""")
+    assert out["sophuspy"] == "1.2.0"
+    assert out["numpy"].split(".")[0] == "1"
+
+
+def test_sophus_so3_exp_is_active():
+    out = _sophus("""
+R = sophuspy.SO3.exp(np.array([0.0, 0.0, np.pi / 2]))
+emit(matrix=R.matrix(), image=R * np.array([1.0, 0.0, 0.0]))
+""")
+    np.testing.assert_allclose(out["matrix"], [[0.0, -1, 0], [1, 0, 0], [0, 0, 1]], atol=1e-15)
+    np.testing.assert_allclose(out["image"], Y, atol=1e-15)
+
+
+def test_sophus_so3_exp_is_the_rotation_of_the_rotation_vector_and_log_its_inverse():
+    w, v = _rotvecs(20), RNG.standard_normal((20, 3))
+    out = _sophus("""
+R = [sophuspy.SO3.exp(a) for a in inp["w"]]
+emit(matrices=[a.matrix() for a in R], logs=[a.log() for a in R],
+     images=[a * b for a, b in zip(R, inp["v"])], hats=[sophuspy.SO3.hat(a) for a in inp["w"]],
+     wrapped=sophuspy.SO3.exp(np.array([0.0, 0.0, 1.5 * np.pi])).log())
+""", w=w, v=v)
+    reference = Rotation.from_rotvec(w).as_matrix()
+    np.testing.assert_allclose(out["matrices"], reference, atol=1e-14)
+    np.testing.assert_allclose(out["matrices"], [expm(_hat3(a)) for a in w], atol=1e-13)
+    np.testing.assert_allclose(out["images"], Rotation.from_rotvec(w).apply(v), atol=1e-14)
+    np.testing.assert_allclose(out["logs"], w, atol=1e-12)
+    np.testing.assert_allclose(out["hats"], [_hat3(a) for a in w], atol=0)
+    np.testing.assert_allclose(out["wrapped"], [0.0, 0.0, -np.pi / 2], atol=1e-14)
+
+
+def test_sophus_so3_product_applies_the_right_factor_first():
+    w, v = _rotvecs(2), RNG.standard_normal(3)
+    out = _sophus("""
+A, B = sophuspy.SO3.exp(inp["w"][0]), sophuspy.SO3.exp(inp["w"][1])
+emit(product=(A * B).matrix(), image=(A * B) * inp["v"], inverse=A.inverse().matrix())
+""", w=w, v=v)
+    a, b = Rotation.from_rotvec(w[0]), Rotation.from_rotvec(w[1])
+    np.testing.assert_allclose(out["product"], a.as_matrix() @ b.as_matrix(), atol=1e-14)
+    assert not np.allclose(out["product"], b.as_matrix() @ a.as_matrix())
+    np.testing.assert_allclose(out["image"], a.apply(b.apply(v)), atol=1e-14)
+    np.testing.assert_allclose(out["inverse"], a.as_matrix().T, atol=1e-15)
+    # the quarter turns of the chapter: about z, then about the fixed x, take x to z
+    out = _sophus("""
+s_ba, s_cb = sophuspy.SO3.exp(inp["w_ba"]), sophuspy.SO3.exp(inp["w_cb"])
+emit(image=(s_cb * s_ba) * np.array([1.0, 0.0, 0.0]))
+""", w_ba=np.pi / 2 * Z, w_cb=np.pi / 2 * X)
+    np.testing.assert_allclose(out["image"], Z, atol=1e-15)
+
+
+def test_sophus_so3_exposes_no_quaternion():
+    out = _sophus("""
+emit(names=" ".join(n for n in dir(sophuspy.SO3) if not n.startswith("_")))
+""")
+    assert out["names"].split() == ["copy", "exp", "hat", "inverse", "log", "matrix"]
+
+
+def test_sophus_se3_is_the_homogeneous_matrix_and_composes_like_it():
+    w, t = _rotvecs(2), RNG.standard_normal((2, 3))
+    p = RNG.standard_normal(3)
+    R = Rotation.from_rotvec(w).as_matrix()
+    out = _sophus("""
+T1, T2 = sophuspy.SE3(inp["R"][0], inp["t"][0]), sophuspy.SE3(inp["R"][1], inp["t"][1])
+emit(T1=T1.matrix(), product=(T1 * T2).matrix(), image=T1 * inp["p"],
+     chained=(T1 * T2) * inp["p"], inverse=T1.inverse().matrix())
+""", R=R, t=t, p=p)
+    T = np.tile(np.eye(4), (2, 1, 1))
+    T[:, :3, :3], T[:, :3, 3] = R, t
+    np.testing.assert_allclose(out["T1"], T[0], atol=1e-15)
+    np.testing.assert_allclose(out["T1"], rm.transform(R[0], t[0]), atol=1e-15)
+    np.testing.assert_allclose(out["image"], R[0] @ p + t[0], atol=1e-14)
+    np.testing.assert_allclose(out["product"], T[0] @ T[1], atol=1e-14)
+    assert not np.allclose(out["product"], T[1] @ T[0])
+    np.testing.assert_allclose(out["chained"], R[0] @ (R[1] @ p + t[1]) + t[0], atol=1e-14)
+    np.testing.assert_allclose(out["inverse"], np.linalg.inv(T[0]), atol=1e-14)
+    np.testing.assert_allclose(out["inverse"], rm.transform_inv(T[0]), atol=1e-14)
+
+
+def test_sophus_se3_twist_is_translation_first():
+    xi = np.r_[RNG.standard_normal(3), _rotvecs(1)[0]]             # [rho, phi]
+    out = _sophus("""
+emit(translation=sophuspy.SE3.exp(np.array([1.0, 2.0, 3.0, 0.0, 0.0, 0.0])).matrix(),
+     rotation=sophuspy.SE3.exp(np.array([0.0, 0.0, 0.0, 0.0, 0.0, np.pi / 2])).matrix(),
+     hat=sophuspy.SE3.hat(inp["xi"]), exp=sophuspy.SE3.exp(inp["xi"]).matrix(),
+     log=sophuspy.SE3.exp(inp["xi"]).log())
+""", xi=xi)
+    pure_translation = np.eye(4)
+    pure_translation[:3, 3] = [1.0, 2.0, 3.0]
+    np.testing.assert_allclose(out["translation"], pure_translation, atol=1e-15)
+    pure_rotation = np.eye(4)
+    pure_rotation[:3, :3] = [[0.0, -1, 0], [1, 0, 0], [0, 0, 1]]
+    np.testing.assert_allclose(out["rotation"], pure_rotation, atol=1e-15)
+    hat = np.zeros((4, 4))
+    hat[:3, :3], hat[:3, 3] = _hat3(xi[3:]), xi[:3]
+    np.testing.assert_allclose(out["hat"], hat, atol=0)
+    np.testing.assert_allclose(out["exp"], expm(hat), atol=1e-13)
+    assert not np.allclose(out["exp"][:3, 3], xi[:3])          # the translation is J rho
+    np.testing.assert_allclose(out["log"], xi, atol=1e-12)
+    # pytransform3d's exponential coordinates put the rotation first: [phi, rho]
+    np.testing.assert_allclose(
+        out["exp"], ptr.transform_from_exponential_coordinates(np.r_[xi[3:], xi[:3]]), atol=1e-13)
+    assert not np.allclose(out["exp"], ptr.transform_from_exponential_coordinates(xi))
