@@ -8,7 +8,7 @@ VENV   ?= .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: all venv book test unit notebooks lint export clean browser-check chromium
+.PHONY: all venv book test unit notebooks lint export clean browser-check chromium bench
 
 all: book
 
@@ -63,6 +63,12 @@ NB ?= book/*.ipynb
 export: $(STAMP)
 	RIGIDMOTION_EXPORT=1 $(BIN)/jupyter execute --inplace $(NB)
 	$(BIN)/jupyter execute --inplace $(NB)
+
+# The benchmark against the peers (run by hand; timings are never asserted in the tests).
+# It rewrites benchmarks/results.json, which the performance appendix plots.
+bench: $(STAMP)
+	$(BIN)/python benchmarks/run.py
+	$(BIN)/jupyter execute --inplace book/performance.ipynb
 
 clean:
 	rm -rf _build

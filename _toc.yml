@@ -34,6 +34,7 @@ parts:
     chapters:
       - file: book/ledger
       - file: book/errata
+      - file: book/performance
   - caption: Reference
     chapters:
       - file: book/api_map

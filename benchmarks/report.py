@@ -1,0 +1,268 @@
+"""Tables and figures of a benchmark results file (benchmarks/results.json).
+
+Used by the book's performance appendix (book/performance.ipynb), which only reads the file:
+nothing here times anything, so the appendix's outputs depend on the stored file alone.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import pathlib
+
+LIBRARY_ORDER = ("rigidmotion", "scipy", "numpy-quaternion", "quaternionic", "pytransform3d",
+                 "transforms3d")
+COLORS = {"rigidmotion": "tab:red", "scipy": "tab:blue", "numpy-quaternion": "tab:green",
+          "quaternionic": "tab:purple", "pytransform3d": "tab:orange",
+          "transforms3d": "tab:brown", "floor": "black"}
+SHORT = {"default": "default"}
+
+
+def find_results(start: pathlib.Path | None = None) -> pathlib.Path:
+    """benchmarks/results.json of the repository that contains ``start`` (default: cwd)."""
+    start = (start or pathlib.Path.cwd()).resolve()
+    for folder in (start, *start.parents):
+        path = folder / "benchmarks" / "results.json"
+        if path.exists():
+            return path
+    raise FileNotFoundError("benchmarks/results.json not found above " + start.name)
+
+
+def load(path: pathlib.Path | None = None) -> dict:
+    return json.loads((path or find_results()).read_text(encoding="utf-8"))
+
+
+def sizes(results: dict) -> list[int]:
+    return list(results["settings"]["sizes"])
+
+
+def fmt_time(t: float) -> str:
+    """A duration with three significant digits and a unit."""
+    for unit, scale in (("s", 1.0), ("ms", 1e-3), ("us", 1e-6), ("ns", 1e-9)):
+        if t >= scale:
+            return f"{t / scale:.3g} {unit}"
+    return f"{t / 1e-9:.3g} ns"
+
+
+def fmt_n(n: int) -> str:
+    return "1" if n == 1 else f"1e{round(math.log10(n))}" if 10 ** round(math.log10(n)) == n \
+        else str(n)
+
+
+def label(row: dict) -> str:
+    name = SHORT.get(row["variant"], row["variant"])
+    return row["library"] + ("" if name == "default" else f" ({name})")
+
+
+def fastest(task: dict, library: str, n: int) -> dict | None:
+    rows = [r for r in task["variants"] if r["library"] == library]
+    return min(rows, key=lambda r: r["times"][str(n)]) if rows else None
+
+
+def machine_lines(results: dict) -> list[str]:
+    m = results["machine"]
+    blas = m["numpy_blas"].get("blas", {})
+    env = ", ".join(f"{k}={v}" for k, v in m["environment"].items()) or "none set"
+    return [
+        f"run: {results['date_utc']} ({results['mode']} mode, {results['settings']['repeats']} "
+        f"samples per measurement, seed {results['seed']}, {results['duration_s']:.0f} s)",
+        f"cpu: {m['cpu_model']}, {m['logical_cpus']} logical cpus, {m['memory_gib']} GiB memory",
+        f"load average (1 min) at the start of the run: {m['load_average_at_start'][0]:.2f}, "
+        f"at its end: {m['load_average_at_end'][0]:.2f}",
+        f"os: {m['os']}; python {m['python']}; numpy {m['numpy']} "
+        f"(BLAS {blas.get('name', '?')} {blas.get('version', '')}; SIMD "
+        f"{', '.join(m['numpy_simd'].get('found', []))})",
+        f"environment variables about threads and BLAS: {env}",
+    ]
+
+
+def library_lines(results: dict) -> list[str]:
+    out = []
+    for key in LIBRARY_ORDER:
+        entry = results["libraries"].get(key)
+        if entry is None:
+            continue
+        version = entry["version"] if entry["installed"] else "not installed"
+        out.append(f"{entry['label']:<24s} {version}")
+    if "assume_valid_keyword" in results["libraries"].get("scipy", {}):
+        out.append("scipy Rotation.from_matrix has the keyword assume_valid: "
+                   f"{results['libraries']['scipy']['assume_valid_keyword']}")
+    return out
+
+
+def time_table(results: dict, name: str) -> str:
+    """Median time of one call per library path and N; in brackets the time over
+    rigidmotion's ('~': extrapolated from a smaller N)."""
+    task = results["tasks"][name]
+    ns = sizes(results)
+    rm = {n: fastest(task, "rigidmotion", n)["times"][str(n)] for n in ns}
+    head = f"{task['title']} ({task['bytes_per_item']} bytes per item)"
+    lines = [head, f"{'N':<44s}" + "".join(f"{fmt_n(n):>17s}" for n in ns)]
+    rows = sorted(task["variants"], key=lambda r: (LIBRARY_ORDER.index(r["library"]),
+                                                   not r["default"]))
+    for r in rows:
+        cells = []
+        for n in ns:
+            t = r["times"][str(n)]
+            mark = "~" if str(n) in r["extrapolated"] else ""
+            cells.append(f"{mark}{fmt_time(t)} [{t / rm[n]:.2f}]")
+        lines.append(f"{label(r):<44s}" + "".join(f"{c:>17s}" for c in cells))
+    floor = task["floor"]["times"]
+    lines.append(f"{'floor (a * b)':<44s}" + "".join(
+        f"{fmt_time(floor[str(n)]) + ' [' + format(floor[str(n)] / rm[n], '.3f') + ']':>17s}"
+        for n in ns))
+    return "\n".join(lines)
+
+
+def target_lines(results: dict) -> list[str]:
+    out = []
+    by = {}
+    for t in results["targets"]:
+        by.setdefault((t["task"], t["target"]), []).append(t)
+    for (task, target), rows in by.items():
+        title = results["tasks"][task]["title"] if task in results["tasks"] else "all tasks"
+        if rows[0]["n"] is None:
+            r = rows[0]
+            out.append(f"{title:<26s} {target:<30s} {r['value']:.2e}: "
+                       f"{'met' if r['met'] else 'NOT met'}")
+            continue
+        cells = "  ".join(f"N={fmt_n(r['n'])} {r['value']:.2f} {'met' if r['met'] else 'NOT'}"
+                          for r in rows)
+        out.append(f"{title:<26s} {target:<30s} {cells}")
+    return out
+
+
+def _err(result: dict, key: str = "max_error") -> str:
+    if "exception" in result:
+        return "raises"
+    e = result.get(key)
+    return "non-finite" if e is None else f"{e:.1e}"
+
+
+def accuracy_table(results: dict, name: str) -> str:
+    rows = [a for a in results["accuracy"] if a["task"] == name]
+    title = results["tasks"][name]["title"]
+    n_random = rows[0]["random"].get("n", "?")
+    n_hard = rows[0]["hard"].get("n", "?")
+    lines = [f"{title}: max error on {n_random} random inputs | on {n_hard} hard cases",
+             f"{'':<44s}{'random':>10s}{'hard':>12s}  worst hard case / remarks"]
+    rows.sort(key=lambda a: (LIBRARY_ORDER.index(a["library"]), not a["default"]))
+    for a in rows:
+        remarks = []
+        for part in ("random", "hard"):
+            r = a[part]
+            if "exception" in r:
+                remarks.append(f"{part}: {r['exception'][:60]}")
+                continue
+            if r["nonfinite_items"]:
+                remarks.append(f"{part}: {r['nonfinite_items']} non-finite items")
+            if r["warnings"]:
+                remarks.append(f"{part}: warns '{r['warnings'][0][:50]}'")
+        if name == "m2rv":
+            if not (a["random"].get("minimal", True) and a["hard"].get("minimal", True)):
+                eq = max((a[p].get("max_error_equivalent") or math.inf)
+                         for p in ("random", "hard"))
+                over = max(a[p].get("max_angle_minus_pi", 0.0) for p in ("random", "hard"))
+                remarks.append(f"NOT minimal (angles up to pi + {over:.2f}); error against "
+                               f"the equivalent vector {eq:.1e}")
+        worst = a["hard"].get("worst_case", "")
+        text = "; ".join(remarks) if remarks else worst
+        lines.append(f"{label(a):<44s}{_err(a['random']):>10s}{_err(a['hard']):>12s}  {text}")
+    return "\n".join(lines)
+
+
+def verdict_lines(results: dict) -> list[str]:
+    """For each task and N: rigidmotion against scipy's default path and the fastest peer."""
+    out = []
+    for name, task in results["tasks"].items():
+        parts = []
+        for n in sizes(results):
+            e = results["summary"][name][str(n)]
+            s = e["peers"].get("scipy", {}).get("speedup_vs_default")
+            best = e.get("fastest_peer")
+            cell = f"N={fmt_n(n)}: "
+            if s is not None:
+                cell += f"{s:.2f}x scipy default"
+            if best:
+                cell += f", {best['speedup']:.2f}x fastest peer ({best['library']})"
+            parts.append(cell)
+        out.append(f"{task['title']}:")
+        out.extend("    " + p for p in parts)
+    return out
+
+
+def plot_times(results: dict, ratio_to_floor: bool = False):
+    """Time (or time / floor) against N, log-log, one panel per task, one line per library.
+
+    Solid: the fastest public path of each library; dashed: its default path where that is
+    slower; open markers: extrapolated from a smaller N.
+    """
+    import matplotlib.pyplot as plt
+
+    ns = sizes(results)
+    fig, axes = plt.subplots(2, 3, figsize=(13.5, 8.0), sharex=True)
+    for ax, task in zip(axes.flat, results["tasks"].values(), strict=True):
+        floor = [task["floor"]["times"][str(n)] for n in ns]
+        for lib in LIBRARY_ORDER:
+            rows = [r for r in task["variants"] if r["library"] == lib]
+            if not rows:
+                continue
+            paths = [("fastest", [fastest(task, lib, n) for n in ns])]
+            default = next(r for r in rows if r["default"])
+            if any(fastest(task, lib, n) is not default for n in ns):
+                paths.append(("default", [default] * len(ns)))
+            for kind, chosen in paths:
+                t = [r["times"][str(n)] for r, n in zip(chosen, ns, strict=True)]
+                y = [a / f for a, f in zip(t, floor, strict=True)] if ratio_to_floor else t
+                extra = [str(n) in r["extrapolated"] for r, n in zip(chosen, ns, strict=True)]
+                style = "-" if kind == "fastest" else "--"
+                width = 2.4 if lib == "rigidmotion" else 1.4
+                ax.plot(ns, y, style, color=COLORS[lib], lw=width if kind == "fastest" else 1.0,
+                        label=lib if kind == "fastest" else None)
+                ax.scatter([n for n, x in zip(ns, extra, strict=True) if not x],
+                           [v for v, x in zip(y, extra, strict=True) if not x],
+                           color=COLORS[lib], s=18 if kind == "fastest" else 8, zorder=3)
+                ax.scatter([n for n, x in zip(ns, extra, strict=True) if x],
+                           [v for v, x in zip(y, extra, strict=True) if x],
+                           facecolors="none", edgecolors=COLORS[lib], s=30, zorder=3)
+        if ratio_to_floor:
+            ax.axhline(1.0, color="black", ls=":", lw=1.6, label="floor (a * b)")
+        else:
+            ax.plot(ns, floor, ":", color="black", lw=1.6, label="floor (a * b)")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_title(task["title"], fontsize=12)
+        ax.grid(True, which="major", alpha=0.3)
+        ax.tick_params(labelsize=11)
+    for ax in axes[-1]:
+        ax.set_xlabel("N (items per call)", fontsize=11)
+    for ax in axes[:, 0]:
+        ax.set_ylabel("time / floor time" if ratio_to_floor else "time of one call (s)",
+                      fontsize=11)
+    from matplotlib.lines import Line2D
+
+    handles, labels = axes.flat[0].get_legend_handles_labels()
+    handles += [Line2D([], [], color="gray", ls="--", lw=1.0),
+                Line2D([], [], color="gray", ls="", marker="o", mfc="none")]
+    labels += ["default path, where slower", "extrapolated (Python loop)"]
+    fig.legend(handles, labels, loc="lower center", ncol=5, fontsize=11, frameon=False)
+    fig.tight_layout(rect=(0, 0.09, 1, 1))
+    return fig
+
+
+def floor_lines(results: dict) -> list[str]:
+    """At each N from 1e5 up: rigidmotion's time and the fastest peer's, over the floor."""
+    out = []
+    for name, task in results["tasks"].items():
+        cells = []
+        for n in sizes(results):
+            if n < 10**5:
+                continue
+            e = results["summary"][name][str(n)]
+            best = e.get("fastest_peer")
+            cell = f"N={fmt_n(n)}: rigidmotion {e['rigidmotion_over_floor']:.0f}"
+            if best:
+                cell += f", {best['library']} {best['seconds'] / e['floor_s']:.0f}"
+            cells.append(cell)
+        out.append(f"{task['title']:<26s} " + ";  ".join(cells))
+    return out
