@@ -846,8 +846,7 @@ def package_source():
     """Which rigidmotion was measured: where it was imported from, a hash of its sources, the
     git commit of this repository, and the files that differ from that commit.
 
-    A snapshot of a commit can be measured with ``PYTHONPATH=<snapshot>/src``, for instance
-    ``git archive HEAD src | tar -x -C <snapshot>``, while the work tree is being changed.
+    Another version of the package is measured by putting its ``src`` first on ``PYTHONPATH``.
     """
     import rigidmotion
 
