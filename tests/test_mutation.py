@@ -5,6 +5,10 @@ negated, load it in place of the committed module, and run a battery of checks a
 references that do not use the generated code (numpy's cross product, scipy's Rotation, direct
 formulas). A mutant that does not change what its kernel returns (for example negating ``w``
 before it is squared) is not a fault and is left out; every other mutant must make a check fail.
+
+The public functions call their module's ``_gen`` kernels through :mod:`rigidmotion._backend`;
+the tests here force its numpy path, so the (mutated) numpy module is what runs. (The loop and
+numba variants are checked against the numpy one in ``test_backends.py``.)
 """
 
 from __future__ import annotations
@@ -19,10 +23,18 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 import rigidmotion as rm
+from rigidmotion import _backend
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 GENERATED = ROOT / "src/rigidmotion/_generated"
 RNG = np.random.default_rng(20261213)
+
+
+@pytest.fixture(autouse=True)
+def _numpy_backend():
+    _backend.set_backend("numpy")
+    yield
+    _backend.set_backend(None)
 
 
 def _rotations(n):

@@ -6,8 +6,11 @@ Derived in ``book/axis_angle.ipynb`` from notes §2.4, eq. (2.26)–(2.41).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
+from rigidmotion import _backend
 from rigidmotion._generated import axis_angle as _gen
 from rigidmotion._validate import as_array, batch_shape, require_nonzero
 
@@ -15,38 +18,75 @@ __all__ = ["axis_angle_from_dcm", "dcm_from_axis_angle", "rotation_matrix_from_a
 
 
 def _norm(v):
-    """Euclidean norm over the last axis (of length 3) without overflow or underflow.
+    """Euclidean norm of the rows of ``v`` (n, 3) without overflow or underflow.
 
-    ``np.linalg.norm`` squares the components, which underflows for components below ~1e-154
-    (and overflows above ~1e154); ``hypot`` does not.
+    ``sqrt(v_1^2 + v_2^2 + v_3^2)`` where the sum of squares lies within [1e-280, 1e290], where
+    a component whose square underflows is below the rounding of the sum; ``hypot`` (which
+    squares nothing) for the other rows: ``np.linalg.norm`` would underflow for components
+    below ~1e-154 and overflow above ~1e154.
     """
-    return np.hypot(np.hypot(v[..., 0], v[..., 1]), v[..., 2])
+    with np.errstate(over="ignore", under="ignore"):   # such rows are redone below
+        n2 = v[:, 0] * v[:, 0] + v[:, 1] * v[:, 1] + v[:, 2] * v[:, 2]
+    norm = np.sqrt(n2)
+    extreme = (n2 < 1e-280) | (n2 > 1e290)
+    if extreme.any():
+        e = v[extreme]
+        norm[extreme] = np.hypot(np.hypot(e[:, 0], e[:, 1]), e[:, 2])
+    return norm
 
 
-def _unit_axis(axis, angle, func: str):
-    """Validate, broadcast and normalise ``axis``; broadcast ``angle``.
+_X_AXIS = np.array([1.0, 0.0, 0.0])
+_ZERO_AXIS = "zero norm and a non-zero angle"
 
-    Returns the unit axes, shape ``batch + (3,)``, and the angles, shape ``batch``. A zero axis
-    is accepted only with a zero angle (the rotation is then the identity whatever the axis)
-    and is replaced by ``[1, 0, 0]``.
+
+def _flat(a, shape, n, trailing):
+    """``a`` broadcast to the batch ``shape`` and flattened to ``(n, *item)``."""
+    item = a.shape[a.ndim - trailing:]
+    if a.shape[:a.ndim - trailing] != shape:
+        a = np.broadcast_to(a, shape + item)
+    return a.reshape((n,) + item)
+
+
+def _unit_axis(axis, angle):
+    """Unit axes of one chunk ``axis`` (n, 3), and how many are zero with a non-zero angle.
+
+    A zero axis is accepted only with a zero angle (the rotation is then the identity whatever
+    the axis) and is replaced by ``[1, 0, 0]``. Dividing by the largest component before taking
+    the norm keeps the sum of squares from overflowing (|axis| ~ 1e200) or underflowing
+    (|axis| ~ 1e-200) on the way to the unit vector. Returns None for the axes if any is bad.
     """
+    unit, zero = _backend.unit_rows(axis)
+    if zero is not None:
+        bad = int(np.count_nonzero(zero & (angle != 0.0)))
+        if bad:
+            return None, bad
+        unit[zero] = _X_AXIS
+    return unit, 0
+
+
+def _matrix_of_axis_angle(kernel, axis, angle, out, func):
+    """Validate and broadcast ``axis`` and ``angle``; evaluate ``kernel`` chunk by chunk."""
     axis = as_array(axis, "axis", func, (3,))
     angle = as_array(angle, "angle", func, ())
-    shape = batch_shape(func, axis=(axis, 1), angle=(angle, 0))
-    axis = np.broadcast_to(axis, shape + (3,))
-    angle = np.broadcast_to(angle, shape)
-    # Divide by the largest component before taking the norm, so that the sum of squares can
-    # neither overflow (|axis| ~ 1e200) nor underflow (|axis| ~ 1e-200) on the way to the unit
-    # vector.
-    scale = np.max(np.abs(axis), axis=-1)
-    zero = scale == 0.0
-    require_nonzero(scale, "axis", func, "zero norm and a non-zero angle", where=angle != 0.0)
-    scaled = np.where(zero[..., None], np.array([1.0, 0.0, 0.0]),
-                      axis / np.where(zero, 1.0, scale)[..., None])
-    return scaled / np.linalg.norm(scaled, axis=-1, keepdims=True), angle
+    shape = angle.shape
+    if axis.shape[:-1] != shape:  # (equal batch shapes need no broadcasting)
+        shape = batch_shape(func, axis=(axis, 1), angle=(angle, 0))
+    out = _backend.check_out(out, shape + (3, 3), func)
+    n = math.prod(shape)
+    flat_axis, flat_angle = _flat(axis, shape, n, 1), _flat(angle, shape, n, 0)
+    flat = _backend.flat_out(out, 2)
+    bad = 0
+    for part in _backend.chunks(n):
+        unit, count = _unit_axis(flat_axis[part], flat_angle[part])
+        bad += count
+        if not bad:
+            _backend.run(kernel, unit, flat_angle[part], flat[part])
+    if bad:
+        require_nonzero(np.zeros(bad), "axis", func, _ZERO_AXIS)
+    return _backend.copy_back(flat, out)
 
 
-def rotation_matrix_from_axis_angle(axis, angle):
+def rotation_matrix_from_axis_angle(axis, angle, *, out=None):
     r"""Active vector rotation matrix :math:`R_{ba}` of a rotation by ``angle`` about ``axis``.
 
     .. math::
@@ -66,6 +106,9 @@ def rotation_matrix_from_axis_angle(axis, angle):
         axis is allowed only with a zero angle, and then gives the identity.
     angle : array-like, shape (...)
         Rotation angle :math:`\Phi` in radians, any real value.
+    out : ndarray, shape (..., 3, 3), optional
+        Preallocated float64 array of exactly the result's shape to write into (it is
+        returned); a wrong shape or dtype raises ValueError.
 
     Returns
     -------
@@ -99,12 +142,11 @@ def rotation_matrix_from_axis_angle(axis, angle):
     ValueError: rotation_matrix_from_axis_angle: incompatible batch shapes:
         'axis' has batch shape (2,), 'angle' has batch shape (3,)
     """
-    e, phi = _unit_axis(axis, angle, "rotation_matrix_from_axis_angle")
-    out = np.empty(phi.shape + (3, 3))
-    return _gen.rotation_matrix_from_axis_angle(e, phi, out)
+    return _matrix_of_axis_angle(_gen.rotation_matrix_from_axis_angle, axis, angle, out,
+                                 "rotation_matrix_from_axis_angle")
 
 
-def dcm_from_axis_angle(axis, angle):
+def dcm_from_axis_angle(axis, angle, *, out=None):
     r"""Passive direction cosine matrix :math:`C_{ba}` of an Euler axis and angle.
 
     .. math::
@@ -125,6 +167,9 @@ def dcm_from_axis_angle(axis, angle):
         is allowed only with a zero angle, and then gives the identity.
     angle : array-like, shape (...)
         Euler angle :math:`\Phi` in radians, any real value.
+    out : ndarray, shape (..., 3, 3), optional
+        Preallocated float64 array of exactly the result's shape to write into (it is
+        returned); a wrong shape or dtype raises ValueError.
 
     Returns
     -------
@@ -161,12 +206,11 @@ def dcm_from_axis_angle(axis, angle):
     ValueError: dcm_from_axis_angle: argument 'axis' has 1 item(s) with zero norm
         and a non-zero angle
     """
-    e, phi = _unit_axis(axis, angle, "dcm_from_axis_angle")
-    out = np.empty(phi.shape + (3, 3))
-    return _gen.dcm_from_axis_angle(e, phi, out)
+    return _matrix_of_axis_angle(_gen.dcm_from_axis_angle, axis, angle, out,
+                                 "dcm_from_axis_angle")
 
 
-def axis_angle_from_dcm(C):
+def axis_angle_from_dcm(C, *, out=None):
     r"""Euler axis and angle of a direction cosine matrix :math:`C_{ba}`, the inverse problem.
 
     The derived quantities (notes eq. (2.36)–(2.38))
@@ -192,6 +236,10 @@ def axis_angle_from_dcm(C):
         Direction cosine matrices (passive, :math:`u_b = C_{ba} u_a`). They are assumed to be
         rotation matrices (orthonormal with determinant +1); this is not checked. For a matrix
         that is only close to one, the result is that of a nearby rotation.
+    out : tuple of two ndarrays, shapes (..., 3) and (...), optional
+        Preallocated float64 arrays for the axes and the angles, of exactly the
+        results' shapes, to write into (they are returned); a wrong shape or
+        dtype raises ValueError.
 
     Returns
     -------
@@ -223,46 +271,63 @@ def axis_angle_from_dcm(C):
     >>> axis_angle_from_dcm(np.eye(3))
     (array([1., 0., 0.]), array(0.))
     """
-    C = as_array(C, "C", "axis_angle_from_dcm", (3, 3))
+    func = "axis_angle_from_dcm"
+    C = as_array(C, "C", func, (3, 3))
     shape = C.shape[:-2]
-    w = np.empty(shape + (3,))       # sin(Phi) e                     (2.37)
-    c = np.empty(shape)              # cos(Phi)                       (2.36)
-    B = np.empty(shape + (3, 3))     # (1 - cos(Phi)) e e^T           (2.38) at Phi = pi
-    _gen.axis_angle_terms(C, w, c, B)
+    if out is None:
+        out_axis, out_angle = np.empty(shape + (3,)), np.empty(shape)
+    else:
+        if not (isinstance(out, tuple) and len(out) == 2):
+            raise ValueError(f"{func}: argument 'out' must be a tuple of two arrays (axis, angle)")
+        out_axis = _backend.check_out(out[0], shape + (3,), func, "out[0]")
+        out_angle = _backend.check_out(out[1], shape, func, "out[1]")
+    flat_C = C.reshape((-1, 3, 3))
+    flat_axis, flat_angle = _backend.flat_out(out_axis, 1), _backend.flat_out(out_angle, 0)
+    for part in _backend.chunks(flat_C.shape[0]):
+        _axis_angle_chunk(flat_C[part], flat_axis[part], flat_angle[part])
+    return _backend.copy_back(flat_axis, out_axis), _backend.copy_back(flat_angle, out_angle)
+
+
+def _axis_angle_chunk(C, axis, angle):
+    """Axes (n, 3) and angles (n,) of one chunk of matrices ``C`` (n, 3, 3)."""
+    n = C.shape[0]
+    w = np.empty((n, 3))             # sin(Phi) e                     (2.37)
+    c = np.empty(n)                  # cos(Phi)                       (2.36)
+    B = np.empty((n, 3, 3))          # (1 - cos(Phi)) e e^T           (2.38) at Phi = pi
+    _backend.run(_gen.axis_angle_terms, C, w, c, B)
 
     s = _norm(w)                     # sin(Phi) >= 0, since Phi is taken in [0, pi]
     # The angle from both its sine and its cosine. arccos(c) alone is ill-conditioned at
     # c = +-1: d(arccos c)/dc = -1/sin(Phi), so a rounding error of 1e-16 in c becomes an
     # error of ~1e-8 in Phi near 0 and pi (cos(1e-8) rounds to exactly 1.0). atan2 uses the
     # better-conditioned of the two at every angle.
-    angle = np.asarray(np.arctan2(s, c))
+    np.arctan2(s, c, out=angle)
 
-    # Candidate 1, w / |w|. The entries of C carry absolute rounding errors of ~1e-16, hence so
-    # does w, and the direction w / |w| has an error of ~1e-16 / sin(Phi): fine away from pi
-    # (near 0 the error grows too, but the rotation vector axis * angle keeps an absolute
-    # error of ~1e-16 * Phi / sin(Phi)), useless near pi where sin(Phi) -> 0.
-    small = s == 0.0
-    from_w = np.divide(w, s[..., None], out=np.zeros_like(w), where=~small[..., None])
+    # Candidate 1, w / |w|, for cos Phi >= 0. The entries of C carry absolute rounding errors
+    # of ~1e-16, hence so does w, and the direction w / |w| has an error of ~1e-16 / sin(Phi):
+    # fine away from pi (near 0 the error grows too, but the rotation vector axis * angle keeps
+    # an absolute error of ~1e-16 * Phi / sin(Phi)), useless near pi where sin(Phi) -> 0.
+    # Phi = 0 exactly (s = 0, cos Phi >= 0): C = E_3 and every axis is right (notes: tr C = 3),
+    # take [1, 0, 0].
+    np.divide(w, s[..., None], out=axis, where=(s != 0.0)[..., None])
+    axis[s == 0.0] = _X_AXIS
 
-    # Candidate 2, from B = (1 - cos Phi) e e^T: its column k is (1 - cos Phi) e_k e. Take the
-    # column of the largest diagonal entry (1 - cos Phi) e_k^2, which is at least a third of
+    # Candidate 2, for cos Phi < 0 only (evaluated on those items alone), from
+    # B = (1 - cos Phi) e e^T: its column k is (1 - cos Phi) e_k e. Take the column of the
+    # largest diagonal entry (1 - cos Phi) e_k^2, which is at least a third of
     # trace B = 1 - cos Phi, so the column has norm >= (1 - cos Phi) / sqrt(3) and its direction
     # carries an error of only ~1e-16 whenever cos Phi < 0. B fixes e only up to sign; take the
     # sign of w, which is still reliable there (it fails only within ~1e-16 of pi, where e and
     # -e describe the same rotation, notes eq. (2.38)).
-    k = np.argmax(np.diagonal(B, axis1=-2, axis2=-1), axis=-1)
-    col = np.take_along_axis(B, np.broadcast_to(k[..., None, None], shape + (3, 1)), axis=-1)
-    col = col[..., 0]
-    norm = _norm(col)
-    from_b = np.divide(col, norm[..., None], out=np.zeros_like(col),
-                       where=(norm > 0.0)[..., None])
-    from_b = np.where((np.sum(from_b * w, axis=-1) < 0.0)[..., None], -from_b, from_b)
-
     # The switch at cos Phi = 0 (Phi = pi/2) is where both candidates are equally good
     # (errors ~1e-16 each); any fixed threshold closer to pi would leave an error of
     # ~1e-16 / sin(threshold) just below it. For cos Phi < 0, trace B = 1 - cos Phi > 1 for
     # every 3x3 input, so the column of candidate 2 is never zero there.
-    axis = np.where((c < 0.0)[..., None], from_b, from_w)
-    # Phi = 0 exactly (s = 0, cos Phi >= 0): C = E_3 and every axis is right (notes: tr C = 3).
-    axis = np.where((small & (c >= 0.0))[..., None], np.array([1.0, 0.0, 0.0]), axis)
-    return axis, angle
+    items = np.flatnonzero(c < 0.0)
+    if items.size:
+        Bi, wi = B[items], w[items]
+        k = np.argmax(np.diagonal(Bi, axis1=-2, axis2=-1), axis=-1)
+        col = np.take_along_axis(Bi, k[:, None, None], axis=-1)[..., 0]
+        from_b = col / _norm(col)[..., None]
+        from_b[np.einsum("...i,...i->...", from_b, wi) < 0.0] *= -1.0
+        axis[items] = from_b

@@ -18,6 +18,18 @@ the environment variable ``RIGIDMOTION_EXPORT=1``, which makes ``export()`` writ
 ``RIGIDMOTION_GENERATED_DIR`` points the exporter at another directory; the test suite uses
 it to check the drift check itself on a copy of the generated files.
 
+Compiled variant
+----------------
+From the same common-subexpression-eliminated scalar expressions the exporter also writes a
+loop variant of every module, ``_generated/_loops/<name>.py``: each kernel is a plain Python
+loop over a flattened batch (all arguments of one length along their first axis) that
+evaluates the printed scalar expressions item by item, with :mod:`math` functions only.
+:mod:`rigidmotion._backend` compiles these functions with
+``numba.njit(cache=True, error_model="numpy")`` when numba is installed (numba is imported
+only when the first kernel is called), and runs them uncompiled for a handful of items,
+where a Python loop beats numpy's per-call overhead. The drift check covers both files, so
+the compiled code can no more drift from the derivation than the numpy code can.
+
 This module imports sympy, so ``import rigidmotion`` never imports it: only
 ``import rigidmotion.codegen`` does.
 """
@@ -31,6 +43,7 @@ from dataclasses import dataclass
 
 import sympy
 from sympy.printing.numpy import NumPyPrinter
+from sympy.printing.pycode import PythonCodePrinter
 
 __all__ = ["GeneratedCodeDrift", "GeneratedModule", "REGENERATE_COMMAND", "generated_dir"]
 
@@ -50,6 +63,23 @@ modules of :mod:`rigidmotion`.
 """
 
 import numpy
+'''
+
+
+_LOOP_HEADER = '''\
+# Generated from {notebook} by rigidmotion.codegen -- do not edit.
+# Regenerate with `{command}` after changing the notebook.
+"""{title} Loop variant.
+
+The kernels of ``rigidmotion._generated.{name}``, derived in {notebook}, printed from
+the same common-subexpression-eliminated scalar expressions as loops over a flattened
+batch: every argument has its batch flattened into the first axis, all of the same
+length, followed by the trailing dimensions given in the docstrings.
+:mod:`rigidmotion._backend` flattens and broadcasts the arguments, and compiles these
+functions with ``numba.njit(cache=True, error_model="numpy")`` when numba is installed.
+"""
+
+import math
 '''
 
 
@@ -89,6 +119,10 @@ def _components(array: sympy.Array):
     for n in shape:
         indices = [idx + (i,) for idx in indices for i in range(n)]
     return [(idx, array[idx]) for idx in indices]
+
+
+def _loop_subscript(name: str, idx) -> str:
+    return name + "[_i]" if idx == () else name + "[_i, " + ", ".join(map(str, idx)) + "]"
 
 
 def _trailing(shape) -> str:
@@ -167,41 +201,76 @@ class GeneratedModule:
 
     # -- printing -------------------------------------------------------------------------
 
-    def _kernel_source(self, k: _Kernel) -> str:
-        printer = NumPyPrinter({"fully_qualified_modules": True, "allow_unknown_functions": False})
+    def _scalar_code(self, k: _Kernel):
+        """Input renaming and the CSE'd expressions shared by both printed variants.
+
+        Returns ``(inputs, replacements, slots, reduced)``: ``inputs`` lists
+        ``(argument, index, local name)``; ``replacements`` and ``reduced`` are
+        :func:`sympy.cse`'s output, and ``slots[j] = (output, index)`` says where
+        ``reduced[j]`` goes.
+        """
         # Rename each input component to <argument>_<index> so that the printed code does not
         # depend on how the notebook spelled its symbols.
-        rename = {}
-        lines = []
+        rename, inputs = {}, []
         for arg, arr in k.inputs.items():
             for idx, sym in _components(arr):
                 local = arg if idx == () else arg + "_" + "".join(map(str, idx))
                 rename[sym] = sympy.Symbol(local, real=True)
-                lines.append(f"    {local} = {_subscript(arg, idx)}")
+                inputs.append((arg, idx, local))
         exprs, slots = [], []
         for arg, arr in k.outputs.items():
             for idx, comp in _components(arr):
                 exprs.append(sympy.sympify(comp).xreplace(rename))
                 slots.append((arg, idx))
         replacements, reduced = sympy.cse(exprs, symbols=sympy.numbered_symbols("x"))
-        for sym, sub in replacements:
-            lines.append(f"    {sym} = {printer.doprint(sub)}")
-        for (arg, idx), expr in zip(slots, reduced, strict=True):
-            lines.append(f"    {_subscript('out_' + arg, idx)} = {printer.doprint(expr)}")
-        args = list(k.inputs) + ["out_" + a for a in k.outputs]
+        return inputs, replacements, slots, reduced
+
+    def _head(self, k: _Kernel, args) -> list[str]:
         shapes = "\n".join(
             [f"    {a} : array, shape {_trailing(arr.shape)}" for a, arr in k.inputs.items()]
             + [f"    out_{a} : array, shape {_trailing(arr.shape)}" for a, arr in k.outputs.items()]
         )
-        ret = ", ".join("out_" + a for a in k.outputs)
-        head = [
+        return [
             f"def {k.name}({', '.join(args)}):",
             f'    """{k.doc} Notes eq. {k.equations}.',
             "",
             shapes,
             '    """',
         ]
-        return "\n".join(head + lines + [f"    return {ret}"]) + "\n"
+
+    def _kernel_source(self, k: _Kernel) -> str:
+        printer = NumPyPrinter({"fully_qualified_modules": True, "allow_unknown_functions": False})
+        inputs, replacements, slots, reduced = self._scalar_code(k)
+        lines = [f"    {local} = {_subscript(arg, idx)}" for arg, idx, local in inputs]
+        for sym, sub in replacements:
+            lines.append(f"    {sym} = {printer.doprint(sub)}")
+        for (arg, idx), expr in zip(slots, reduced, strict=True):
+            lines.append(f"    {_subscript('out_' + arg, idx)} = {printer.doprint(expr)}")
+        args = list(k.inputs) + ["out_" + a for a in k.outputs]
+        ret = ", ".join("out_" + a for a in k.outputs)
+        return "\n".join(self._head(k, args) + lines + [f"    return {ret}"]) + "\n"
+
+    def _loop_kernel_source(self, k: _Kernel) -> str:
+        """The scalar code of :meth:`_kernel_source` as a loop over the flattened batch."""
+        printer = PythonCodePrinter({"fully_qualified_modules": True,
+                                     "allow_unknown_functions": False})
+        inputs, replacements, slots, reduced = self._scalar_code(k)
+        # A scalar input's local (its own name) would shadow the array inside the loop: the
+        # array argument of a batch of scalars is called <argument>_all instead.
+        scalar = {arg for arg, arr in k.inputs.items() if arr.shape == ()}
+        params = [a + "_all" if a in scalar else a for a in k.inputs]
+        first = next(iter(k.outputs))
+        lines = [f"    for _i in range(out_{first}.shape[0]):"]
+        for arg, idx, local in inputs:
+            name = arg + "_all" if arg in scalar else arg
+            lines.append(f"        {local} = {_loop_subscript(name, idx)}")
+        for sym, sub in replacements:
+            lines.append(f"        {sym} = {printer.doprint(sub)}")
+        for (arg, idx), expr in zip(slots, reduced, strict=True):
+            lines.append(f"        {_loop_subscript('out_' + arg, idx)} = {printer.doprint(expr)}")
+        args = params + ["out_" + a for a in k.outputs]
+        ret = ", ".join("out_" + a for a in k.outputs)
+        return "\n".join(self._head(k, args) + lines + [f"    return {ret}"]) + "\n"
 
     def source(self) -> str:
         """The full text of the generated module."""
@@ -211,31 +280,50 @@ class GeneratedModule:
         names = ", ".join(f'"{k.name}"' for k in self._kernels)
         return f"{header}\n__all__ = [{names}]\n\n\n{body}"
 
+    def loop_source(self) -> str:
+        """The full text of the loop variant of the module (compiled by numba if installed)."""
+        header = _LOOP_HEADER.format(notebook=self.notebook, command=REGENERATE_COMMAND,
+                                      title=self.title, name=self.name)
+        body = "\n\n".join(self._loop_kernel_source(k) for k in self._kernels)
+        names = ", ".join(f'"{k.name}"' for k in self._kernels)
+        return f"{header}\n__all__ = [{names}]\n\n\n{body}"
+
     # -- writing or checking ----------------------------------------------------------------
 
     def path(self) -> pathlib.Path:
         return generated_dir() / f"{self.name}.py"
 
+    def loop_path(self) -> pathlib.Path:
+        return generated_dir() / "_loops" / f"{self.name}.py"
+
     def export(self) -> str:
         """Write the module (under ``make export``) or check it against the committed file.
 
-        Returns a one-line status. Raises :class:`GeneratedCodeDrift` with a unified diff
-        when the committed file differs from what the notebook derived.
+        Both the numpy module and its loop variant (``_loops/<name>.py``) are written or
+        checked. Returns a one-line status. Raises :class:`GeneratedCodeDrift` with a unified
+        diff when a committed file differs from what the notebook derived.
         """
-        new = self.source()
-        path = self.path()
-        old = path.read_text(encoding="utf-8") if path.exists() else ""
         rel = f"src/rigidmotion/_generated/{self.name}.py"
+        files = [(self.path(), rel, self.source()),
+                 (self.loop_path(), f"src/rigidmotion/_generated/_loops/{self.name}.py",
+                  self.loop_source())]
         if os.environ.get("RIGIDMOTION_EXPORT") == "1":
-            if new != old:
-                path.write_text(new, encoding="utf-8")
+            for path, _, new in files:
+                old = path.read_text(encoding="utf-8") if path.exists() else ""
+                if new != old:
+                    path.parent.mkdir(parents=True, exist_ok=True)
+                    if path.parent.name == "_loops" and not (path.parent / "__init__.py").exists():
+                        (path.parent / "__init__.py").write_text("", encoding="utf-8")
+                    path.write_text(new, encoding="utf-8")
             return f"{rel}: {len(self._kernels)} kernels written"
-        if new != old:
-            diff = "".join(difflib.unified_diff(
-                old.splitlines(keepends=True), new.splitlines(keepends=True),
-                fromfile=f"{rel} (committed)", tofile=f"{rel} (derived in {self.notebook})"))
-            raise GeneratedCodeDrift(
-                f"{rel} differs from what {self.notebook} derives.\n"
-                "If the change to the derivation is intended, regenerate with "
-                f"`{REGENERATE_COMMAND}` and commit the result.\n{diff or '(file is missing)'}")
+        for path, name, new in files:
+            old = path.read_text(encoding="utf-8") if path.exists() else ""
+            if new != old:
+                diff = "".join(difflib.unified_diff(
+                    old.splitlines(keepends=True), new.splitlines(keepends=True),
+                    fromfile=f"{name} (committed)", tofile=f"{name} (derived in {self.notebook})"))
+                raise GeneratedCodeDrift(
+                    f"{name} differs from what {self.notebook} derives.\n"
+                    "If the change to the derivation is intended, regenerate with "
+                    f"`{REGENERATE_COMMAND}` and commit the result.\n{diff or '(file is missing)'}")
         return f"{rel}: {len(self._kernels)} kernels match the committed file"

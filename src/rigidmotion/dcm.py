@@ -9,6 +9,7 @@ import numbers
 
 import numpy as np
 
+from rigidmotion import _backend
 from rigidmotion._generated import dcm as _gen
 from rigidmotion._validate import as_array
 
@@ -65,7 +66,7 @@ def dcm_constraints(C):
     """
     C = as_array(C, "C", "dcm_constraints", (3, 3))
     out = np.empty(C.shape[:-2] + (6,))
-    return _gen.dcm_constraints(C, out)
+    return _backend.run(_gen.dcm_constraints, C, out)
 
 
 def is_rotation_matrix(C, atol=1e-9):
@@ -135,6 +136,6 @@ def is_rotation_matrix(C, atol=1e-9):
         raise ValueError(
             f"is_rotation_matrix: argument 'atol' must be finite and >= 0, got {atol!r}")
     batch = C.shape[:-2]
-    r = _gen.dcm_constraints(C, np.empty(batch + (6,)))
-    d = _gen.dcm_det(C, np.empty(batch))
+    r = _backend.run(_gen.dcm_constraints, C, np.empty(batch + (6,)))
+    d = _backend.run(_gen.dcm_det, C, np.empty(batch))
     return np.all(np.abs(r) <= atol, axis=-1) & (np.abs(d - 1.0) <= atol)

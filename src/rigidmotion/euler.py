@@ -24,6 +24,7 @@ import warnings
 
 import numpy as np
 
+from rigidmotion import _backend
 from rigidmotion._generated import euler as _gen
 from rigidmotion._validate import as_array
 
@@ -78,7 +79,7 @@ def _check_seq(seq, func: str) -> str:
 def _elementary(kernel, angle, func: str):
     angle = as_array(angle, "angle", func, ())
     out = np.empty(angle.shape + (3, 3))
-    return kernel(angle, out)
+    return _backend.run(kernel, angle, out)
 
 
 def dcm_x(angle):
@@ -268,7 +269,7 @@ def dcm_from_euler(angles, seq):
     angles = as_array(angles, "angles", func, (3,))
     out = np.empty(angles.shape[:-1] + (3, 3))
     # Look the kernel up at call time, through the module object (tests may swap it).
-    return getattr(_gen, "dcm_from_euler_" + seq)(angles, out)
+    return _backend.run(getattr(_gen, "dcm_from_euler_" + seq), angles, out)
 
 
 def _require_rotation(C: np.ndarray, func: str) -> None:
@@ -363,7 +364,7 @@ def euler_from_dcm(C, seq, warn=True):
     first_locked = np.empty(batch)
     # The kernel evaluates both branches: the regular angles, and the first angle of the
     # locked decomposition (third angle = 0), read from the row of the middle axis.
-    getattr(_gen, "euler_from_dcm_" + seq)(C, angles, first_locked)
+    _backend.run(getattr(_gen, "euler_from_dcm_" + seq), C, angles, first_locked)
 
     # Branch choice. The regular first and third angles are arctan2(f sin a, f cos a) with
     # f = sin(a2) (proper) or cos(a2) (Tait–Bryan); at the singular middle angle f = 0 and both

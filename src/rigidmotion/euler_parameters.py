@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from rigidmotion import _backend
 from rigidmotion._generated import euler_parameters as _gen
 from rigidmotion._validate import as_array, require_nonzero
 
@@ -20,21 +21,32 @@ _BRANCHES = ("quat_from_dcm_branch0", "quat_from_dcm_branch1", "quat_from_dcm_br
              "quat_from_dcm_branch3")
 
 
-def _unit_quaternion(q, func):
-    """Validate ``q`` (..., 4) and return it divided by its norm.
+_ZERO_Q = "zero norm (a rotation needs a non-zero quaternion)"
 
-    Dividing by the largest magnitude first keeps the sum of squares from underflowing or
-    overflowing, so tiny or huge (but non-zero) quaternions are normalised correctly.
+
+def _matrix_of_quat(kernel, q, out, func):
+    """Validate ``q`` (..., 4) and evaluate ``kernel`` on the normalised quaternions.
+
+    Chunk by chunk: each chunk is normalised (dividing by the largest magnitude first where
+    the sum of squares could underflow or overflow, so tiny or huge but non-zero quaternions
+    are normalised correctly) and turned into matrices while it is in cache.
     """
     q = as_array(q, "q", func, (4,))
-    scale = np.max(np.abs(q), axis=-1, keepdims=True)
-    require_nonzero(scale[..., 0], "q", func,
-                    "zero norm (a rotation needs a non-zero quaternion)")
-    q = q / scale
-    return q / np.sqrt(np.sum(q * q, axis=-1, keepdims=True))
+    out = _backend.check_out(out, q.shape[:-1] + (3, 3), func)
+    flat_q = q.reshape((-1, 4))
+    flat = _backend.flat_out(out, 2)
+    zeros = 0
+    for part in _backend.chunks(flat_q.shape[0]):
+        unit, zero = _backend.unit_rows(flat_q[part])
+        zeros += 0 if zero is None else int(np.count_nonzero(zero))
+        if not zeros:
+            _backend.run(kernel, unit, flat[part])
+    if zeros:
+        require_nonzero(np.zeros(zeros), "q", func, _ZERO_Q)
+    return _backend.copy_back(flat, out)
 
 
-def rotation_matrix_from_quat(q):
+def rotation_matrix_from_quat(q, *, out=None):
     r"""Active vector rotation matrix :math:`R_{ba}(q)` of a quaternion.
 
     .. math::
@@ -56,6 +68,9 @@ def rotation_matrix_from_quat(q):
     q : array-like, shape (..., 4)
         Quaternions, Hamilton convention, scalar first ``[w, x, y, z]``. A quaternion that is
         not of unit norm is normalised first.
+    out : ndarray, shape (..., 3, 3), optional
+        Preallocated float64 array of exactly the result's shape to write into (it is
+        returned); a wrong shape or dtype raises ValueError.
 
     Returns
     -------
@@ -82,12 +97,10 @@ def rotation_matrix_from_quat(q):
            [1., 0., 0.],
            [0., 1., 0.]])
     """
-    q = _unit_quaternion(q, "rotation_matrix_from_quat")
-    out = np.empty(q.shape[:-1] + (3, 3))
-    return _gen.rotation_matrix_from_quat(q, out)
+    return _matrix_of_quat(_gen.rotation_matrix_from_quat, q, out, "rotation_matrix_from_quat")
 
 
-def dcm_from_quat(q):
+def dcm_from_quat(q, *, out=None):
     r"""Direction cosine matrix :math:`C_{ba}(q)` of a quaternion (passive).
 
     .. math::
@@ -106,6 +119,9 @@ def dcm_from_quat(q):
     q : array-like, shape (..., 4)
         Quaternions, Hamilton convention, scalar first ``[w, x, y, z]``. A quaternion that is
         not of unit norm is normalised first.
+    out : ndarray, shape (..., 3, 3), optional
+        Preallocated float64 array of exactly the result's shape to write into (it is
+        returned); a wrong shape or dtype raises ValueError.
 
     Returns
     -------
@@ -137,12 +153,10 @@ def dcm_from_quat(q):
            [0., 0., 1.],
            [1., 0., 0.]])
     """
-    q = _unit_quaternion(q, "dcm_from_quat")
-    out = np.empty(q.shape[:-1] + (3, 3))
-    return _gen.dcm_from_quat(q, out)
+    return _matrix_of_quat(_gen.dcm_from_quat, q, out, "dcm_from_quat")
 
 
-def quat_from_dcm(C):
+def quat_from_dcm(C, *, out=None):
     r"""Unit quaternion (Euler parameters) of a direction cosine matrix, by Shepperd's method.
 
     The entries of :math:`C_{ba}` determine every product :math:`4 q_i q_j` linearly
@@ -167,6 +181,9 @@ def quat_from_dcm(C):
         assumed to be rotation matrices (orthonormal, determinant +1). For any other matrix
         the result is the normalised output of the formula with the largest pivot: a unit
         quaternion, but not in general that of the nearest rotation.
+    out : ndarray, shape (..., 4), optional
+        Preallocated float64 array of exactly the result's shape to write into (it is
+        returned); a wrong shape or dtype raises ValueError.
 
     Returns
     -------
@@ -195,19 +212,33 @@ def quat_from_dcm(C):
     array([0., 1., 0., 0.])
     """
     C = as_array(C, "C", "quat_from_dcm", (3, 3))
-    batch = C.shape[:-2]
-    flat = C.reshape((-1, 3, 3))
-    pivots = _gen.quat_from_dcm_pivots(flat, np.empty((flat.shape[0], 4)))
+    out = _backend.check_out(out, C.shape[:-2] + (4,), "quat_from_dcm")
+    flat_C = C.reshape((-1, 3, 3))
+    flat = _backend.flat_out(out, 1)
+    for part in _backend.chunks(flat_C.shape[0]):
+        _quat_from_dcm_chunk(flat_C[part], flat[part])
+    return _backend.copy_back(flat, out)
+
+
+def _quat_from_dcm_chunk(C, q):
+    """Shepperd's method on one chunk: matrices ``C`` (n, 3, 3) into quaternions ``q`` (n, 4)."""
+    n = C.shape[0]
+    pivots = _backend.run(_gen.quat_from_dcm_pivots, C, np.empty((n, 4)))
     choice = np.argmax(pivots, axis=-1)
-    q = np.empty((flat.shape[0], 4))
     # One vectorised call per formula on the items that use it (at most four calls, never a
     # loop over items). The other formulas are not evaluated, so their singularities cannot
     # produce warnings or NaNs.
     for branch, name in enumerate(_BRANCHES):
-        items = np.flatnonzero(choice == branch)
-        if items.size:
-            q[items] = getattr(_gen, name)(flat[items], np.empty((items.size, 4)))
+        if n == 1:
+            items = slice(None) if choice[0] == branch else None
+        else:
+            items = np.flatnonzero(choice == branch)
+            items = items if items.size else None
+            if items is not None and items.size == n:
+                items = slice(None)
+        if items is not None:
+            sub = C[items]
+            q[items] = _backend.run(getattr(_gen, name), sub, np.empty((sub.shape[0], 4)))
     # For a rotation matrix the norm is already 1 to rounding; for any other matrix this makes
     # the result a unit quaternion.
-    q /= np.sqrt(np.sum(q * q, axis=-1, keepdims=True))
-    return q.reshape(batch + (4,))
+    q /= np.sqrt(np.einsum("...i,...i->...", q, q))[..., None]

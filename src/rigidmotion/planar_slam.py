@@ -34,6 +34,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from rigidmotion import _backend
 from rigidmotion._generated import planar_slam as _gen
 from rigidmotion._validate import as_array, batch_shape, require_nonzero
 
@@ -115,7 +116,7 @@ def planar_motion(x, u):
     u = as_array(u, "u", "planar_motion", (3,))
     shape = batch_shape("planar_motion", x=(x, 1), u=(u, 1))
     out = np.empty(shape + (3,))
-    out = _gen.planar_motion(x, u, out)
+    out = _backend.run(_gen.planar_motion, x, u, out)
     _close_interval(out[..., 2])
     return out
 
@@ -179,7 +180,7 @@ def planar_motion_jacobians(x, u):
     shape = batch_shape("planar_motion_jacobians", x=(x, 1), u=(u, 1))
     out_F = np.empty(shape + (3, 3))
     out_G = np.empty(shape + (3, 3))
-    return _gen.planar_motion_jacobians(x, u, out_F, out_G)
+    return _backend.run(_gen.planar_motion_jacobians, x, u, out_F, out_G)
 
 
 def _landmark_offset(x, y, func):
@@ -254,7 +255,7 @@ def range_bearing(x, y):
     """
     x, y, shape = _landmark_offset(x, y, "range_bearing")
     out = np.empty(shape + (2,))
-    out = _gen.range_bearing(x, y, out)
+    out = _backend.run(_gen.range_bearing, x, y, out)
     _close_interval(out[..., 1])
     return out
 
@@ -317,4 +318,4 @@ def range_bearing_jacobians(x, y):
     x, y, shape = _landmark_offset(x, y, "range_bearing_jacobians")
     out_H_x = np.empty(shape + (2, 3))
     out_H_y = np.empty(shape + (2, 2))
-    return _gen.range_bearing_jacobians(x, y, out_H_x, out_H_y)
+    return _backend.run(_gen.range_bearing_jacobians, x, y, out_H_x, out_H_y)

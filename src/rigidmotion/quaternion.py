@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from rigidmotion import _backend
 from rigidmotion._generated import quaternion as _gen
 from rigidmotion._validate import as_array, batch_shape, require_nonzero
 
@@ -32,7 +33,7 @@ def _power_of_two_scale(q: np.ndarray) -> np.ndarray:
     return np.ldexp(1.0, -np.clip(exponent, -1020, 1020))
 
 
-def quat_mul(p, q):
+def quat_mul(p, q, *, out=None):
     r"""Hamilton product :math:`pq` of two quaternions.
 
     .. math::
@@ -48,6 +49,9 @@ def quat_mul(p, q):
     ----------
     p, q : array-like, shape (..., 4)
         Quaternions ``[w, x, y, z]``, scalar first. The batch dimensions broadcast.
+    out : ndarray, shape (..., 4), optional
+        Preallocated float64 array of exactly the result's shape to write into (it is
+        returned); a wrong shape or dtype raises ValueError.
 
     Returns
     -------
@@ -77,9 +81,11 @@ def quat_mul(p, q):
     """
     p = as_array(p, "p", "quat_mul", (4,))
     q = as_array(q, "q", "quat_mul", (4,))
-    shape = batch_shape("quat_mul", p=(p, 1), q=(q, 1))
-    out = np.empty(shape + (4,))
-    return _gen.quat_mul(p, q, out)
+    shape = q.shape[:-1]
+    if p.shape[:-1] != shape:  # (equal batch shapes need no broadcasting)
+        shape = batch_shape("quat_mul", p=(p, 1), q=(q, 1))
+    out = _backend.check_out(out, shape + (4,), "quat_mul")
+    return _backend.run(_gen.quat_mul, p, q, out)
 
 
 def quat_conj(q):
@@ -115,7 +121,7 @@ def quat_conj(q):
     """
     q = as_array(q, "q", "quat_conj", (4,))
     out = np.empty(q.shape)
-    return _gen.quat_conj(q, out)
+    return _backend.run(_gen.quat_conj, q, out)
 
 
 def quat_norm(q):
@@ -155,7 +161,7 @@ def quat_norm(q):
     q = as_array(q, "q", "quat_norm", (4,))
     scale = _power_of_two_scale(q)
     out = np.empty(q.shape[:-1])
-    _gen.quat_norm(q * scale[..., None], out)
+    _backend.run(_gen.quat_norm, q * scale[..., None], out)
     return (out / scale)[()]
 
 
@@ -201,7 +207,7 @@ def quat_inv(q):
     require_nonzero(np.max(np.abs(q), axis=-1), "q", "quat_inv",
                     "zero norm (the zero quaternion has no inverse)")
     out = np.empty(q.shape)
-    _gen.quat_inv(q * scale[..., None], out)
+    _backend.run(_gen.quat_inv, q * scale[..., None], out)
     out *= scale[..., None]
     return out
 
@@ -249,7 +255,7 @@ def quat_left(q):
     """
     q = as_array(q, "q", "quat_left", (4,))
     out = np.empty(q.shape + (4,))
-    return _gen.quat_left(q, out)
+    return _backend.run(_gen.quat_left, q, out)
 
 
 def quat_right(q):
@@ -295,4 +301,4 @@ def quat_right(q):
     """
     q = as_array(q, "q", "quat_right", (4,))
     out = np.empty(q.shape + (4,))
-    return _gen.quat_right(q, out)
+    return _backend.run(_gen.quat_right, q, out)

@@ -10,8 +10,11 @@ axis of ``q``, exactly as the rotation matrix ``rotation_matrix_from_axis_angle`
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
+from rigidmotion import _backend
 from rigidmotion._generated import quaternion_rotation as _gen
 from rigidmotion._validate import as_array, batch_shape, require_nonzero
 
@@ -101,7 +104,7 @@ def quat_from_axis_angle(axis, angle):
     scaled = np.where(zero[..., None], _X_AXIS, scaled)
     unit = scaled / np.linalg.norm(scaled, axis=-1, keepdims=True)
     out = np.empty(shape + (4,))
-    return _gen.quat_from_axis_angle(unit, angle, out)
+    return _backend.run(_gen.quat_from_axis_angle, unit, angle, out)
 
 
 def axis_angle_from_quat(q):
@@ -175,11 +178,11 @@ def axis_angle_from_quat(q):
     axis = np.empty(q.shape[:-1] + (3,))
     angle = np.empty(q.shape[:-1])
     with np.errstate(divide="ignore", invalid="ignore"):  # the axis is 0/0 at the identity
-        _gen.axis_angle_from_quat(q, axis, angle)
+        _backend.run(_gen.axis_angle_from_quat, q, axis, angle)
     return np.where(identity[..., None], _X_AXIS, axis), angle
 
 
-def quat_rotate(q, v):
+def quat_rotate(q, v, *, out=None):
     r"""Rotate vectors by a quaternion: :math:`b = q\,v\,q^*` (theorem 2.7).
 
     .. math::
@@ -202,6 +205,9 @@ def quat_rotate(q, v):
         normalised first. It must not be zero.
     v : array-like, shape (..., 3)
         Vectors to rotate.
+    out : ndarray, shape (..., 3), optional
+        Preallocated float64 array of exactly the result's shape to write into (it is
+        returned); a wrong shape or dtype raises ValueError.
 
     Returns
     -------
@@ -234,10 +240,30 @@ def quat_rotate(q, v):
     ValueError: quat_rotate: argument 'q' has 1 item(s) with zero norm (it defines no rotation)
     """
     func = "quat_rotate"
-    q = _unit_quaternion(q, func)
+    q = as_array(q, "q", func, (4,))
     v = as_array(v, "v", func, (3,))
-    shape = batch_shape(func, q=(q, 1), v=(v, 1))
-    q = np.broadcast_to(q, shape + (4,))
-    v = np.broadcast_to(v, shape + (3,))
-    out = np.empty(shape + (3,))
-    return _gen.quat_rotate(q, v, out)
+    shape = v.shape[:-1]
+    if q.shape[:-1] != shape:  # (equal batch shapes need no broadcasting)
+        shape = batch_shape(func, q=(q, 1), v=(v, 1))
+    out = _backend.check_out(out, shape + (3,), func)
+    n = math.prod(shape)
+    flat_q = _flat(q, shape, n)
+    flat_v = _flat(v, shape, n)
+    flat = _backend.flat_out(out, 1)
+    zeros = 0
+    for part in _backend.chunks(n):
+        # Normalise one chunk of quaternions while it is in cache, then rotate.
+        unit, zero = _backend.unit_rows(flat_q[part])
+        zeros += 0 if zero is None else int(np.count_nonzero(zero))
+        if not zeros:
+            _backend.run(_gen.quat_rotate, unit, flat_v[part], flat[part])
+    if zeros:
+        require_nonzero(np.zeros(zeros), "q", func, "zero norm (it defines no rotation)")
+    return _backend.copy_back(flat, out)
+
+
+def _flat(a, shape, n):
+    """``a`` broadcast to the batch ``shape`` and flattened to ``(n, item)``."""
+    if a.shape[:-1] != shape:
+        a = np.broadcast_to(a, shape + a.shape[-1:])
+    return a.reshape((n,) + a.shape[-1:])

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from rigidmotion import _backend
 from rigidmotion._generated import transforms as _gen
 from rigidmotion._validate import as_array, batch_shape
 
@@ -135,7 +136,7 @@ def transform(R, t, *, check=True, atol=ROTATION_ATOL):
     if check:
         _require_rotation(R, "R", "transform", atol, "be")
     out = np.empty(shape + (4, 4))
-    return _gen.transform(R, t, out)
+    return _backend.run(_gen.transform, R, t, out)
 
 
 def transform_inv(T, *, check=True, atol=ROTATION_ATOL):
@@ -198,7 +199,7 @@ def transform_inv(T, *, check=True, atol=ROTATION_ATOL):
     if check:
         _require_rotation(R, "T", "transform_inv", atol, "have as upper-left 3x3 block")
     out = np.empty(T.shape)
-    return _gen.transform_inv(R, t, out)
+    return _backend.run(_gen.transform_inv, R, t, out)
 
 
 def transform_point(T, p, *, atol=ROTATION_ATOL):
@@ -256,4 +257,4 @@ def transform_point(T, p, *, atol=ROTATION_ATOL):
     shape = batch_shape("transform_point", T=(T, 2), p=(p, 1))
     _require_last_row(T, "T", "transform_point", atol)
     out = np.empty(shape + (3,))
-    return _gen.transform_point(T[..., :3, :3], T[..., :3, 3], p, out)
+    return _backend.run(_gen.transform_point, T[..., :3, :3], T[..., :3, 3], p, out)

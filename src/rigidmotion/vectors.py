@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from rigidmotion import _backend
 from rigidmotion._generated import vectors as _gen
 from rigidmotion._validate import as_array
 
@@ -57,7 +58,7 @@ def skew(u):
     """
     u = as_array(u, "u", "skew", (3,))
     out = np.empty(u.shape + (3,))
-    return _gen.skew(u, out)
+    return _backend.run(_gen.skew, u, out)
 
 
 def vee(S):
@@ -106,4 +107,4 @@ def vee(S):
     """
     S = as_array(S, "S", "vee", (3, 3))
     out = np.empty(S.shape[:-1])
-    return _gen.vee(S, out)
+    return _backend.run(_gen.vee, S, out)

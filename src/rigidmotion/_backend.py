@@ -1,0 +1,381 @@
+"""Run a generated kernel: the numpy module in cache-sized chunks, or its compiled loop.
+
+Every public function validates its arguments, allocates its outputs and then calls
+``_backend.run(_gen.<kernel>, *inputs, *outputs)``. Two variants of each kernel exist, both
+printed by :mod:`rigidmotion.codegen` from the same sympy expressions:
+
+``numpy``
+    ``rigidmotion._generated.<module>``: whole-array numpy code. A batch is evaluated in
+    chunks of at most :data:`CHUNK` items, the inputs of each chunk copied into
+    component-major buffers (every component contiguous, so the kernel's temporaries stay in
+    cache and none of them is strided) and the results written into the preallocated
+    outputs. For at most :data:`SMALL` items the loop variant runs uncompiled instead: a
+    Python loop over a few items costs less than numpy's overhead per call.
+``numba``
+    ``rigidmotion._generated._loops.<module>``: one loop over the flattened batch, compiled
+    by ``numba.njit(cache=True)`` on first use and cached on disk.
+
+The numba variant is used when numba is installed, unless the environment variable
+``RIGIDMOTION_BACKEND`` is ``numpy`` (``numba`` forces it, and fails if numba is missing).
+numba is imported lazily, at the first kernel call, so ``import rigidmotion`` never imports
+it. A kernel that does not come from ``rigidmotion._generated`` (the mutants of the test
+suite, swapped in for a module's ``_gen``) always runs as given.
+"""
+
+from __future__ import annotations
+
+import importlib
+import importlib.util
+import math
+import os
+import re
+
+import numpy as np
+
+__all__ = ["CHUNK", "backend", "check_out", "chunks", "copy_back", "flat_out", "run",
+           "set_backend", "unit_rows", "warm_up"]
+
+#: Items per chunk on the numpy path. A chunk of one 3x3 matrix per item is 576 kB; with the
+#: kernel's temporaries it stays within a 1-2 MB L2 cache.
+CHUNK = 8192
+#: Up to this many items the numpy path runs the uncompiled loop variant.
+SMALL = 8
+#: Up to this many items the numpy path calls the kernel on the arrays as they are.
+DIRECT = 256
+#: Options of the compiled loops: cached on disk; IEEE division (inf/nan, as numpy gives)
+#: instead of Python's ZeroDivisionError.
+NJIT_OPTIONS = {"cache": True, "error_model": "numpy", "nogil": True}
+
+_ENV = "RIGIDMOTION_BACKEND"
+_CHOICES = ("numpy", "numba")
+_PACKAGE = "rigidmotion._generated."
+_SHAPE = re.compile(r"^    (\w+) : array, shape \(([^)]*)\)$", re.M)
+
+_selected: list[str | None] = [None]   # the resolved backend, or None before the first call
+_forced: list[str | None] = [None]     # set_backend() overrides the environment
+_specs: dict = {}                      # kernel -> (trailing ndims of each argument, n inputs)
+_loops: dict = {}                      # numpy kernel -> its loop variant, or None
+_compiled: dict = {}                   # numpy kernel -> its compiled loop variant, or None
+
+
+def _resolve() -> str:
+    name = _forced[0] or os.environ.get(_ENV, "").strip().lower() or "auto"
+    if name not in _CHOICES + ("auto",):
+        raise ValueError(f"{_ENV} must be 'numpy' or 'numba', got {name!r}")
+    if name == "auto":
+        name = "numba" if importlib.util.find_spec("numba") is not None else "numpy"
+    elif name == "numba" and importlib.util.find_spec("numba") is None:
+        raise ImportError(f"{_ENV}=numba, but numba is not installed "
+                          "(pip install 'rigidmotion[fast]')")
+    return name
+
+
+def backend() -> str:
+    """The backend that runs the kernels: ``"numba"`` or ``"numpy"``."""
+    name = _selected[0]
+    if name is None:
+        name = _selected[0] = _resolve()
+    return name
+
+
+def set_backend(name: str | None) -> None:
+    """Force ``"numpy"`` or ``"numba"``; ``None`` goes back to ``RIGIDMOTION_BACKEND``/auto."""
+    if name is not None and name not in _CHOICES:
+        raise ValueError(f"backend must be 'numpy' or 'numba', got {name!r}")
+    _forced[0] = name
+    _selected[0] = None
+
+
+def _spec(kernel):
+    """Trailing (per-item) dimensions of each argument and the number of inputs.
+
+    Read once per kernel from the shapes its generated docstring lists (``out_`` names the
+    outputs).
+    """
+    spec = _specs.get(kernel)
+    if spec is None:
+        found = _SHAPE.findall(kernel.__doc__ or "")
+        dims = tuple(len([d for d in shape.split(",") if d.strip() != "..."])
+                     for _, shape in found)
+        spec = _specs[kernel] = (dims, sum(not name.startswith("out_") for name, _ in found))
+    return spec
+
+
+def _loop_variant(kernel):
+    """The loop variant of a kernel of ``rigidmotion._generated`` (None for any other)."""
+    try:
+        return _loops[kernel]
+    except KeyError:
+        pass
+    module = getattr(kernel, "__module__", "") or ""
+    variant = None
+    if module.startswith(_PACKAGE) and module.count(".") == 2:
+        try:
+            loops = importlib.import_module(f"{_PACKAGE}_loops.{module[len(_PACKAGE):]}")
+        except ModuleNotFoundError:  # not generated yet (the notebook that exports it runs)
+            loops = None
+        variant = getattr(loops, kernel.__name__, None)
+    _loops[kernel] = variant
+    return variant
+
+
+def _compiled_variant(kernel):
+    """The loop variant compiled by numba (imported here, at the first call)."""
+    try:
+        return _compiled[kernel]
+    except KeyError:
+        pass
+    loop = _loop_variant(kernel)
+    if loop is not None:
+        import numba
+
+        loop = numba.njit(**NJIT_OPTIONS)(loop)
+    _compiled[kernel] = loop
+    return loop
+
+
+def _flat(a: np.ndarray, batch: tuple[int, ...], n: int, trailing: int) -> np.ndarray:
+    """``a`` broadcast to ``batch`` and reshaped to ``(n, *item_shape)`` (a view if possible)."""
+    item = a.shape[a.ndim - trailing:]
+    if a.shape[:a.ndim - trailing] != batch:
+        a = np.broadcast_to(a, batch + item)
+    return a.reshape((n,) + item)
+
+
+def _flat_c(a: np.ndarray, batch: tuple[int, ...], n: int, trailing: int) -> np.ndarray:
+    """:func:`_flat`, always C-contiguous and writeable: one compiled type per kernel."""
+    a = _flat(a, batch, n, trailing)
+    if not (a.flags.c_contiguous and a.flags.writeable):
+        a = np.array(a)
+    return a
+
+
+def _flat_already(args, dims, n) -> bool:
+    """Every argument is a C-contiguous, writeable ``(n, *item)`` array."""
+    for a, t in zip(args, dims, strict=True):
+        if a.ndim != t + 1 or a.shape[0] != n:
+            return False
+        flags = a.flags
+        if not (flags.c_contiguous and flags.writeable):
+            return False
+    return True
+
+
+def _component_major(shape: tuple[int, ...], n: int):
+    """A buffer whose item components are contiguous, and its ``(n, *shape)`` view."""
+    buf = np.empty(shape + (n,))
+    return buf, np.moveaxis(buf, -1, 0)
+
+
+def run(kernel, *args):
+    """Evaluate ``kernel(*args)`` (inputs, then outputs); return what the kernel returns.
+
+    The outputs are preallocated float64 arrays of shape ``batch + item_shape``; the inputs'
+    batch dimensions broadcast to ``batch``.
+    """
+    dims, n_in = _spec(kernel)
+    if len(dims) != len(args):  # not a generated kernel (a test's stand-in): call it as it is
+        return kernel(*args)
+    ins, outs = args[:n_in], args[n_in:]
+    first = outs[0]
+    batch = first.shape[:first.ndim - dims[n_in]]
+    result = outs[0] if len(outs) == 1 else tuple(outs)
+    if _selected[0] == "numba" or (_selected[0] is None and backend() == "numba"):
+        variant = _compiled_variant(kernel)
+        if variant is not None:
+            if len(batch) == 1 and _flat_already(args, dims, batch[0]):
+                # the common case (the public functions pass flattened chunks): no reshaping
+                variant(*args)
+                return result
+            n = math.prod(batch)
+            flat_ins = [_flat_c(a, batch, n, t) for a, t in zip(ins, dims, strict=False)]
+            if all(o.flags.c_contiguous and o.flags.writeable for o in outs):
+                variant(*flat_ins, *(o.reshape((n,) + o.shape[o.ndim - t:])
+                                     for o, t in zip(outs, dims[n_in:], strict=True)))
+                return result
+            tmp = [np.empty((n,) + o.shape[o.ndim - t:])
+                   for o, t in zip(outs, dims[n_in:], strict=True)]
+            variant(*flat_ins, *tmp)
+            for o, f in zip(outs, tmp, strict=True):
+                o[...] = f.reshape(o.shape)
+            return result
+    n = math.prod(batch)
+    if n <= SMALL:
+        loop = _loop_variant(kernel)
+        if loop is not None and _run_loop(loop, ins, outs, batch, n, dims, n_in):
+            return result
+    if n <= DIRECT:
+        # The numpy kernel reads its inputs through views while it writes the outputs: an
+        # output that overlaps an input (out= given as one of the inputs) needs a copy first.
+        if any(np.may_share_memory(o, a) for o in outs for a in ins):
+            ins = [np.array(a) for a in ins]
+        kernel(*ins, *outs)
+        return result
+    flat_ins = [_flat(a, batch, n, t) for a, t in zip(ins, dims, strict=False)]
+    flat_outs = [o.reshape((n,) + o.shape[o.ndim - t:]) if o.flags.c_contiguous
+                 else np.empty((n,) + o.shape[o.ndim - t:])
+                 for o, t in zip(outs, dims[n_in:], strict=True)]
+    # Inputs are copied into component-major buffers; the outputs are written in place (a
+    # strided store of each contiguous result costs less than a transposing copy afterwards).
+    in_bufs = [_component_major(a.shape[1:], CHUNK) for a in flat_ins]
+    for start in range(0, n, CHUNK):
+        stop = min(start + CHUNK, n)
+        if stop - start != CHUNK:
+            in_bufs = [_component_major(a.shape[1:], stop - start) for a in flat_ins]
+        for a, (_, view) in zip(flat_ins, in_bufs, strict=True):
+            view[...] = a[start:stop]
+        kernel(*(v for _, v in in_bufs), *(o[start:stop] for o in flat_outs))
+    for o, f in zip(outs, flat_outs, strict=True):
+        if not o.flags.c_contiguous:
+            o[...] = f.reshape(o.shape)
+    return result
+
+
+def _run_loop(loop, ins, outs, batch, n, dims, n_in) -> bool:
+    """Run the uncompiled loop on a few items; False if math raised (then numpy runs)."""
+    if len(batch) == 1 and _flat_already(ins + outs, dims, n):
+        try:
+            loop(*ins, *outs)
+        except (ArithmeticError, ValueError):
+            return False
+        return True
+    flat_ins = [_flat(a, batch, n, t) for a, t in zip(ins, dims, strict=False)]
+    flat_outs = [np.empty((n,) + o.shape[o.ndim - t:])
+                 for o, t in zip(outs, dims[n_in:], strict=True)]
+    try:
+        loop(*flat_ins, *flat_outs)
+    except (ArithmeticError, ValueError):   # math.sqrt(-1), a division by zero, ...
+        return False
+    for o, f in zip(outs, flat_outs, strict=True):
+        o[...] = f.reshape(o.shape)
+    return True
+
+
+def check_out(out, shape: tuple[int, ...], func: str, name: str = "out") -> np.ndarray:
+    """Return a fresh float64 array of ``shape``, or ``out`` after checking it fits.
+
+    Raises
+    ------
+    ValueError
+        If ``out`` is not a writeable float64 ndarray of exactly ``shape``.
+    """
+    if out is None:
+        return np.empty(shape)
+    if not isinstance(out, np.ndarray):
+        raise ValueError(f"{func}: argument '{name}' must be a numpy array, got "
+                         f"{type(out).__name__}")
+    if out.dtype != np.float64:
+        raise ValueError(f"{func}: argument '{name}' must have dtype float64, got {out.dtype}")
+    if out.shape != tuple(shape):
+        raise ValueError(f"{func}: argument '{name}' must have shape {tuple(shape)}, got "
+                         f"shape {out.shape}")
+    if not out.flags.writeable:
+        raise ValueError(f"{func}: argument '{name}' is read-only")
+    return out
+
+
+def chunks(n: int):
+    """Slices that cover ``range(n)`` in pieces of at most :data:`CHUNK` items."""
+    return [slice(start, min(start + CHUNK, n)) for start in range(0, n, CHUNK)] or [slice(0, 0)]
+
+
+def flat_out(out: np.ndarray, trailing: int) -> np.ndarray:
+    """``out`` as ``(n, *item)`` to write into: a view, or a new buffer if ``out`` is strided.
+
+    After writing, :func:`copy_back` puts a buffer's contents into ``out``.
+    """
+    item = out.shape[out.ndim - trailing:]
+    if out.flags.c_contiguous:
+        return out.reshape((-1,) + item)
+    return np.empty((math.prod(out.shape[:out.ndim - trailing]),) + item)
+
+
+def copy_back(flat: np.ndarray, out: np.ndarray) -> np.ndarray:
+    """Copy ``flat`` into ``out`` unless it is already a view of it; return ``out``."""
+    if not out.flags.c_contiguous:
+        out[...] = flat.reshape(out.shape)
+    return out
+
+
+def warm_up() -> int:
+    """Compile (or load from numba's cache) every kernel now; return how many.
+
+    Nothing to do on the numpy path. Useful before timing, or in a test session whose tests
+    have deadlines: the first call of a kernel otherwise pays for importing numba and
+    compiling (or loading) that kernel.
+    """
+    if backend() != "numba":
+        return 0
+    import pathlib
+
+    count = 0
+    here = pathlib.Path(__file__).resolve().parent / "_generated"
+    for path in sorted(here.glob("[!_]*.py")):
+        module = importlib.import_module(_PACKAGE + path.stem)
+        for name in module.__all__:
+            kernel = getattr(module, name)
+            dims, _ = _spec(kernel)
+            shapes = [tuple(int(d) for d in s.replace("...", "").split(",") if d.strip())
+                      for _, s in _SHAPE.findall(kernel.__doc__ or "")]
+            if len(shapes) == len(dims):
+                run(kernel, *(np.full((1,) + s, 0.5) for s in shapes))
+                count += 1
+    return count
+
+
+def _sum_of_squares(x: np.ndarray) -> np.ndarray:
+    """``((x_0^2 + x_1^2) + x_2^2) + ...`` of each row, summed in this order.
+
+    The same order as the single-row path of :func:`unit_rows`, so that an item gives the
+    same bits alone and within a batch.
+    """
+    total = x[:, 0] * x[:, 0]
+    for k in range(1, x.shape[1]):
+        total += x[:, k] * x[:, k]
+    return total
+
+
+def unit_rows(x: np.ndarray):
+    """Rows of ``x`` (n, k) divided by their Euclidean norms, and the mask of zero rows.
+
+    Returns ``(unit, zero)``; ``zero`` is None when no row is zero, otherwise the rows it marks
+    are left as zeros in ``unit``. A row whose squared norm lies within [1e-280, 1e290] (all
+    but extreme inputs) is divided by the square root of its sum of squares: a component whose
+    square underflows is then below the rounding of the sum. Any other row is first divided by
+    its largest magnitude, so the sum of squares can neither underflow nor overflow. A single
+    row takes a plain-Python path with the same operations in the same order (numpy's per-call
+    overhead dominates there).
+    """
+    if x.shape[0] == 1:
+        row = x[0].tolist()
+        n2 = 0.0
+        for k, c in enumerate(row):
+            n2 = c * c if k == 0 else n2 + c * c
+        if not 1e-280 <= n2 <= 1e290:
+            scale = max(map(abs, row))
+            if scale == 0.0:
+                return np.zeros_like(x), np.ones(1, dtype=bool)
+            row = [c / scale for c in row]
+            for k, c in enumerate(row):
+                n2 = c * c if k == 0 else n2 + c * c
+        norm = math.sqrt(n2)
+        return np.array([[c / norm for c in row]]), None
+    with np.errstate(over="ignore", under="ignore"):   # such rows are redone below
+        n2 = _sum_of_squares(x)
+    extreme = (n2 < 1e-280) | (n2 > 1e290)
+    if not extreme.any():
+        return x / np.sqrt(n2)[:, None], None
+    items = np.flatnonzero(extreme)
+    scale = np.max(np.abs(x[items]), axis=-1)
+    zero_items = scale == 0.0
+    scale[zero_items] = 1.0
+    scaled = x[items] / scale[:, None]
+    n2[items] = _sum_of_squares(scaled)
+    n2[items[zero_items]] = 1.0
+    x = x.copy()
+    x[items] = scaled
+    zero = None
+    if zero_items.any():
+        zero = np.zeros(x.shape[0], dtype=bool)
+        zero[items[zero_items]] = True
+    return x / np.sqrt(n2)[:, None], zero

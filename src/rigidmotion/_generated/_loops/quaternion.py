@@ -1,0 +1,156 @@
+# Generated from book/quaternions.ipynb by rigidmotion.codegen -- do not edit.
+# Regenerate with `make export` after changing the notebook.
+"""Quaternions and their product (notes §2.5.1-2.5.2). Loop variant.
+
+The kernels of ``rigidmotion._generated.quaternion``, derived in book/quaternions.ipynb, printed from
+the same common-subexpression-eliminated scalar expressions as loops over a flattened
+batch: every argument has its batch flattened into the first axis, all of the same
+length, followed by the trailing dimensions given in the docstrings.
+:mod:`rigidmotion._backend` flattens and broadcasts the arguments, and compiles these
+functions with ``numba.njit(cache=True, error_model="numpy")`` when numba is installed.
+"""
+
+import math
+
+__all__ = ["quat_mul", "quat_conj", "quat_norm", "quat_inv", "quat_left", "quat_right"]
+
+
+def quat_mul(p, q, out_pq):
+    """Hamilton product pq of two quaternions [w, x, y, z]. Notes eq. (2.58), (2.62).
+
+    p : array, shape (..., 4)
+    q : array, shape (..., 4)
+    out_pq : array, shape (..., 4)
+    """
+    for _i in range(out_pq.shape[0]):
+        p_0 = p[_i, 0]
+        p_1 = p[_i, 1]
+        p_2 = p[_i, 2]
+        p_3 = p[_i, 3]
+        q_0 = q[_i, 0]
+        q_1 = q[_i, 1]
+        q_2 = q[_i, 2]
+        q_3 = q[_i, 3]
+        out_pq[_i, 0] = p_0*q_0 - p_1*q_1 - p_2*q_2 - p_3*q_3
+        out_pq[_i, 1] = p_0*q_1 + p_1*q_0 + p_2*q_3 - p_3*q_2
+        out_pq[_i, 2] = p_0*q_2 - p_1*q_3 + p_2*q_0 + p_3*q_1
+        out_pq[_i, 3] = p_0*q_3 + p_1*q_2 - p_2*q_1 + p_3*q_0
+    return out_pq
+
+
+def quat_conj(q, out_q_conj):
+    """Conjugate q* = [s, -v] of a quaternion. Notes eq. (2.64)-(2.65).
+
+    q : array, shape (..., 4)
+    out_q_conj : array, shape (..., 4)
+    """
+    for _i in range(out_q_conj.shape[0]):
+        q_0 = q[_i, 0]
+        q_1 = q[_i, 1]
+        q_2 = q[_i, 2]
+        q_3 = q[_i, 3]
+        out_q_conj[_i, 0] = q_0
+        out_q_conj[_i, 1] = -q_1
+        out_q_conj[_i, 2] = -q_2
+        out_q_conj[_i, 3] = -q_3
+    return out_q_conj
+
+
+def quat_norm(q, out_norm):
+    """Norm ||q|| = sqrt(q q*) of a quaternion. Notes eq. (2.46), (2.66).
+
+    q : array, shape (..., 4)
+    out_norm : array, shape (...)
+    """
+    for _i in range(out_norm.shape[0]):
+        q_0 = q[_i, 0]
+        q_1 = q[_i, 1]
+        q_2 = q[_i, 2]
+        q_3 = q[_i, 3]
+        out_norm[_i] = math.sqrt(q_0**2 + q_1**2 + q_2**2 + q_3**2)
+    return out_norm
+
+
+def quat_inv(q, out_q_inv):
+    """Inverse q* / ||q||^2 of a non-zero quaternion (the caller checks q != 0). Notes eq. (2.68).
+
+    q : array, shape (..., 4)
+    out_q_inv : array, shape (..., 4)
+    """
+    for _i in range(out_q_inv.shape[0]):
+        q_0 = q[_i, 0]
+        q_1 = q[_i, 1]
+        q_2 = q[_i, 2]
+        q_3 = q[_i, 3]
+        x0 = 1/(q_0**2 + q_1**2 + q_2**2 + q_3**2)
+        out_q_inv[_i, 0] = q_0*x0
+        out_q_inv[_i, 1] = -q_1*x0
+        out_q_inv[_i, 2] = -q_2*x0
+        out_q_inv[_i, 3] = -q_3*x0
+    return out_q_inv
+
+
+def quat_left(q, out_L):
+    """Left multiplication matrix L(q), with q p = L(q) p. Notes eq. (2.59).
+
+    q : array, shape (..., 4)
+    out_L : array, shape (..., 4, 4)
+    """
+    for _i in range(out_L.shape[0]):
+        q_0 = q[_i, 0]
+        q_1 = q[_i, 1]
+        q_2 = q[_i, 2]
+        q_3 = q[_i, 3]
+        x0 = -q_1
+        x1 = -q_2
+        x2 = -q_3
+        out_L[_i, 0, 0] = q_0
+        out_L[_i, 0, 1] = x0
+        out_L[_i, 0, 2] = x1
+        out_L[_i, 0, 3] = x2
+        out_L[_i, 1, 0] = q_1
+        out_L[_i, 1, 1] = q_0
+        out_L[_i, 1, 2] = x2
+        out_L[_i, 1, 3] = q_2
+        out_L[_i, 2, 0] = q_2
+        out_L[_i, 2, 1] = q_3
+        out_L[_i, 2, 2] = q_0
+        out_L[_i, 2, 3] = x0
+        out_L[_i, 3, 0] = q_3
+        out_L[_i, 3, 1] = x1
+        out_L[_i, 3, 2] = q_1
+        out_L[_i, 3, 3] = q_0
+    return out_L
+
+
+def quat_right(q, out_R):
+    """Right multiplication matrix R(q), with p q = R(q) p. Notes eq. (2.60), corrected.
+
+    q : array, shape (..., 4)
+    out_R : array, shape (..., 4, 4)
+    """
+    for _i in range(out_R.shape[0]):
+        q_0 = q[_i, 0]
+        q_1 = q[_i, 1]
+        q_2 = q[_i, 2]
+        q_3 = q[_i, 3]
+        x0 = -q_1
+        x1 = -q_2
+        x2 = -q_3
+        out_R[_i, 0, 0] = q_0
+        out_R[_i, 0, 1] = x0
+        out_R[_i, 0, 2] = x1
+        out_R[_i, 0, 3] = x2
+        out_R[_i, 1, 0] = q_1
+        out_R[_i, 1, 1] = q_0
+        out_R[_i, 1, 2] = q_3
+        out_R[_i, 1, 3] = x1
+        out_R[_i, 2, 0] = q_2
+        out_R[_i, 2, 1] = x2
+        out_R[_i, 2, 2] = q_0
+        out_R[_i, 2, 3] = q_1
+        out_R[_i, 3, 0] = q_3
+        out_R[_i, 3, 1] = q_2
+        out_R[_i, 3, 2] = x0
+        out_R[_i, 3, 3] = q_0
+    return out_R

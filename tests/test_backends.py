@@ -1,0 +1,390 @@
+"""The numpy and the numba paths compute the same thing, and ``out=`` works.
+
+Every kernel exists twice, both printed from one sympy derivation: the numpy module
+``rigidmotion._generated.<module>`` and the loop module ``rigidmotion._generated._loops.<module>``
+(run uncompiled by the numpy path for a handful of items, compiled by numba otherwise). Here
+every public function runs on random batches and on edge cases under both paths, at batch sizes
+that take each route of :func:`rigidmotion._backend.run` (loop, direct numpy call, chunked),
+and the results must agree to rounding.
+"""
+
+from __future__ import annotations
+
+import importlib
+import pathlib
+import re
+import subprocess
+import sys
+import warnings
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+import rigidmotion as rm
+from rigidmotion import _backend
+from rigidmotion.euler import EULER_SEQUENCES
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+GENERATED = ROOT / "src/rigidmotion/_generated"
+HAVE_NUMBA = importlib.util.find_spec("numba") is not None
+needs_numba = pytest.mark.skipif(not HAVE_NUMBA, reason="numba is not installed")
+
+#: Loop route (<= SMALL), direct numpy call (<= DIRECT), one chunk, several chunks.
+SIZES = (1, 5, 200, 3000, 2 * _backend.CHUNK + 17)
+TOL = dict(rtol=4e-15, atol=4e-15)
+
+
+@pytest.fixture
+def use():
+    """Switch the backend inside a test; restore the environment's choice afterwards."""
+    yield _backend.set_backend
+    _backend.set_backend(None)
+
+
+def _rotations(rng, n):
+    return Rotation.random(n, random_state=int(rng.integers(2**31))).as_matrix()
+
+
+def _edge_rotations():
+    """Identity, half turns about each axis and a diagonal, quarter turns, near-pi turns."""
+    axes = np.array([[1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 1], [1, -2, 0.5]], float)
+    axes /= np.linalg.norm(axes, axis=-1, keepdims=True)
+    angles = [0.0, 1e-9, np.pi / 2, np.pi - 1e-7, np.pi]
+    rv = np.array([a * t for a in axes for t in angles])
+    return Rotation.from_rotvec(rv).as_matrix()
+
+
+def _quaternions(rng, n):
+    q = rng.normal(size=(n, 4))
+    q[: n // 7] *= 1e-3
+    return q
+
+
+def _inputs(name, rng, n):
+    """Positional arguments and keywords of a public function for a batch of n items."""
+    R = _rotations(rng, n)
+    q = _quaternions(rng, n)
+    v = rng.normal(size=(n, 3))
+    angle = rng.uniform(-4.0, 4.0, size=n)
+    table = {
+        "axis_angle_from_dcm": ((R,), {}),
+        "axis_angle_from_quat": ((q,), {}),
+        "dcm_constraints": ((rng.normal(size=(n, 3, 3)),), {}),
+        "dcm_from_axis_angle": ((v, angle), {}),
+        "dcm_from_euler": ((rng.uniform(-3, 3, size=(n, 3)), "zyx"), {}),
+        "dcm_from_quat": ((q,), {}),
+        "dcm_x": ((angle,), {}),
+        "dcm_y": ((angle,), {}),
+        "dcm_z": ((angle,), {}),
+        "euler_from_dcm": ((R, "zxz"), {"warn": False}),
+        "is_rotation_matrix": ((np.concatenate([R, R * 1.01])[:n],), {}),
+        "planar_motion": ((v, rng.normal(size=(n, 3))), {}),
+        "planar_motion_jacobians": ((v, rng.normal(size=(n, 3))), {}),
+        "quat_conj": ((q,), {}),
+        "quat_from_axis_angle": ((v, angle), {}),
+        "quat_from_dcm": ((R,), {}),
+        "quat_inv": ((q,), {}),
+        "quat_left": ((q,), {}),
+        "quat_mul": ((q, rng.normal(size=(n, 4))), {}),
+        "quat_norm": ((q,), {}),
+        "quat_right": ((q,), {}),
+        "quat_rotate": ((q, v), {}),
+        "range_bearing": ((v, rng.normal(size=(n, 2)) + 3.0), {}),
+        "range_bearing_jacobians": ((v, rng.normal(size=(n, 2)) + 3.0), {}),
+        "rotation_matrix_from_axis_angle": ((v, angle), {}),
+        "rotation_matrix_from_quat": ((q,), {}),
+        "skew": ((v,), {}),
+        "transform": ((R, v), {}),
+        "transform_inv": ((rm.transform(R, v),), {}),
+        "transform_point": ((rm.transform(R, v), rng.normal(size=(n, 3))), {}),
+        "vee": ((rng.normal(size=(n, 3, 3)),), {}),
+    }
+    return table[name]
+
+
+def _edge_inputs(name):
+    """Inputs at the singular or special points of each function, where there are any."""
+    R = _edge_rotations()
+    n = R.shape[0]
+    q = Rotation.from_matrix(R).as_quat()[:, [3, 0, 1, 2]]
+    q = np.concatenate([q, [[0.0, 1.0, 0.0, 0.0], [-1.0, 0.0, 0.0, 0.0], [1e-200, 0, 0, 1e-200],
+                            [1e200, 1e200, 0, 0]]])
+    axes = np.concatenate([np.eye(3), np.zeros((1, 3)), [[1e-200, 0, 0], [1e200, 1e200, 0]]])
+    angles = np.array([np.pi, -np.pi, 0.0, 0.0, 1.0, 2.0])
+    table = {
+        "axis_angle_from_dcm": (R,),
+        "axis_angle_from_quat": (q,),
+        "dcm_from_axis_angle": (axes, angles),
+        "quat_from_axis_angle": (axes, angles),
+        "rotation_matrix_from_axis_angle": (axes, angles),
+        "quat_from_dcm": (R,),
+        "dcm_from_quat": (q,),
+        "rotation_matrix_from_quat": (q,),
+        "quat_rotate": (q, np.ones((q.shape[0], 3))),
+        "euler_from_dcm": (R[:n], "zyx"),
+    }
+    return table.get(name)
+
+
+def _call(func, args, kwargs):
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # neither path may warn on these inputs
+        out = func(*args, **kwargs)
+    return tuple(np.array(o) for o in out) if isinstance(out, tuple) else (np.array(out),)
+
+
+def _assert_same(a, b):
+    for x, y in zip(a, b, strict=True):
+        assert x.shape == y.shape and x.dtype == y.dtype
+        if x.dtype == bool:
+            np.testing.assert_array_equal(x, y)
+        else:
+            np.testing.assert_allclose(x, y, **TOL)
+
+
+@needs_numba
+@pytest.mark.parametrize("name", rm.__all__)
+def test_numpy_and_numba_agree_on_random_batches(name, use):
+    func = getattr(rm, name)
+    for n in SIZES:
+        args, kwargs = _inputs(name, np.random.default_rng(n), n)
+        use("numpy")
+        expected = _call(func, args, kwargs)
+        use("numba")
+        got = _call(func, args, kwargs)
+        _assert_same(got, expected)
+
+
+@needs_numba
+@pytest.mark.parametrize("name", rm.__all__)
+def test_numpy_and_numba_agree_on_a_single_item_and_a_2d_batch(name, use):
+    func = getattr(rm, name)
+    args, kwargs = _inputs(name, np.random.default_rng(3), 12)
+    for shaped in (tuple(a[0] if isinstance(a, np.ndarray) else a for a in args),
+                   tuple(a.reshape((3, 4) + a.shape[1:]) if isinstance(a, np.ndarray) else a
+                         for a in args)):
+        use("numpy")
+        expected = _call(func, shaped, kwargs)
+        use("numba")
+        _assert_same(_call(func, shaped, kwargs), expected)
+
+
+@needs_numba
+@pytest.mark.parametrize("name", sorted(n for n in rm.__all__ if _edge_inputs(n) is not None))
+def test_numpy_and_numba_agree_on_edge_cases(name, use):
+    func = getattr(rm, name)
+    args = _edge_inputs(name)
+    results = []
+    for backend in ("numpy", "numba"):
+        use(backend)
+        results.append(_call(func, args, {"warn": False} if name == "euler_from_dcm" else {}))
+        # one item at a time (the loop route of the numpy path) gives the same as the batch
+        single = [_call(func, tuple(a[i] if isinstance(a, np.ndarray) else a for a in args),
+                        {"warn": False} if name == "euler_from_dcm" else {})
+                  for i in range(args[0].shape[0])]
+        for k, whole in enumerate(results[-1]):
+            np.testing.assert_allclose(np.stack([s[k] for s in single]), whole, **TOL)
+    _assert_same(results[1], results[0])
+
+
+def _kernels():
+    for path in sorted(GENERATED.glob("[!_]*.py")):
+        module = importlib.import_module(f"rigidmotion._generated.{path.stem}")
+        for name in module.__all__:
+            yield f"{path.stem}.{name}", getattr(module, name)
+
+
+@pytest.mark.parametrize("kernel", [k for _, k in _kernels()], ids=[n for n, _ in _kernels()])
+def test_every_loop_kernel_computes_what_its_numpy_kernel_computes(kernel):
+    """Kernel level, uncompiled: the two printed forms of one derivation agree item by item."""
+    dims, n_in = _backend._spec(kernel)
+    loop = _backend._loop_variant(kernel)
+    assert loop is not None, "no loop variant"
+    shapes = re.findall(r"^    (\w+) : array, shape \(([^)]*)\)$", kernel.__doc__, re.M)
+    rng = np.random.default_rng(11)
+    args = []
+    for _, spec in shapes:
+        item = tuple(int(d) for d in spec.replace("...", "").split(",") if d.strip())
+        args.append(rng.uniform(0.2, 0.9, size=(7,) + item))
+    outs_np = [np.empty_like(a) for a in args[n_in:]]
+    with np.errstate(all="ignore"):
+        kernel(*args[:n_in], *outs_np)
+    for i in range(7):
+        item_outs = [np.empty_like(a[i:i + 1]) for a in args[n_in:]]
+        try:
+            loop(*(a[i:i + 1] for a in args[:n_in]), *item_outs)
+        except ValueError:  # math.sqrt of a negative number: numpy gives NaN there
+            assert any(np.isnan(o[i]).any() for o in outs_np)
+            continue
+        for a, b in zip(item_outs, outs_np, strict=True):
+            np.testing.assert_allclose(a[0], b[i], **TOL)
+
+
+def test_the_loop_files_are_generated_next_to_the_numpy_files():
+    numpy_files = sorted(p.name for p in GENERATED.glob("[!_]*.py"))
+    loop_files = sorted(p.name for p in (GENERATED / "_loops").glob("[!_]*.py"))
+    assert loop_files == numpy_files
+    for name in loop_files:
+        head = (GENERATED / "_loops" / name).read_text(encoding="utf-8").splitlines()[0]
+        assert head == (GENERATED / name).read_text(encoding="utf-8").splitlines()[0]
+
+
+# -- out= ---------------------------------------------------------------------------------------
+
+OUT_FUNCS = {
+    "rotation_matrix_from_quat": (lambda rng, n: (_quaternions(rng, n),), (3, 3)),
+    "dcm_from_quat": (lambda rng, n: (_quaternions(rng, n),), (3, 3)),
+    "quat_from_dcm": (lambda rng, n: (_rotations(rng, n),), (4,)),
+    "quat_mul": (lambda rng, n: (_quaternions(rng, n), _quaternions(rng, n)), (4,)),
+    "quat_rotate": (lambda rng, n: (_quaternions(rng, n), rng.normal(size=(n, 3))), (3,)),
+    "rotation_matrix_from_axis_angle": (lambda rng, n: (rng.normal(size=(n, 3)),
+                                                        rng.normal(size=n)), (3, 3)),
+    "dcm_from_axis_angle": (lambda rng, n: (rng.normal(size=(n, 3)), rng.normal(size=n)),
+                            (3, 3)),
+}
+
+
+@pytest.mark.parametrize("backend", ["numpy", pytest.param("numba", marks=needs_numba)])
+@pytest.mark.parametrize("name", sorted(OUT_FUNCS))
+def test_out_is_written_and_returned(name, backend, use):
+    use(backend)
+    make, item = OUT_FUNCS[name]
+    func = getattr(rm, name)
+    for n in (1, 40, _backend.CHUNK + 5):
+        args = make(np.random.default_rng(n), n)
+        expected = func(*args)
+        out = np.full((n,) + item, np.nan)
+        assert func(*args, out=out) is out
+        np.testing.assert_array_equal(out, expected)
+        # a strided out (a view into a bigger array) is written too
+        big = np.full((n,) + item + (2,), np.nan)
+        view = big[..., 0]
+        func(*args, out=view)
+        np.testing.assert_array_equal(view, expected)
+        assert np.isnan(big[..., 1]).all()
+
+
+@pytest.mark.parametrize("backend", ["numpy", pytest.param("numba", marks=needs_numba)])
+def test_out_may_be_an_input(backend, use):
+    use(backend)
+    rng = np.random.default_rng(5)
+    for n in (1, 7, 100, 3 * _backend.CHUNK):
+        p, q = rng.normal(size=(2, n, 4))
+        expected = rm.quat_mul(p, q)
+        rm.quat_mul(p, q, out=p)
+        np.testing.assert_allclose(p, expected, **TOL)
+        v = rng.normal(size=(n, 3))
+        expected = rm.quat_rotate(q, v)
+        rm.quat_rotate(q, v, out=v)
+        np.testing.assert_allclose(v, expected, **TOL)
+
+
+@pytest.mark.parametrize("backend", ["numpy", pytest.param("numba", marks=needs_numba)])
+def test_axis_angle_from_dcm_out_is_a_pair(backend, use):
+    use(backend)
+    R = _rotations(np.random.default_rng(2), 50)
+    axis, angle = np.empty((50, 3)), np.empty(50)
+    got = rm.axis_angle_from_dcm(R, out=(axis, angle))
+    assert got[0] is axis and got[1] is angle
+    expected = rm.axis_angle_from_dcm(R)
+    np.testing.assert_array_equal(axis, expected[0])
+    np.testing.assert_array_equal(angle, expected[1])
+    with pytest.raises(ValueError, match="argument 'out' must be a tuple"):
+        rm.axis_angle_from_dcm(R, out=axis)
+    with pytest.raises(ValueError, match=r"argument 'out\[1\]' must have shape \(50,\)"):
+        rm.axis_angle_from_dcm(R, out=(axis, np.empty(49)))
+
+
+@pytest.mark.parametrize("name", sorted(OUT_FUNCS))
+def test_bad_out_raises_naming_out(name):
+    make, item = OUT_FUNCS[name]
+    func = getattr(rm, name)
+    args = make(np.random.default_rng(0), 4)
+    with pytest.raises(ValueError, match=rf"{name}: argument 'out' must have shape"):
+        func(*args, out=np.empty((5,) + item))
+    with pytest.raises(ValueError, match=rf"{name}: argument 'out' must have dtype float64"):
+        func(*args, out=np.empty((4,) + item, dtype=np.float32))
+    with pytest.raises(ValueError, match=rf"{name}: argument 'out' must be a numpy array"):
+        func(*args, out=[[0.0] * 4] * 4)
+    readonly = np.empty((4,) + item)
+    readonly.flags.writeable = False
+    with pytest.raises(ValueError, match=rf"{name}: argument 'out' is read-only"):
+        func(*args, out=readonly)
+
+
+# -- the dispatcher -------------------------------------------------------------------------------
+
+def _python(code, **env):
+    import os
+
+    full = dict(os.environ, **env)
+    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          check=True, env=full).stdout.strip()
+
+
+def test_the_environment_variable_selects_the_backend():
+    code = ("import sys, rigidmotion as rm; from rigidmotion import _backend; "
+            "rm.quat_mul([1.0, 0, 0, 0], [1.0, 0, 0, 0]); "
+            "print(_backend.backend(), 'numba' in sys.modules)")
+    assert _python(code, RIGIDMOTION_BACKEND="numpy") == "numpy False"
+    if HAVE_NUMBA:
+        assert _python(code, RIGIDMOTION_BACKEND="numba") == "numba True"
+        assert _python(code, RIGIDMOTION_BACKEND="") == "numba True"
+
+
+def test_a_bad_backend_name_is_refused(use):
+    with pytest.raises(ValueError, match="backend must be 'numpy' or 'numba'"):
+        use("cupy")
+    code = "import rigidmotion as rm; rm.quat_mul([1.0, 0, 0, 0], [1.0, 0, 0, 0])"
+    with pytest.raises(subprocess.CalledProcessError) as err:
+        subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
+                       env={**__import__("os").environ, "RIGIDMOTION_BACKEND": "fortran"})
+    assert "RIGIDMOTION_BACKEND must be 'numpy' or 'numba'" in err.value.stderr
+
+
+def test_numba_is_imported_only_at_the_first_kernel_call():
+    code = ("import sys, rigidmotion as rm; a = 'numba' in sys.modules; "
+            "rm.skew([1.0, 2.0, 3.0]); print(a, 'numba' in sys.modules)")
+    assert _python(code, RIGIDMOTION_BACKEND="") == f"False {HAVE_NUMBA}"
+
+
+@needs_numba
+@pytest.mark.parametrize("seq", EULER_SEQUENCES)
+def test_numpy_and_numba_agree_for_every_euler_sequence(seq, use):
+    rng = np.random.default_rng(9)
+    for n in (1, 5, 300, _backend.CHUNK + 3):
+        angles = rng.uniform(-3.0, 3.0, size=(n, 3))
+        results = []
+        for backend in ("numpy", "numba"):
+            use(backend)
+            C = rm.dcm_from_euler(angles, seq)
+            results.append((C,) + _call(rm.euler_from_dcm, (C, seq), {"warn": False}))
+        _assert_same(results[1], results[0])
+
+
+def test_the_drift_check_covers_the_loop_files(tmp_path, monkeypatch):
+    sp = pytest.importorskip("sympy")
+    from rigidmotion import codegen
+
+    def module():
+        a = sp.Matrix(sp.symbols("a0:3", real=True))
+        t = sp.Symbol("t", real=True)
+        m = codegen.GeneratedModule("demo", notebook="book/demo.ipynb", title="Demo kernels.")
+        m.add("scaled", inputs={"a": a, "t": t}, outputs={"b": sp.cos(t) * a},
+              equations="(0.1)", doc="Test kernel.")
+        return m
+
+    monkeypatch.setenv("RIGIDMOTION_GENERATED_DIR", str(tmp_path))
+    monkeypatch.setenv("RIGIDMOTION_EXPORT", "1")
+    assert module().export() == "src/rigidmotion/_generated/demo.py: 1 kernels written"
+    loop_file = tmp_path / "_loops" / "demo.py"
+    assert "for _i in range(out_b.shape[0]):" in loop_file.read_text()
+    monkeypatch.delenv("RIGIDMOTION_EXPORT")
+    assert module().export().endswith("1 kernels match the committed file")
+    loop_file.write_text(loop_file.read_text().replace("math.cos(t)", "-math.cos(t)"))
+    with pytest.raises(codegen.GeneratedCodeDrift, match=r"_generated/_loops/demo\.py differs"):
+        module().export()
+    loop_file.unlink()
+    with pytest.raises(codegen.GeneratedCodeDrift, match=r"_loops/demo\.py differs(.|\n)*@@ -0,0 "):
+        module().export()
