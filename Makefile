@@ -64,10 +64,12 @@ export: $(STAMP)
 	RIGIDMOTION_EXPORT=1 $(BIN)/jupyter execute --inplace $(NB)
 	$(BIN)/jupyter execute --inplace $(NB)
 
-# The benchmark against the peers (run by hand; timings are never asserted in the tests).
-# It rewrites benchmarks/results.json, which the performance appendix plots.
+# The benchmark against the peers (run by hand; timings are never asserted in the tests),
+# once for the default numpy path and once for the compiled (numba) path. It rewrites
+# benchmarks/results.json and results-numba.json, which the performance appendix plots.
 bench: $(STAMP)
-	$(BIN)/python benchmarks/run.py
+	RIGIDMOTION_BACKEND=numpy $(BIN)/python benchmarks/run.py --output benchmarks/results.json
+	RIGIDMOTION_BACKEND=numba $(BIN)/python benchmarks/run.py --output benchmarks/results-numba.json
 	$(BIN)/jupyter execute --inplace book/performance.ipynb
 
 clean:

@@ -123,12 +123,12 @@ def target_lines(results: dict) -> list[str]:
         title = results["tasks"][task]["title"] if task in results["tasks"] else "all tasks"
         if rows[0]["n"] is None:
             r = rows[0]
-            out.append(f"{title:<26s} {target:<30s} {r['value']:.2e}: "
+            out.append(f"{title:<26s} {target:<34s} {r['value']:.2e}: "
                        f"{'met' if r['met'] else 'NOT met'}")
             continue
         cells = "  ".join(f"N={fmt_n(r['n'])} {r['value']:.2f} {'met' if r['met'] else 'NOT'}"
                           for r in rows)
-        out.append(f"{title:<26s} {target:<30s} {cells}")
+        out.append(f"{title:<26s} {target:<34s} {cells}")
     return out
 
 

@@ -894,7 +894,13 @@ def max_error(result):
     return math.inf if e is None else e
 
 
-def summarise(timings, accuracy, sizes):
+# Targets of the compiled path at N = 1e6: ahead of every peer on every task, and within these
+# multiples of the memory-bandwidth floor.
+COMPILED_FLOOR_TARGETS = {"q2m": 2.0, "m2q": 2.0, "mul": 2.0, "rotate": 2.0,
+                          "rv2m": 7.0, "m2rv": 7.0}
+
+
+def summarise(timings, accuracy, sizes, rm_backend="numpy"):
     out = {}
     for task, res in timings.items():
         rows = res["variants"]
@@ -928,6 +934,19 @@ def summarise(timings, accuracy, sizes):
         out[task] = per_n
     targets = []
     for task in TASKS:
+        if rm_backend == "numba":
+            n = max(sizes)
+            e = out[task][str(n)]
+            if "fastest_peer" in e:
+                s = e["fastest_peer"]["speedup"]
+                targets.append({"task": task, "n": n, "target": "compiled: ahead of every peer",
+                                "value": s, "met": s >= 1.0})
+            limit = COMPILED_FLOOR_TARGETS[task]
+            r = e["rigidmotion_over_floor"]
+            targets.append({"task": task, "n": n,
+                            "target": f"compiled: within {limit:g}x of the floor",
+                            "value": r, "met": r <= limit})
+            continue
         for n in sizes:
             e = out[task][str(n)]
             if "scipy" in e["peers"]:
@@ -1042,6 +1061,9 @@ def main(argv=None):
         log(f"{key}: {entry['version'] if entry['installed'] else entry['note']}")
 
     source = package_source()
+    from rigidmotion import _backend
+    rm_backend = _backend.backend()
+    log(f"rigidmotion backend: {rm_backend} (RIGIDMOTION_BACKEND=numpy|numba selects it)")
     rng = np.random.default_rng(SEED)
     checks = verify(variants, rng, 16 if mode == "smoke" else 1000)
     log(f"correctness: {len(checks)} mappings verified against the longdouble reference and "
@@ -1051,7 +1073,7 @@ def main(argv=None):
     accuracy = run_accuracy(variants, cfg, rng, log)
     with tempfile.TemporaryDirectory() as cache_dir:
         imports = run_imports(info, cfg["import_repeats"], log, cache_dir)
-    summary, targets = summarise(timings, accuracy, cfg["sizes"])
+    summary, targets = summarise(timings, accuracy, cfg["sizes"], rm_backend)
 
     results = {
         "schema": 1,
@@ -1061,6 +1083,7 @@ def main(argv=None):
         "settings": {k: (list(v) if isinstance(v, tuple) else v) for k, v in cfg.items()},
         "machine": dict(machine_info(), load_average_at_start=load_start),
         "libraries": info,
+        "rigidmotion_backend": rm_backend,
         "package_source": dict(source, changed_during_run=package_source() != source),
         "tasks": timings,
         "summary": summary,

@@ -92,9 +92,12 @@ def test_a_wrong_mapping_is_caught():
         run.verify(ours, np.random.default_rng(0), 8)
 
 
-def test_stored_results_are_a_complete_full_run():
-    results = json.loads((ROOT / "benchmarks" / "results.json").read_text(encoding="utf-8"))
+@pytest.mark.parametrize(("name", "backend"), [("results.json", "numpy"),
+                                               ("results-numba.json", "numba")])
+def test_stored_results_are_a_complete_full_run(name, backend):
+    results = json.loads((ROOT / "benchmarks" / name).read_text(encoding="utf-8"))
     assert results["mode"] == "full"
+    assert results["rigidmotion_backend"] == backend
     sizes = [str(n) for n in results["settings"]["sizes"]]
     assert sizes == ["1", "1000", "100000", "1000000"]
     assert set(results["tasks"]) == TASKS
