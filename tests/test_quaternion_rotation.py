@@ -56,7 +56,7 @@ def _scipy_rotvec(q):
     return Rotation.from_quat(q[:, [1, 2, 3, 0]]).as_rotvec()
 
 
-# -- the battery for the lead's mutation test ------------------------------------------------
+# -- the battery for the mutation test (tests/test_mutation.py) ----------------------------
 
 def mutation_battery():
     """Fast checks of every public function against independent references.
