@@ -45,9 +45,22 @@ def as_array(value, name: str, func: str, trailing: tuple[int, ...]) -> np.ndarr
         expected = "(..., " + ", ".join(map(str, trailing)) + ")" if n else "(...)"
         raise ValueError(
             f"{func}: argument '{name}' must have shape {expected}, got shape {_fmt(arr.shape)}")
-    if not np.isfinite(arr).all():
+    if not _all_finite(arr):
         raise ValueError(f"{func}: argument '{name}' contains NaN or infinite values")
     return arr
+
+
+def _all_finite(arr: np.ndarray) -> bool:
+    """Whether every value is finite.
+
+    For large arrays, one pass without a boolean temporary: the sum of finite values is finite
+    unless it overflows, and only then (or for a real NaN or inf) is every value checked.
+    """
+    if arr.size < 4096:
+        return bool(np.isfinite(arr).all())
+    with np.errstate(over="ignore", invalid="ignore"):
+        total = arr.sum()
+    return bool(np.isfinite(total)) or bool(np.isfinite(arr).all())
 
 
 def batch_shape(func: str, **arrays_and_trailing) -> tuple[int, ...]:
