@@ -6,7 +6,7 @@ logo: ""
 only_build_toc_files: true
 bibtex_bibfiles:
   - book/references.bib
-exclude_patterns: [_build, .venv, .venv-sophus, "**.ipynb_checkpoints", README.md, benchmarks, tests, src, tools]
+exclude_patterns: [_build, ".*", "**/.*", "**.ipynb_checkpoints", README.md, benchmarks, tests, src, tools]
 
 # The notebooks are executed by the test suite (nbval) against their stored outputs;
 # the book renders those stored outputs, so what a reader sees is what was tested.

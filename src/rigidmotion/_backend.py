@@ -32,8 +32,8 @@ import re
 
 import numpy as np
 
-__all__ = ["CHUNK", "backend", "check_out", "chunks", "copy_back", "flat_out", "run",
-           "set_backend", "unit_rows", "warm_up"]
+__all__ = ["CHUNK", "backend", "check_out", "chunks", "copy_back", "flat", "flat_out", "run",
+           "set_backend", "unit_axes", "unit_rows", "warm_up"]
 
 #: Items per chunk on the numpy path. A chunk of one 3x3 matrix per item is 576 kB; with the
 #: kernel's temporaries it stays within a 1-2 MB L2 cache.
@@ -134,7 +134,7 @@ def _compiled_variant(kernel):
     return loop
 
 
-def _flat(a: np.ndarray, batch: tuple[int, ...], n: int, trailing: int) -> np.ndarray:
+def flat(a: np.ndarray, batch: tuple[int, ...], n: int, trailing: int) -> np.ndarray:
     """``a`` broadcast to ``batch`` and reshaped to ``(n, *item_shape)`` (a view if possible)."""
     item = a.shape[a.ndim - trailing:]
     if a.shape[:a.ndim - trailing] != batch:
@@ -143,8 +143,8 @@ def _flat(a: np.ndarray, batch: tuple[int, ...], n: int, trailing: int) -> np.nd
 
 
 def _flat_c(a: np.ndarray, batch: tuple[int, ...], n: int, trailing: int) -> np.ndarray:
-    """:func:`_flat`, always C-contiguous and writeable: one compiled type per kernel."""
-    a = _flat(a, batch, n, trailing)
+    """:func:`flat`, always C-contiguous and writeable: one compiled type per kernel."""
+    a = flat(a, batch, n, trailing)
     if not (a.flags.c_contiguous and a.flags.writeable):
         a = np.array(a)
     return a
@@ -211,7 +211,7 @@ def run(kernel, *args):
             ins = [np.array(a) for a in ins]
         kernel(*ins, *outs)
         return result
-    flat_ins = [_flat(a, batch, n, t) for a, t in zip(ins, dims, strict=False)]
+    flat_ins = [flat(a, batch, n, t) for a, t in zip(ins, dims, strict=False)]
     flat_outs = [o.reshape((n,) + o.shape[o.ndim - t:]) if o.flags.c_contiguous
                  else np.empty((n,) + o.shape[o.ndim - t:])
                  for o, t in zip(outs, dims[n_in:], strict=True)]
@@ -239,7 +239,7 @@ def _run_loop(loop, ins, outs, batch, n, dims, n_in) -> bool:
         except (ArithmeticError, ValueError):
             return False
         return True
-    flat_ins = [_flat(a, batch, n, t) for a, t in zip(ins, dims, strict=False)]
+    flat_ins = [flat(a, batch, n, t) for a, t in zip(ins, dims, strict=False)]
     flat_outs = [np.empty((n,) + o.shape[o.ndim - t:])
                  for o, t in zip(outs, dims[n_in:], strict=True)]
     try:
@@ -379,3 +379,23 @@ def unit_rows(x: np.ndarray):
         zero = np.zeros(x.shape[0], dtype=bool)
         zero[items[zero_items]] = True
     return x / np.sqrt(n2)[:, None], zero
+
+
+_X_AXIS = np.array([1.0, 0.0, 0.0])
+
+
+def unit_axes(axis, angle):
+    """Unit axes of one chunk ``axis`` (n, 3), and how many are zero with a non-zero angle.
+
+    A zero axis is accepted only with a zero angle (the rotation is then the identity whatever
+    the axis) and is replaced by ``[1, 0, 0]``. Dividing by the largest component before taking
+    the norm keeps the sum of squares from overflowing (|axis| ~ 1e200) or underflowing
+    (|axis| ~ 1e-200) on the way to the unit vector. Returns None for the axes if any is bad.
+    """
+    unit, zero = unit_rows(axis)
+    if zero is not None:
+        bad = int(np.count_nonzero(zero & (angle != 0.0)))
+        if bad:
+            return None, bad
+        unit[zero] = _X_AXIS
+    return unit, 0

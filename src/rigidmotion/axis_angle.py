@@ -39,31 +39,6 @@ _X_AXIS = np.array([1.0, 0.0, 0.0])
 _ZERO_AXIS = "zero norm and a non-zero angle"
 
 
-def _flat(a, shape, n, trailing):
-    """``a`` broadcast to the batch ``shape`` and flattened to ``(n, *item)``."""
-    item = a.shape[a.ndim - trailing:]
-    if a.shape[:a.ndim - trailing] != shape:
-        a = np.broadcast_to(a, shape + item)
-    return a.reshape((n,) + item)
-
-
-def _unit_axis(axis, angle):
-    """Unit axes of one chunk ``axis`` (n, 3), and how many are zero with a non-zero angle.
-
-    A zero axis is accepted only with a zero angle (the rotation is then the identity whatever
-    the axis) and is replaced by ``[1, 0, 0]``. Dividing by the largest component before taking
-    the norm keeps the sum of squares from overflowing (|axis| ~ 1e200) or underflowing
-    (|axis| ~ 1e-200) on the way to the unit vector. Returns None for the axes if any is bad.
-    """
-    unit, zero = _backend.unit_rows(axis)
-    if zero is not None:
-        bad = int(np.count_nonzero(zero & (angle != 0.0)))
-        if bad:
-            return None, bad
-        unit[zero] = _X_AXIS
-    return unit, 0
-
-
 def _matrix_of_axis_angle(kernel, axis, angle, out, func):
     """Validate and broadcast ``axis`` and ``angle``; evaluate ``kernel`` chunk by chunk."""
     axis = as_array(axis, "axis", func, (3,))
@@ -73,11 +48,11 @@ def _matrix_of_axis_angle(kernel, axis, angle, out, func):
         shape = batch_shape(func, axis=(axis, 1), angle=(angle, 0))
     out = _backend.check_out(out, shape + (3, 3), func)
     n = math.prod(shape)
-    flat_axis, flat_angle = _flat(axis, shape, n, 1), _flat(angle, shape, n, 0)
+    flat_axis, flat_angle = _backend.flat(axis, shape, n, 1), _backend.flat(angle, shape, n, 0)
     flat = _backend.flat_out(out, 2)
     bad = 0
     for part in _backend.chunks(n):
-        unit, count = _unit_axis(flat_axis[part], flat_angle[part])
+        unit, count = _backend.unit_axes(flat_axis[part], flat_angle[part])
         bad += count
         if not bad:
             _backend.run(kernel, unit, flat_angle[part], flat[part])

@@ -23,24 +23,13 @@ __all__ = ["axis_angle_from_quat", "quat_from_axis_angle", "quat_rotate"]
 _X_AXIS = np.array([1.0, 0.0, 0.0])
 
 
-def _scaled_by_max(x: np.ndarray):
-    """``x / max|x_i|`` along the last axis, and a mask of the items that are all zero.
-
-    Dividing by the largest component first keeps the sum of squares of the next step from
-    overflowing (components ~1e200) or underflowing (~1e-200), so the norm that follows is
-    accurate over the whole float range. All-zero items are returned unchanged.
-    """
-    scale = np.max(np.abs(x), axis=-1)
-    zero = scale == 0.0
-    return x / np.where(zero, 1.0, scale)[..., None], zero
-
-
 def _unit_quaternion(q, func: str) -> np.ndarray:
     """Validate ``q`` (shape (..., 4)) and return ``q / |q|``; a zero quaternion raises."""
     q = as_array(q, "q", func, (4,))
-    scaled, zero = _scaled_by_max(q)
-    require_nonzero(np.where(zero, 0.0, 1.0), "q", func, "zero norm (it defines no rotation)")
-    return scaled / np.linalg.norm(scaled, axis=-1, keepdims=True)
+    unit, zero = _backend.unit_rows(q.reshape((-1, 4)))
+    if zero is not None:
+        require_nonzero(np.where(zero, 0.0, 1.0), "q", func, "zero norm (it defines no rotation)")
+    return unit.reshape(q.shape)
 
 
 def quat_from_axis_angle(axis, angle):
@@ -94,17 +83,16 @@ def quat_from_axis_angle(axis, angle):
     axis = as_array(axis, "axis", func, (3,))
     angle = as_array(angle, "angle", func, ())
     shape = batch_shape(func, axis=(axis, 1), angle=(angle, 0))
-    axis = np.broadcast_to(axis, shape + (3,))
-    angle = np.broadcast_to(angle, shape)
-    scaled, zero = _scaled_by_max(axis)
-    require_nonzero(np.where(zero, 0.0, 1.0), "axis", func, "zero norm and a non-zero angle",
-                    where=angle != 0.0)
+    n = math.prod(shape)
     # A zero axis comes only with a zero angle, where sin(angle/2) = 0 makes any axis give the
-    # identity; [1, 0, 0] stands in for it.
-    scaled = np.where(zero[..., None], _X_AXIS, scaled)
-    unit = scaled / np.linalg.norm(scaled, axis=-1, keepdims=True)
+    # identity; unit_axes puts [1, 0, 0] in its place.
+    unit, bad = _backend.unit_axes(_backend.flat(axis, shape, n, 1),
+                                   _backend.flat(angle, shape, n, 0))
+    if bad:
+        require_nonzero(np.zeros(bad), "axis", func, "zero norm and a non-zero angle")
     out = np.empty(shape + (4,))
-    return _backend.run(_gen.quat_from_axis_angle, unit, angle, out)
+    return _backend.run(_gen.quat_from_axis_angle, unit.reshape(shape + (3,)),
+                        np.broadcast_to(angle, shape), out)
 
 
 def axis_angle_from_quat(q):
@@ -247,8 +235,8 @@ def quat_rotate(q, v, *, out=None):
         shape = batch_shape(func, q=(q, 1), v=(v, 1))
     out = _backend.check_out(out, shape + (3,), func)
     n = math.prod(shape)
-    flat_q = _flat(q, shape, n)
-    flat_v = _flat(v, shape, n)
+    flat_q = _backend.flat(q, shape, n, 1)
+    flat_v = _backend.flat(v, shape, n, 1)
     flat = _backend.flat_out(out, 1)
     zeros = 0
     for part in _backend.chunks(n):
@@ -260,10 +248,3 @@ def quat_rotate(q, v, *, out=None):
     if zeros:
         require_nonzero(np.zeros(zeros), "q", func, "zero norm (it defines no rotation)")
     return _backend.copy_back(flat, out)
-
-
-def _flat(a, shape, n):
-    """``a`` broadcast to the batch ``shape`` and flattened to ``(n, item)``."""
-    if a.shape[:-1] != shape:
-        a = np.broadcast_to(a, shape + a.shape[-1:])
-    return a.reshape((n,) + a.shape[-1:])
