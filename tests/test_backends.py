@@ -198,7 +198,7 @@ def _kernels():
 @pytest.mark.parametrize("kernel", [k for _, k in _kernels()], ids=[n for n, _ in _kernels()])
 def test_every_loop_kernel_computes_what_its_numpy_kernel_computes(kernel):
     """Kernel level, uncompiled: the two printed forms of one derivation agree item by item."""
-    dims, n_in = _backend._spec(kernel)
+    dims, n_in, guarded = _backend._spec(kernel)
     loop = _backend._loop_variant(kernel)
     assert loop is not None, "no loop variant"
     shapes = re.findall(r"^    (\w+) : array, shape \(([^)]*)\)$", kernel.__doc__, re.M)
@@ -209,14 +209,18 @@ def test_every_loop_kernel_computes_what_its_numpy_kernel_computes(kernel):
         args.append(rng.uniform(0.2, 0.9, size=(7,) + item))
     outs_np = [np.empty_like(a) for a in args[n_in:]]
     with np.errstate(all="ignore"):
-        kernel(*args[:n_in], *outs_np)
+        returned = kernel(*args[:n_in], *outs_np)
+    if guarded:  # these inputs lie well inside every guard: the kernel must accept them all
+        assert returned == 0
     for i in range(7):
         item_outs = [np.empty_like(a[i:i + 1]) for a in args[n_in:]]
         try:
-            loop(*(a[i:i + 1] for a in args[:n_in]), *item_outs)
+            returned = loop(*(a[i:i + 1] for a in args[:n_in]), *item_outs)
         except ValueError:  # math.sqrt of a negative number: numpy gives NaN there
             assert any(np.isnan(o[i]).any() for o in outs_np)
             continue
+        if guarded:
+            assert returned == 0
         for a, b in zip(item_outs, outs_np, strict=True):
             np.testing.assert_allclose(a[0], b[i], **TOL)
 

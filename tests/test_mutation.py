@@ -122,7 +122,9 @@ BATTERIES = {
     "planar_slam": ("rigidmotion.planar_slam", _battery_from("test_planar_slam")),
 }
 
-_ASSIGN = re.compile(r"^(    \w+(?:\[[^\]]*\])?) = (.+)$")
+# Assignments of the kernels' own values; ``_valid`` and ``_failed`` (the bookkeeping of a
+# guarded kernel, a boolean mask and a count) are not values a sign flip could change.
+_ASSIGN = re.compile(r"^(    [a-zA-Z]\w*(?:\[[^\]]*\])?) = (.+)$")
 _SHAPE = re.compile(r"^    (\w+) : array, shape \(([^)]*)\)$", re.M)
 
 
@@ -160,9 +162,24 @@ def _kernel_outputs(module, reference):
             args.append(np.empty_like(array) if arg.startswith("out_") else array)
         with np.errstate(all="ignore"):
             out = kernel(*args)
-        outs = out if isinstance(out, tuple) else (out,)
-        results[name] = [np.array(o, copy=True) for o in outs]
+        # The out arrays as written, and what the kernel returned (the outputs themselves, or
+        # for a guarded kernel the number of items it refused).
+        outs = [a for a, (arg, _) in zip(args, shapes, strict=True) if arg.startswith("out_")]
+        results[name] = [np.array(o, copy=True) for o in outs] + [
+            np.array(o, copy=True, dtype=float) for o in (out if isinstance(out, tuple) else (out,))]
     return results
+
+
+def _guards_accept_ordinary_inputs(module, reference):
+    """Every guarded kernel takes its fast path on ordinary inputs (it refuses none of them).
+
+    A public function whose guarded kernel refuses a batch falls back to a slower path that is
+    valid everywhere, so a mutant that only breaks the guard's own arithmetic would give right
+    answers slowly; this check is what catches it.
+    """
+    for name, returned in _kernel_outputs(module, reference).items():
+        if "\n    Guard: " in getattr(reference, name).__doc__:
+            assert returned[-1] == 0, f"{name} refused ordinary inputs"
 
 
 def _same(a, b):
@@ -192,6 +209,7 @@ def test_every_flipped_sign_is_caught(stem, monkeypatch):
         try:
             with np.errstate(all="ignore"):
                 battery()
+            _guards_accept_ordinary_inputs(mutant, reference)
         except (AssertionError, ValueError):
             pass
         else:

@@ -32,7 +32,7 @@ import re
 
 import numpy as np
 
-__all__ = ["CHUNK", "backend", "check_out", "chunks", "copy_back", "flat", "flat_out", "run",
+__all__ = ["CHUNK", "backend", "check_out", "chunks", "copy_back", "flat", "flat_out", "run", "run_guarded",
            "set_backend", "unit_axes", "unit_rows", "warm_up"]
 
 #: Items per chunk on the numpy path. A chunk of one 3x3 matrix per item is 576 kB; with the
@@ -87,17 +87,18 @@ def set_backend(name: str | None) -> None:
 
 
 def _spec(kernel):
-    """Trailing (per-item) dimensions of each argument and the number of inputs.
+    """Trailing (per-item) dimensions of each argument, the number of inputs, and a guard flag.
 
     Read once per kernel from the shapes its generated docstring lists (``out_`` names the
-    outputs).
+    outputs) and from its ``Guard:`` line, if any.
     """
     spec = _specs.get(kernel)
     if spec is None:
         found = _SHAPE.findall(kernel.__doc__ or "")
         dims = tuple(len([d for d in shape.split(",") if d.strip() != "..."])
                      for _, shape in found)
-        spec = _specs[kernel] = (dims, sum(not name.startswith("out_") for name, _ in found))
+        spec = _specs[kernel] = (dims, sum(not name.startswith("out_") for name, _ in found),
+                                 "\n    Guard: " in (kernel.__doc__ or ""))
     return spec
 
 
@@ -168,49 +169,68 @@ def _component_major(shape: tuple[int, ...], n: int):
 
 
 def run(kernel, *args):
-    """Evaluate ``kernel(*args)`` (inputs, then outputs); return what the kernel returns.
+    """Evaluate ``kernel(*args)`` (inputs, then outputs); return the outputs.
 
     The outputs are preallocated float64 arrays of shape ``batch + item_shape``; the inputs'
     batch dimensions broadcast to ``batch``.
     """
-    dims, n_in = _spec(kernel)
+    dims, n_in, _ = _spec(kernel)
     if len(dims) != len(args):  # not a generated kernel (a test's stand-in): call it as it is
         return kernel(*args)
+    _evaluate(kernel, args, dims, n_in, False)
+    outs = args[n_in:]
+    return outs[0] if len(outs) == 1 else tuple(outs)
+
+
+def run_guarded(kernel, *args) -> int:
+    """Evaluate a guarded kernel like :func:`run`; return how many items fail its guard.
+
+    0 means every output was written. Otherwise the outputs are not valid (evaluation may
+    stop at the first chunk that fails), and the caller takes its path that is valid
+    everywhere, or raises.
+    """
+    dims, n_in, guarded = _spec(kernel)
+    if not guarded:
+        raise TypeError(f"{getattr(kernel, '__name__', kernel)!r} is not a guarded kernel")
+    return _evaluate(kernel, args, dims, n_in, True)
+
+
+def _evaluate(kernel, args, dims, n_in, guarded) -> int:
+    """The work of :func:`run`; the number of items that failed the guard (if ``guarded``)."""
     ins, outs = args[:n_in], args[n_in:]
     first = outs[0]
     batch = first.shape[:first.ndim - dims[n_in]]
-    result = outs[0] if len(outs) == 1 else tuple(outs)
     if _selected[0] == "numba" or (_selected[0] is None and backend() == "numba"):
         variant = _compiled_variant(kernel)
         if variant is not None:
             if len(batch) == 1 and _flat_already(args, dims, batch[0]):
                 # the common case (the public functions pass flattened chunks): no reshaping
-                variant(*args)
-                return result
+                return _count(variant(*args), guarded)
             n = math.prod(batch)
             flat_ins = [_flat_c(a, batch, n, t) for a, t in zip(ins, dims, strict=False)]
             if all(o.flags.c_contiguous and o.flags.writeable for o in outs):
-                variant(*flat_ins, *(o.reshape((n,) + o.shape[o.ndim - t:])
-                                     for o, t in zip(outs, dims[n_in:], strict=True)))
-                return result
+                return _count(variant(*flat_ins, *(o.reshape((n,) + o.shape[o.ndim - t:])
+                                                   for o, t in zip(outs, dims[n_in:],
+                                                                   strict=True))), guarded)
             tmp = [np.empty((n,) + o.shape[o.ndim - t:])
                    for o, t in zip(outs, dims[n_in:], strict=True)]
-            variant(*flat_ins, *tmp)
+            failed = _count(variant(*flat_ins, *tmp), guarded)
             for o, f in zip(outs, tmp, strict=True):
                 o[...] = f.reshape(o.shape)
-            return result
+            return failed
     n = math.prod(batch)
     if n <= SMALL:
         loop = _loop_variant(kernel)
-        if loop is not None and _run_loop(loop, ins, outs, batch, n, dims, n_in):
-            return result
+        if loop is not None:
+            returned = _run_loop(loop, ins, outs, batch, n, dims, n_in)
+            if returned is not _RAISED:
+                return _count(returned, guarded)
     if n <= DIRECT:
         # The numpy kernel reads its inputs through views while it writes the outputs: an
         # output that overlaps an input (out= given as one of the inputs) needs a copy first.
         if any(np.may_share_memory(o, a) for o in outs for a in ins):
             ins = [np.array(a) for a in ins]
-        kernel(*ins, *outs)
-        return result
+        return _count(kernel(*ins, *outs), guarded)
     flat_ins = [flat(a, batch, n, t) for a, t in zip(ins, dims, strict=False)]
     flat_outs = [o.reshape((n,) + o.shape[o.ndim - t:]) if o.flags.c_contiguous
                  else np.empty((n,) + o.shape[o.ndim - t:])
@@ -224,31 +244,41 @@ def run(kernel, *args):
             in_bufs = [_component_major(a.shape[1:], stop - start) for a in flat_ins]
         for a, (_, view) in zip(flat_ins, in_bufs, strict=True):
             view[...] = a[start:stop]
-        kernel(*(v for _, v in in_bufs), *(o[start:stop] for o in flat_outs))
+        failed = _count(kernel(*(v for _, v in in_bufs), *(o[start:stop] for o in flat_outs)),
+                        guarded)
+        if failed:
+            return failed
     for o, f in zip(outs, flat_outs, strict=True):
         if not o.flags.c_contiguous:
             o[...] = f.reshape(o.shape)
-    return result
+    return 0
 
 
-def _run_loop(loop, ins, outs, batch, n, dims, n_in) -> bool:
-    """Run the uncompiled loop on a few items; False if math raised (then numpy runs)."""
+def _count(returned, guarded) -> int:
+    """What a kernel returned, as the number of failed items (0 for an unguarded kernel)."""
+    return int(returned) if guarded else 0
+
+
+_RAISED = object()
+
+
+def _run_loop(loop, ins, outs, batch, n, dims, n_in):
+    """Run the uncompiled loop on a few items; what it returns, or _RAISED if math raised."""
     if len(batch) == 1 and _flat_already(ins + outs, dims, n):
         try:
-            loop(*ins, *outs)
+            return loop(*ins, *outs)
         except (ArithmeticError, ValueError):
-            return False
-        return True
+            return _RAISED
     flat_ins = [flat(a, batch, n, t) for a, t in zip(ins, dims, strict=False)]
     flat_outs = [np.empty((n,) + o.shape[o.ndim - t:])
                  for o, t in zip(outs, dims[n_in:], strict=True)]
     try:
-        loop(*flat_ins, *flat_outs)
+        returned = loop(*flat_ins, *flat_outs)
     except (ArithmeticError, ValueError):   # math.sqrt(-1), a division by zero, ...
-        return False
+        return _RAISED
     for o, f in zip(outs, flat_outs, strict=True):
         o[...] = f.reshape(o.shape)
-    return True
+    return returned
 
 
 def check_out(out, shape: tuple[int, ...], func: str, name: str = "out") -> np.ndarray:
@@ -314,11 +344,12 @@ def warm_up() -> int:
         module = importlib.import_module(_PACKAGE + path.stem)
         for name in module.__all__:
             kernel = getattr(module, name)
-            dims, _ = _spec(kernel)
+            dims, _, guarded = _spec(kernel)
             shapes = [tuple(int(d) for d in s.replace("...", "").split(",") if d.strip())
                       for _, s in _SHAPE.findall(kernel.__doc__ or "")]
             if len(shapes) == len(dims):
-                run(kernel, *(np.full((1,) + s, 0.5) for s in shapes))
+                (run_guarded if guarded else run)(kernel, *(np.full((1,) + s, 0.5)
+                                                            for s in shapes))
                 count += 1
     return count
 

@@ -30,6 +30,21 @@ only when the first kernel is called), and runs them uncompiled for a handful of
 where a Python loop beats numpy's per-call overhead. The drift check covers both files, so
 the compiled code can no more drift from the derivation than the numpy code can.
 
+Guarded kernels
+---------------
+A kernel may carry a *guard*: a condition on its inputs (a sympy Boolean, e.g. that a
+squared norm lies in a range where dividing by it can neither overflow nor lose digits)
+under which its closed form is valid. The guard's subexpressions are printed first; a numpy
+kernel whose guard fails anywhere returns the number of failing items before it evaluates
+anything else, and a loop kernel skips each failing item and returns the count. A guarded
+kernel therefore never divides by zero or produces a warning on the items it refuses, and a
+result of 0 means every output was written. The public function then handles the refused
+batch by a slower path that is valid everywhere (or raises a clear error). Piecewise
+expressions print as ``numpy.select`` in the numpy variant, which evaluates every branch:
+they are used only where each branch is a value already computed (a pivot, a sign), never
+where a branch could fail. ``sinc`` prints as ``numpy.sinc`` (which is finite at 0) and as a
+conditional expression in the loop variant.
+
 This module imports sympy, so ``import rigidmotion`` never imports it: only
 ``import rigidmotion.codegen`` does.
 """
@@ -133,6 +148,25 @@ def _subscript(name: str, idx) -> str:
     return name + "[...]" if idx == () else name + "[..., " + ", ".join(map(str, idx)) + "]"
 
 
+class _LoopPrinter(PythonCodePrinter):
+    """Python (:mod:`math`) printer for the loop variant, with ``sinc`` finite at 0."""
+
+    def _print_sinc(self, expr):
+        arg = self._print(expr.args[0])
+        return f"(math.sin({arg})/({arg}) if ({arg}) != 0 else 1.0)"
+
+
+def _renaming(k) -> tuple[dict, list]:
+    """Each input component's symbol -> ``<argument>_<index>``, and (argument, index, name)."""
+    rename, inputs = {}, []
+    for arg, arr in k.inputs.items():
+        for idx, sym in _components(arr):
+            local = arg if idx == () else arg + "_" + "".join(map(str, idx))
+            rename[sym] = sympy.Symbol(local, real=True)
+            inputs.append((arg, idx, local))
+    return rename, inputs
+
+
 @dataclass
 class _Kernel:
     name: str
@@ -140,6 +174,7 @@ class _Kernel:
     outputs: dict
     equations: str
     doc: str
+    guard: object = None
 
 
 class GeneratedModule:
@@ -161,7 +196,8 @@ class GeneratedModule:
         self.title = title
         self._kernels: list[_Kernel] = []
 
-    def add(self, name: str, inputs: dict, outputs: dict, equations: str, doc: str) -> None:
+    def add(self, name: str, inputs: dict, outputs: dict, equations: str, doc: str,
+            guard=None) -> None:
         """Add a kernel.
 
         Parameters
@@ -178,6 +214,10 @@ class GeneratedModule:
             The equations of the notes the kernel implements, e.g. ``"(2.5)"``.
         doc : str
             One-sentence description.
+        guard : sympy Boolean, optional
+            Condition on the inputs under which the outputs are valid (see "Guarded kernels"
+            above). A guarded kernel returns the number of items where it fails instead of
+            its outputs.
         """
         if any(k.name == name for k in self._kernels):
             raise ValueError(f"kernel {name!r} was added twice to module {self.name!r}")
@@ -185,6 +225,12 @@ class GeneratedModule:
         outs = {arg: _as_component_array(v) for arg, v in outputs.items()}
         free = set().union(*(sympy.sympify(c).free_symbols for a in outs.values()
                              for _, c in _components(a)))
+        if guard is not None:
+            guard = sympy.sympify(guard)
+            if not isinstance(guard, sympy.logic.boolalg.Boolean) or guard in (sympy.true,
+                                                                                 sympy.false):
+                raise TypeError(f"kernel {name!r}: guard must be a sympy condition, got {guard!r}")
+            free |= guard.free_symbols
         known = set()
         for arr in ins.values():
             for _, sym in _components(arr):
@@ -197,7 +243,7 @@ class GeneratedModule:
                 f"kernel {name!r}: outputs use symbols that are not inputs: "
                 + ", ".join(sorted(map(str, unknown)))
             )
-        self._kernels.append(_Kernel(name, ins, outs, equations, doc))
+        self._kernels.append(_Kernel(name, ins, outs, equations, doc, guard))
 
     # -- printing -------------------------------------------------------------------------
 
@@ -211,30 +257,44 @@ class GeneratedModule:
         """
         # Rename each input component to <argument>_<index> so that the printed code does not
         # depend on how the notebook spelled its symbols.
-        rename, inputs = {}, []
-        for arg, arr in k.inputs.items():
-            for idx, sym in _components(arr):
-                local = arg if idx == () else arg + "_" + "".join(map(str, idx))
-                rename[sym] = sympy.Symbol(local, real=True)
-                inputs.append((arg, idx, local))
+        rename, inputs = _renaming(k)
         exprs, slots = [], []
         for arg, arr in k.outputs.items():
             for idx, comp in _components(arr):
                 exprs.append(sympy.sympify(comp).xreplace(rename))
                 slots.append((arg, idx))
+        if k.guard is not None:
+            exprs.append(k.guard.xreplace(rename))
         replacements, reduced = sympy.cse(exprs, symbols=sympy.numbered_symbols("x"))
         return inputs, replacements, slots, reduced
+
+    @staticmethod
+    def _split_for_guard(replacements, guard):
+        """Replacements the guard needs (in order) and the others, also in order."""
+        needed = set(guard.free_symbols)
+        for sym, sub in reversed(replacements):
+            if sym in needed:
+                needed |= sub.free_symbols
+        first = [(sym, sub) for sym, sub in replacements if sym in needed]
+        rest = [(sym, sub) for sym, sub in replacements if sym not in needed]
+        return first, rest
 
     def _head(self, k: _Kernel, args) -> list[str]:
         shapes = "\n".join(
             [f"    {a} : array, shape {_trailing(arr.shape)}" for a, arr in k.inputs.items()]
             + [f"    out_{a} : array, shape {_trailing(arr.shape)}" for a, arr in k.outputs.items()]
         )
+        guard = []
+        if k.guard is not None:
+            guard = ["", f"    Guard: {k.guard.xreplace(_renaming(k)[0])}",
+                     "    Returns the number of items where the guard fails (0: every output",
+                     "    is written; otherwise the outputs are not valid)."]
         return [
             f"def {k.name}({', '.join(args)}):",
             f'    """{k.doc} Notes eq. {k.equations}.',
             "",
             shapes,
+            *guard,
             '    """',
         ]
 
@@ -242,18 +302,28 @@ class GeneratedModule:
         printer = NumPyPrinter({"fully_qualified_modules": True, "allow_unknown_functions": False})
         inputs, replacements, slots, reduced = self._scalar_code(k)
         lines = [f"    {local} = {_subscript(arg, idx)}" for arg, idx, local in inputs]
+        ret = ", ".join("out_" + a for a in k.outputs)
+        if k.guard is not None:
+            guard, reduced = reduced[-1], reduced[:-1]
+            first, replacements = self._split_for_guard(replacements, guard)
+            for sym, sub in first:
+                lines.append(f"    {sym} = {printer.doprint(sub)}")
+            lines.append(f"    _valid = {printer.doprint(guard)}")
+            lines.append("    _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)")
+            lines.append("    if _failed:")
+            lines.append("        return _failed")
+            ret = "0"
         for sym, sub in replacements:
             lines.append(f"    {sym} = {printer.doprint(sub)}")
         for (arg, idx), expr in zip(slots, reduced, strict=True):
             lines.append(f"    {_subscript('out_' + arg, idx)} = {printer.doprint(expr)}")
         args = list(k.inputs) + ["out_" + a for a in k.outputs]
-        ret = ", ".join("out_" + a for a in k.outputs)
         return "\n".join(self._head(k, args) + lines + [f"    return {ret}"]) + "\n"
 
     def _loop_kernel_source(self, k: _Kernel) -> str:
         """The scalar code of :meth:`_kernel_source` as a loop over the flattened batch."""
-        printer = PythonCodePrinter({"fully_qualified_modules": True,
-                                     "allow_unknown_functions": False})
+        printer = _LoopPrinter({"fully_qualified_modules": True,
+                                "allow_unknown_functions": False})
         inputs, replacements, slots, reduced = self._scalar_code(k)
         # A scalar input's local (its own name) would shadow the array inside the loop: the
         # array argument of a batch of scalars is called <argument>_all instead.
@@ -261,15 +331,26 @@ class GeneratedModule:
         params = [a + "_all" if a in scalar else a for a in k.inputs]
         first = next(iter(k.outputs))
         lines = [f"    for _i in range(out_{first}.shape[0]):"]
+        ret = ", ".join("out_" + a for a in k.outputs)
+        if k.guard is not None:
+            lines.insert(0, "    _failed = 0")
+            ret = "_failed"
         for arg, idx, local in inputs:
             name = arg + "_all" if arg in scalar else arg
             lines.append(f"        {local} = {_loop_subscript(name, idx)}")
+        if k.guard is not None:
+            guard, reduced = reduced[-1], reduced[:-1]
+            first_part, replacements = self._split_for_guard(replacements, guard)
+            for sym, sub in first_part:
+                lines.append(f"        {sym} = {printer.doprint(sub)}")
+            lines.append(f"        if not ({printer.doprint(guard)}):")
+            lines.append("            _failed += 1")
+            lines.append("            continue")
         for sym, sub in replacements:
             lines.append(f"        {sym} = {printer.doprint(sub)}")
         for (arg, idx), expr in zip(slots, reduced, strict=True):
             lines.append(f"        {_loop_subscript('out_' + arg, idx)} = {printer.doprint(expr)}")
         args = params + ["out_" + a for a in k.outputs]
-        ret = ", ".join("out_" + a for a in k.outputs)
         return "\n".join(self._head(k, args) + lines + [f"    return {ret}"]) + "\n"
 
     def source(self) -> str:
