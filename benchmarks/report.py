@@ -120,7 +120,8 @@ def target_lines(results: dict) -> list[str]:
     for t in results["targets"]:
         by.setdefault((t["task"], t["target"]), []).append(t)
     for (task, target), rows in by.items():
-        title = results["tasks"][task]["title"] if task in results["tasks"] else "all tasks"
+        title = (results["tasks"][task]["title"] if task in results["tasks"]
+                 else "import rigidmotion" if task == "import" else "all tasks")
         if rows[0]["n"] is None:
             r = rows[0]
             out.append(f"{title:<26s} {target:<34s} {r['value']:.2e}: "
@@ -266,3 +267,35 @@ def floor_lines(results: dict) -> list[str]:
             cells.append(cell)
         out.append(f"{task['title']:<26s} " + ";  ".join(cells))
     return out
+
+
+def overhead_lines(results: dict) -> list[str]:
+    """Per-call cost at N = 1: the public call, the bare kernel, and the difference."""
+    data = results.get("overhead_n1")
+    if not data:
+        return ["(no overhead measurement in this results file)"]
+    out = [f"backend {data['backend']}: one item per call"]
+    out.append(f"{'task':<26s} {'public call':>12s} {'kernel':>10s} {'validation':>11s}"
+               f" {'scipy':>10s}")
+    for name, task in results["tasks"].items():
+        row = data.get(name)
+        if row is None:
+            continue
+        scipy = results["summary"][name]["1"]["peers"].get("scipy", {}).get("default_s")
+        out.append(f"{task['title']:<26s} {fmt_time(row['call_s']):>12s} "
+                   f"{fmt_time(row['kernel_s']):>10s} "
+                   f"{fmt_time(row['validation_and_allocation_s']):>11s} "
+                   f"{fmt_time(scipy) if scipy else '-':>10s}")
+    return out
+
+
+def compile_lines(results: dict) -> list[str]:
+    """First-call times of the compiled path (empty numba cache, then cached)."""
+    data = results.get("compile")
+    if not data:
+        return ["(no compile-time measurement in this results file)"]
+    return [f"first calls of the six tasks' functions, fresh process, empty numba cache: "
+            f"{data['empty_cache_first_calls_s']:.1f} s",
+            f"the same with numba's on-disk cache (a second process): "
+            f"{data['cached_first_calls_s']:.2f} s",
+            f"import rigidmotion in that process: {fmt_time(data['import_rigidmotion_s'])}"]

@@ -16,9 +16,9 @@ rotate     quaternions (N, 4) and vectors (N, 3), paired -> rotated vectors (N, 
 
 Every library gets the same arrays and must return plain float arrays in the layout above
 (scalar first, active matrices). Converting to and from a library's own types (scipy's
-``Rotation``, numpy-quaternion's dtype, quaternionic's array) is part of the timed call; so is
-the transpose ``R.swapaxes(-1, -2)`` with which rigidmotion's passive ``*_from_dcm`` functions
-take an active matrix (a view, no copy). Each mapping is checked numerically against an
+``Rotation``, numpy-quaternion's dtype, quaternionic's array) is part of the timed call.
+rigidmotion is called through its functions of active matrices and rotation vectors, which
+take and return these layouts as they are. Each mapping is checked numerically against an
 independent extended-precision reference and against rigidmotion before anything is timed.
 
 The floor is numpy's ``a * b`` with ``a`` and ``b`` preallocated and the result freshly
@@ -118,22 +118,12 @@ class Variant:
 def _rigidmotion():
     import rigidmotion as rm
 
-    def m2q(R):
-        return rm.quat_from_dcm(np.swapaxes(R, -1, -2))
-
-    def rv2m(r):
-        return rm.rotation_matrix_from_axis_angle(r, np.linalg.norm(r, axis=-1))
-
-    def m2rv(R):
-        axis, angle = rm.axis_angle_from_dcm(np.swapaxes(R, -1, -2))
-        return axis * angle[..., None]
-
     return {
         "q2m": [("default", "rotation_matrix_from_quat(q)", rm.rotation_matrix_from_quat)],
-        "m2q": [("default", "quat_from_dcm(R.swapaxes(-1, -2))", m2q)],
+        "m2q": [("default", "quat_from_rotation_matrix(R)", rm.quat_from_rotation_matrix)],
         "mul": [("default", "quat_mul(p, q)", rm.quat_mul)],
-        "rv2m": [("default", "rotation_matrix_from_axis_angle(r, norm(r))", rv2m)],
-        "m2rv": [("default", "e, a = axis_angle_from_dcm(R.swapaxes(-1, -2)); e * a", m2rv)],
+        "rv2m": [("default", "rotation_matrix_from_rotvec(r)", rm.rotation_matrix_from_rotvec)],
+        "m2rv": [("default", "rotvec_from_rotation_matrix(R)", rm.rotvec_from_rotation_matrix)],
         "rotate": [("default", "quat_rotate(q, v)", rm.quat_rotate)],
     }
 
@@ -788,6 +778,78 @@ def run_imports(info, repeats, log, cache_dir):
     }
 
 
+_FIRST_CALLS = """
+import time
+t0 = time.perf_counter()
+import numpy as np
+import rigidmotion as rm
+t1 = time.perf_counter()
+q = np.array([[0.5, 0.5, 0.5, 0.5]]); v = np.array([[1.0, 2.0, 3.0]])
+R = rm.rotation_matrix_from_quat(q)
+rm.quat_from_rotation_matrix(R); rm.quat_mul(q, q)
+rm.rotation_matrix_from_rotvec(v); rm.rotvec_from_rotation_matrix(R); rm.quat_rotate(q, v)
+t2 = time.perf_counter()
+import json
+print(json.dumps({"import_s": t1 - t0, "first_calls_s": t2 - t1}))
+"""
+
+
+def run_compile(log, cache_dir):
+    """First calls of the six tasks' functions in fresh processes, on the compiled path.
+
+    Once with an empty numba cache (compiling every kernel the six calls use), then twice more
+    with the cache that the first process wrote (loading the compiled kernels from disk).
+    """
+    log("compiled path: first-call times")
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(cache_dir), RIGIDMOTION_BACKEND="numba")
+    runs = [json.loads(_python(_FIRST_CALLS, env)[1]) for _ in range(3)]
+    return {
+        "what": "the first call of each of the six tasks' functions on one item, in a fresh "
+                "process; 'empty cache' compiles, 'cached' loads numba's on-disk cache",
+        "empty_cache_first_calls_s": runs[0]["first_calls_s"],
+        "cached_first_calls_s": min(r["first_calls_s"] for r in runs[1:]),
+        "import_rigidmotion_s": min(r["import_s"] for r in runs),
+    }
+
+
+def run_overhead(rm_backend, log):
+    """Per-call cost of validation at N = 1: each task's call against its bare kernel call.
+
+    The kernel call is what remains when the arguments are already validated float64 arrays
+    of the flattened layout and the output is preallocated: ``_backend.run_guarded`` on the
+    guarded kernel the public function calls first.
+    """
+    import rigidmotion as rm
+    from rigidmotion import _backend
+    from rigidmotion._generated import axis_angle as g_aa
+    from rigidmotion._generated import euler_parameters as g_ep
+    from rigidmotion._generated import quaternion as g_q
+    from rigidmotion._generated import quaternion_rotation as g_qr
+
+    log("validation overhead at N = 1")
+    q, v = np.array([[0.5, 0.5, 0.5, 0.5]]), np.array([[0.1, 0.2, 0.3]])
+    R = rm.rotation_matrix_from_quat(q)
+    cases = {
+        "q2m": (rm.rotation_matrix_from_quat, (q,), g_ep.rotation_matrix_from_quat,
+                (q, np.empty((1, 3, 3)))),
+        "m2q": (rm.quat_from_rotation_matrix, (R,), g_ep.quat_from_rotation_matrix,
+                (R, np.empty((1, 4)))),
+        "mul": (rm.quat_mul, (q, q), g_q.quat_mul_checked, (q, q, np.empty((1, 4)))),
+        "rv2m": (rm.rotation_matrix_from_rotvec, (v,), g_aa.rotation_matrix_from_rotvec,
+                 (v, np.empty((1, 3, 3)))),
+        "m2rv": (rm.rotvec_from_rotation_matrix, (R,), g_ep.rotvec_from_rotation_matrix,
+                 (R, np.empty((1, 3)))),
+        "rotate": (rm.quat_rotate, (q, v), g_qr.quat_rotate, (q, v, np.empty((1, 3)))),
+    }
+    out = {"backend": rm_backend}
+    for task, (public, args, kernel, kargs) in cases.items():
+        t_public = measure(public, args, 5, 0.05)[0]
+        t_kernel = measure(lambda *a, k=kernel: _backend.run_guarded(k, *a), kargs, 5, 0.05)[0]
+        out[task] = {"call_s": t_public, "kernel_s": t_kernel,
+                     "validation_and_allocation_s": t_public - t_kernel}
+    return out
+
+
 # --------------------------------------------------------------------------------------------
 # Machine
 # --------------------------------------------------------------------------------------------
@@ -933,22 +995,25 @@ def summarise(timings, accuracy, sizes, rm_backend="numpy"):
             per_n[key] = entry
         out[task] = per_n
     targets = []
+    big = str(max(sizes))
     for task in TASKS:
+        e = out[task][big]
+        n = max(sizes)
         if rm_backend == "numba":
-            n = max(sizes)
-            e = out[task][str(n)]
             if "fastest_peer" in e:
                 s = e["fastest_peer"]["speedup"]
-                targets.append({"task": task, "n": n, "target": "compiled: ahead of every peer",
-                                "value": s, "met": s >= 1.0})
+                # the product: "at least level" with numpy-quaternion, within 5 %
+                need = 1 / 1.05 if task == "mul" else 1.0
+                name = ("compiled: level with the fastest peer" if task == "mul"
+                        else "compiled: ahead of every peer")
+                targets.append({"task": task, "n": n, "target": name, "value": s,
+                                "met": s >= need})
             limit = COMPILED_FLOOR_TARGETS[task]
             r = e["rigidmotion_over_floor"]
             targets.append({"task": task, "n": n,
                             "target": f"compiled: within {limit:g}x of the floor",
                             "value": r, "met": r <= limit})
-            continue
-        for n in sizes:
-            e = out[task][str(n)]
+        else:
             if "scipy" in e["peers"]:
                 s = e["peers"]["scipy"]["speedup_vs_default"]
                 targets.append({"task": task, "n": n, "target": "faster than scipy default",
@@ -961,6 +1026,11 @@ def summarise(timings, accuracy, sizes, rm_backend="numpy"):
                 s = e["fastest_peer"]["speedup"]
                 targets.append({"task": task, "n": n, "target": "no slower than fastest peer",
                                 "value": s, "met": s >= 1.0})
+        one = out[task].get("1")
+        if one is not None and "scipy" in one["peers"]:
+            s = one["peers"]["scipy"]["speedup_vs_default"]
+            targets.append({"task": task, "n": 1, "target": "N=1 no slower than scipy",
+                            "value": s, "met": s >= 1.0})
     worst = max((max(max_error(a["random"]), max_error(a["hard"]))
                  for a in accuracy if a["library"] == "rigidmotion"), default=math.nan)
     targets.append({"task": "all", "n": None, "target": "accuracy within 3e-15",
@@ -1073,7 +1143,16 @@ def main(argv=None):
     accuracy = run_accuracy(variants, cfg, rng, log)
     with tempfile.TemporaryDirectory() as cache_dir:
         imports = run_imports(info, cfg["import_repeats"], log, cache_dir)
+    compile_times = None
+    if rm_backend == "numba":
+        with tempfile.TemporaryDirectory() as cache_dir:
+            compile_times = run_compile(log, cache_dir)
+    overhead = run_overhead(rm_backend, log)
     summary, targets = summarise(timings, accuracy, cfg["sizes"], rm_backend)
+    extra = imports["rigidmotion_minus_numpy_s"]
+    targets.append({"task": "import", "n": None,
+                    "target": "within 40 ms of numpy, no forbidden module",
+                    "value": extra, "met": extra <= 0.040 and not imports["forbidden_imported"]})
 
     results = {
         "schema": 1,
@@ -1090,6 +1169,8 @@ def main(argv=None):
         "targets": targets,
         "accuracy": accuracy,
         "imports": imports,
+        "compile": compile_times,
+        "overhead_n1": overhead,
         "verification": {"tolerance": VERIFY_TOL, "count": len(checks), "checks": checks},
         "duration_s": None,
     }

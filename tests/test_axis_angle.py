@@ -17,6 +17,7 @@ from scipy.spatial.transform import Rotation
 
 import rigidmotion.axis_angle as aa
 from rigidmotion import axis_angle_from_dcm, dcm_from_axis_angle, rotation_matrix_from_axis_angle
+from rigidmotion.axis_angle import rotation_matrix_from_rotvec
 
 RNG_SEED = 20240611
 AXES = {
@@ -83,6 +84,14 @@ def mutation_battery():
     axis, angle = axis_angle_from_dcm(np.eye(3))
     np.testing.assert_array_equal(axis, [1.0, 0.0, 0.0])
     assert angle == 0.0
+    # rotation vectors: the one-pass kernel, and the careful path (|r|^2 beyond the guard)
+    rotvec = axes * angles[:, None]
+    np.testing.assert_allclose(rotation_matrix_from_rotvec(rotvec), R_ref, atol=1e-13)
+    far = rotation_matrix_from_rotvec(axes * 1e150)   # some huge angle about each axis
+    np.testing.assert_allclose(far @ np.swapaxes(far, -1, -2),
+                               np.broadcast_to(np.eye(3), far.shape), atol=1e-14)
+    np.testing.assert_allclose(np.einsum("nij,nj->ni", far, axes), axes, atol=1e-14)
+    np.testing.assert_allclose(np.linalg.det(far), 1.0, atol=1e-14)
 
 
 def test_mutation_battery_passes():
@@ -109,6 +118,91 @@ def test_rotation_matrix_turns_vectors_like_the_rodrigues_formula():
     b = c * a + (1 - c) * np.sum(axes * a, axis=-1, keepdims=True) * axes + s * np.cross(axes, a)
     R = rotation_matrix_from_axis_angle(axes, angles)
     np.testing.assert_allclose(np.einsum("nij,nj->ni", R, a), b, atol=1e-14)
+
+
+# -- rotation vectors ---------------------------------------------------------------------------
+
+
+def _long_double_rotvec_matrix(r):
+    """(2.31)-(2.33) with e = r/|r|, Phi = |r|, in long double (any axis at r = 0)."""
+    r = np.asarray(r, dtype=np.longdouble)
+    t = np.sqrt(np.sum(r * r, axis=-1))
+    e = r / np.where(t == 0, 1, t)[..., None]
+    K = np.zeros(r.shape[:-1] + (3, 3), dtype=np.longdouble)
+    K[..., 0, 1], K[..., 0, 2], K[..., 1, 2] = -e[..., 2], e[..., 1], -e[..., 0]
+    K = K - np.swapaxes(K, -1, -2)
+    c, s = np.cos(t)[..., None, None], np.sin(t)[..., None, None]
+    return c * np.eye(3) + (1 - c) * e[..., :, None] * e[..., None, :] + s * K
+
+
+@pytest.mark.parametrize("name", list(AXES))
+def test_rotvec_hard_cases_against_long_double(name):
+    axis = np.array(AXES[name]) / np.linalg.norm(AXES[name])
+    r = axis * np.array(SPECIAL_ANGLES)[:, None]
+    err = np.abs(rotation_matrix_from_rotvec(r) - _long_double_rotvec_matrix(r)).max()
+    assert err < 3e-15
+    for item in r:   # one at a time: the loop route of the numpy path
+        err = np.abs(rotation_matrix_from_rotvec(item) - _long_double_rotvec_matrix(item)).max()
+        assert err < 3e-15
+
+
+def test_rotvec_random_against_long_double_and_scipy():
+    rng = np.random.default_rng(RNG_SEED + 40)
+    r = rng.normal(size=(20000, 3))
+    r *= rng.uniform(0, np.pi, size=(20000, 1)) / np.linalg.norm(r, axis=-1, keepdims=True)
+    R = rotation_matrix_from_rotvec(r)
+    assert np.abs(R - _long_double_rotvec_matrix(r)).max() < 3e-15
+    np.testing.assert_allclose(R, Rotation.from_rotvec(r).as_matrix(), atol=4e-15)
+    big = r * 5.0   # angles beyond pi are fine too
+    np.testing.assert_allclose(rotation_matrix_from_rotvec(big),
+                               Rotation.from_rotvec(big).as_matrix(), atol=1e-13)
+
+
+def test_rotvec_zero_is_the_identity_and_tiny_is_first_order():
+    np.testing.assert_array_equal(rotation_matrix_from_rotvec([0.0, 0.0, 0.0]), np.eye(3))
+    r = np.array([1e-170, -2e-170, 3e-170])   # |r|^2 underflows
+    np.testing.assert_allclose(rotation_matrix_from_rotvec(r), np.eye(3) + _hat(r), rtol=0,
+                               atol=1e-300)
+
+
+def test_rotvec_beyond_the_guard_takes_the_careful_path():
+    rng = np.random.default_rng(RNG_SEED + 41)
+    r = rng.normal(size=(50, 3))
+    r[17] = [3e200, -4e200, 0.0]           # |r|^2 would overflow: the whole batch is redone
+    R = rotation_matrix_from_rotvec(r)
+    np.testing.assert_allclose(np.delete(R, 17, 0),
+                               Rotation.from_rotvec(np.delete(r, 17, 0)).as_matrix(), atol=4e-15)
+    np.testing.assert_allclose(R[17] @ R[17].T, np.eye(3), atol=1e-15)
+    np.testing.assert_allclose(R[17] @ [0.6, -0.8, 0.0], [0.6, -0.8, 0.0], atol=1e-15)
+
+
+def test_rotvec_matches_axis_angle_and_broadcasts():
+    rng = np.random.default_rng(RNG_SEED + 42)
+    r = rng.normal(size=(4, 5, 3))
+    R = rotation_matrix_from_rotvec(r)
+    assert R.shape == (4, 5, 3, 3)
+    np.testing.assert_allclose(R, rotation_matrix_from_axis_angle(r, np.linalg.norm(r, axis=-1)),
+                               atol=4e-15)
+    out = np.full((4, 5, 3, 3), np.nan)
+    assert rotation_matrix_from_rotvec(r, out=out) is out
+    np.testing.assert_array_equal(out, R)
+    assert rotation_matrix_from_rotvec([[1, 2, 3]]).shape == (1, 3, 3)
+
+
+@pytest.mark.parametrize(("r", "match"), [
+    (np.ones(4), r"argument 'r' must have shape \(\.\.\., 3\)"),
+    ([0.0, np.nan, 1.0], "NaN or infinite"),
+    ([0.0, np.inf, 1.0], "NaN or infinite"),
+])
+def test_rotvec_bad_input(r, match):
+    with pytest.raises(ValueError, match=match):
+        rotation_matrix_from_rotvec(r)
+
+
+def test_rotvec_bad_out():
+    with pytest.raises(ValueError,
+                       match="rotation_matrix_from_rotvec: argument 'out' must have shape"):
+        rotation_matrix_from_rotvec(np.ones((2, 3)), out=np.empty((3, 3, 3)))
 
 
 def test_rotation_matrix_is_the_matrix_exponential():

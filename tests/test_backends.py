@@ -84,6 +84,8 @@ def _inputs(name, rng, n):
         "quat_conj": ((q,), {}),
         "quat_from_axis_angle": ((v, angle), {}),
         "quat_from_dcm": ((R,), {}),
+        "quat_from_rotation_matrix": ((R,), {}),
+        "rotvec_from_rotation_matrix": ((R,), {}),
         "quat_inv": ((q,), {}),
         "quat_left": ((q,), {}),
         "quat_mul": ((q, rng.normal(size=(n, 4))), {}),
@@ -94,6 +96,7 @@ def _inputs(name, rng, n):
         "range_bearing_jacobians": ((v, rng.normal(size=(n, 2)) + 3.0), {}),
         "rotation_matrix_from_axis_angle": ((v, angle), {}),
         "rotation_matrix_from_quat": ((q,), {}),
+        "rotation_matrix_from_rotvec": ((v * 2.0,), {}),
         "skew": ((v,), {}),
         "transform": ((R, v), {}),
         "transform_inv": ((rm.transform(R, v),), {}),
@@ -118,7 +121,11 @@ def _edge_inputs(name):
         "dcm_from_axis_angle": (axes, angles),
         "quat_from_axis_angle": (axes, angles),
         "rotation_matrix_from_axis_angle": (axes, angles),
+        "rotation_matrix_from_rotvec": (np.concatenate([axes * angles[:, None],
+                                                        [[3e200, -4e200, 0.0]]]),),
         "quat_from_dcm": (R,),
+        "quat_from_rotation_matrix": (R,),
+        "rotvec_from_rotation_matrix": (R,),
         "dcm_from_quat": (q,),
         "rotation_matrix_from_quat": (q,),
         "quat_rotate": (q, np.ones((q.shape[0], 3))),
@@ -246,6 +253,9 @@ OUT_FUNCS = {
                                                         rng.normal(size=n)), (3, 3)),
     "dcm_from_axis_angle": (lambda rng, n: (rng.normal(size=(n, 3)), rng.normal(size=n)),
                             (3, 3)),
+    "rotation_matrix_from_rotvec": (lambda rng, n: (rng.normal(size=(n, 3)),), (3, 3)),
+    "quat_from_rotation_matrix": (lambda rng, n: (_rotations(rng, n),), (4,)),
+    "rotvec_from_rotation_matrix": (lambda rng, n: (_rotations(rng, n),), (3,)),
 }
 
 

@@ -73,6 +73,11 @@ def test_accuracy_and_import_checks_ran(smoke):
             assert a[part]["n"] > 0 and a[part]["max_error"] is not None
     rotvec = next(a for a in ours if a["task"] == "m2rv")
     assert "minimal" in rotvec["hard"]
+    overhead = results["overhead_n1"]
+    assert set(overhead) == TASKS | {"backend"}
+    assert all(overhead[t]["call_s"] > 0 and overhead[t]["kernel_s"] > 0 for t in TASKS)
+    if overhead["backend"] == "numba":
+        assert results["compile"]["empty_cache_first_calls_s"] > 0
     imports = results["imports"]
     assert set(imports["forbidden_checked"]) >= {"sympy", "scipy", "numba", "matplotlib"}
     assert imports["forbidden_imported"] == []
@@ -108,3 +113,6 @@ def test_stored_results_are_a_complete_full_run(name, backend):
     for key in ("cpu_model", "logical_cpus", "memory_gib", "numpy", "environment"):
         assert key in results["machine"]
     assert results["verification"]["count"] > 0
+    assert set(results["overhead_n1"]) == TASKS | {"backend"}
+    assert (results["compile"] is not None) == (backend == "numba")
+    assert {t["task"] for t in results["targets"]} == TASKS | {"all", "import"}

@@ -104,3 +104,43 @@ def test_a_flipped_sign_in_a_committed_file_fails_its_notebook(tmp_path, monkeyp
     assert "GeneratedCodeDrift" in message
     assert "make export" in message
     assert "-    out_S[..., 0, 1] = u_2" in message
+
+
+def _guarded_module():
+    q = sp.Matrix(sp.symbols("q0:4", real=True))
+    h = sp.Symbol("h", real=True)
+    n2 = q.dot(q)
+    m = codegen.GeneratedModule("guarded", notebook="book/demo.ipynb", title="Guarded demo.")
+    m.add("unit", inputs={"q": q, "h": h}, outputs={"u": q / sp.sqrt(n2), "s": sp.sinc(h)},
+          equations="(0.2)", doc="Test kernel.", guard=sp.And(n2 >= 1e-280, n2 <= 1e290))
+    return m
+
+
+@pytest.mark.parametrize("variant", ["numpy", "loop"])
+def test_a_guarded_kernel_counts_what_it_refuses_without_a_warning(tmp_path, monkeypatch,
+                                                                    variant):
+    monkeypatch.setenv("RIGIDMOTION_GENERATED_DIR", str(tmp_path))
+    monkeypatch.setenv("RIGIDMOTION_EXPORT", "1")
+    _guarded_module().export()
+    path = tmp_path / ("guarded.py" if variant == "numpy" else "_loops/guarded.py")
+    kernel = _load(path).unit
+    rng = np.random.default_rng(3)
+    q, h = rng.normal(size=(6, 4)), np.array([0.0, 1e-300, 0.5, -2.0, 3.0, 1e-9])
+    u, s = np.empty((6, 4)), np.empty(6)
+    assert kernel(q, h, u, s) == 0                   # all accepted: every output is written
+    np.testing.assert_allclose(u, q / np.linalg.norm(q, axis=-1)[:, None], rtol=1e-15)
+    expected = np.array([1.0, 1.0] + [np.sin(x) / x for x in h[2:]])
+    np.testing.assert_allclose(s, expected, rtol=1e-15)  # sinc is finite at 0
+    bad = q.copy()
+    bad[1] = 0.0                                      # zero norm: below the guard
+    bad[3] = [1e200, 0.0, 0.0, 0.0]                   # squared norm overflows: above it
+    bad[4, 2] = np.nan                                # not finite
+    # filterwarnings=error: a division by zero or an invalid operation would raise here
+    if variant == "numpy":
+        assert kernel(bad, h, np.empty((6, 4)), np.empty(6)) == 3
+    else:  # the backend runs the uncompiled loop with numpy's errors raised, then numpy
+        with np.errstate(all="raise"), pytest.raises(FloatingPointError):
+            kernel(bad, h, np.empty((6, 4)), np.empty(6))
+        bad[3] = q[3]
+        assert kernel(bad, h, np.empty((6, 4)), np.empty(6)) == 2
+    assert "Guard: the sum of the inputs is finite" in kernel.__doc__

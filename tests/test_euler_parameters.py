@@ -18,7 +18,14 @@ from hypothesis.extra.numpy import arrays
 from scipy.spatial.transform import Rotation
 
 import rigidmotion.euler_parameters as ep
-from rigidmotion.euler_parameters import dcm_from_quat, quat_from_dcm, rotation_matrix_from_quat
+from rigidmotion import _backend
+from rigidmotion.euler_parameters import (
+    dcm_from_quat,
+    quat_from_dcm,
+    quat_from_rotation_matrix,
+    rotation_matrix_from_quat,
+    rotvec_from_rotation_matrix,
+)
 
 EPS = np.finfo(float).eps
 
@@ -118,6 +125,26 @@ def mutation_battery():
     got = quat_from_dcm(_T(R_ref))
     assert np.all(np.isfinite(got)) and np.all(got[:, 0] >= 0)
     _assert_same_rotation(got, q * np.where(q[:, :1] < 0, -1.0, 1.0))
+    _assert_same_rotation(quat_from_rotation_matrix(R_ref), q * np.where(q[:, :1] < 0, -1.0, 1.0))
+    # the branch path (used for refused matrices) on its own
+    _assert_same_rotation(ep._quat_by_branches(_T(R_ref), np.empty(q.shape)),
+                          q * np.where(q[:, :1] < 0, -1.0, 1.0))
+    # rotation vectors: angles away from pi (so the sign is determined), and the identity
+    rotvec = Rotation.from_matrix(R_ref[:24]).as_rotvec()
+    np.testing.assert_allclose(rotvec_from_rotation_matrix(R_ref[:24]), rotvec, atol=1e-12, rtol=0)
+    np.testing.assert_array_equal(rotvec_from_rotation_matrix(np.eye(3)), np.zeros(3))
+    # the one-pass kernels take every one of these rotations (a refusal would send them to the
+    # slower branch path, whose right answers would hide a broken guard)
+    n = R_ref.shape[0]
+    for name, arg, width in (("quat_from_dcm", _T(R_ref), 4),
+                             ("quat_from_rotation_matrix", R_ref, 4),
+                             ("rotvec_from_rotation_matrix", R_ref, 3),
+                             ("rotation_matrix_from_quat", q, (3, 3)),
+                             ("dcm_from_quat", q, (3, 3))):
+        shape = (n,) + (width if isinstance(width, tuple) else (width,))
+        refused = _backend.run_guarded(getattr(ep._gen, name), np.ascontiguousarray(arg),
+                                       np.empty(shape))
+        assert refused == 0, f"{name} refused {refused} rotation(s)"
 
 
 def test_mutation_battery_passes():
@@ -262,6 +289,7 @@ class _Spy:
         def wrapped(*args):
             self.calls[name] = self.calls.get(name, 0) + args[0].shape[0]
             return kernel(*args)
+        wrapped.__doc__ = kernel.__doc__    # the shapes and the guard, for rigidmotion._backend
         return wrapped
 
 
@@ -271,7 +299,7 @@ def test_each_formula_is_selected_by_its_largest_pivot(branch, monkeypatch):
     C = dcm_from_quat(q)
     spy = _Spy(ep._gen)
     monkeypatch.setattr(ep, "_gen", spy)
-    got = quat_from_dcm(C)
+    got = ep._quat_by_branches(C, np.empty((50, 4)))       # the path for refused matrices
     assert spy.calls == {"quat_from_dcm_pivots": 50, f"quat_from_dcm_branch{branch}": 50}
     np.testing.assert_allclose(got, q, atol=4 * EPS, rtol=0)
 
@@ -283,7 +311,7 @@ def test_a_mixed_batch_evaluates_each_formula_on_its_items_only(monkeypatch):
     C = dcm_from_quat(q).reshape(2, 13, 3, 3)
     spy = _Spy(ep._gen)
     monkeypatch.setattr(ep, "_gen", spy)
-    got = quat_from_dcm(C).reshape(-1, 4)
+    got = ep._quat_by_branches(C, np.empty((2, 13, 4))).reshape(-1, 4)
     assert spy.calls == {"quat_from_dcm_pivots": 26, "quat_from_dcm_branch0": 3,
                          "quat_from_dcm_branch1": 5, "quat_from_dcm_branch2": 7,
                          "quat_from_dcm_branch3": 11}
@@ -336,6 +364,92 @@ def test_round_trip_property(q):
     np.testing.assert_allclose(dcm_from_quat(quat_from_dcm(C)), C, atol=1e-14, rtol=0)
     expected = q / norm * (-1.0 if q[0] < 0 else 1.0)
     _assert_same_rotation(quat_from_dcm(C), expected, atol=1e-14)
+
+
+def test_fused_kernel_takes_ordinary_matrices_and_huge_ones_fall_back(monkeypatch):
+    R = Rotation.random(300, random_state=30).as_matrix()
+    spy = _Spy(ep._gen)
+    monkeypatch.setattr(ep, "_gen", spy)
+    quat_from_dcm(_T(R))
+    assert set(spy.calls) == {"quat_from_dcm"}
+    spy.calls.clear()
+    huge = np.concatenate([R, 1e200 * R[:1]])
+    got = quat_from_dcm(_T(huge))
+    assert "quat_from_dcm_pivots" in spy.calls
+    np.testing.assert_allclose(np.linalg.norm(got, axis=-1), 1.0, atol=2 * EPS)
+    assert np.all(np.isfinite(rotvec_from_rotation_matrix(huge)))
+
+
+# -- active matrices: quaternion and rotation vector ---------------------------------------------
+
+def test_quat_from_rotation_matrix_is_quat_from_dcm_of_the_transpose():
+    R = Rotation.random(2000, random_state=31).as_matrix()
+    np.testing.assert_array_equal(quat_from_rotation_matrix(R), quat_from_dcm(_T(R)))
+    _assert_same_rotation(quat_from_rotation_matrix(R), _scipy_quat(R))
+
+
+def _rotvec_reference(rotvec):
+    """Exact-input reference: the matrix in long double, rounded; rotvec as given."""
+    return Rotation.from_rotvec(rotvec).as_matrix(), rotvec
+
+
+@pytest.mark.parametrize("angle", [0.0, 1e-12, 1e-8, 0.5, 2.0, np.pi - 1e-8, np.pi - 1e-12])
+def test_rotvec_hard_angles(angle):
+    axes = _unit(np.array([[1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 0], [1, 1, 1], [-1, 2, 3.0]]))
+    rotvec = axes * angle
+    R = Rotation.from_rotvec(rotvec).as_matrix()
+    got = rotvec_from_rotation_matrix(R)
+    # scipy's matrix is rounded: compare with the rotation vector of the rounded matrix, by
+    # an independent route in long double (quaternion from the largest diagonal, then atan2)
+    np.testing.assert_allclose(got, _rotvec_longdouble(R), atol=3e-15, rtol=0)
+    np.testing.assert_allclose(got, rotvec, atol=1e-8 if angle > 3 else 3e-15, rtol=0)
+
+
+def _rotvec_longdouble(R):
+    R = np.asarray(R, dtype=np.longdouble)
+    tr = R[:, 0, 0] + R[:, 1, 1] + R[:, 2, 2]
+    K = np.empty(R.shape[:1] + (4, 4), dtype=np.longdouble)
+    K[:, 0, 0] = 1 + tr
+    for i in range(3):
+        K[:, i + 1, i + 1] = 1 + 2 * R[:, i, i] - tr
+    K[:, 0, 1] = K[:, 1, 0] = R[:, 2, 1] - R[:, 1, 2]
+    K[:, 0, 2] = K[:, 2, 0] = R[:, 0, 2] - R[:, 2, 0]
+    K[:, 0, 3] = K[:, 3, 0] = R[:, 1, 0] - R[:, 0, 1]
+    K[:, 1, 2] = K[:, 2, 1] = R[:, 0, 1] + R[:, 1, 0]
+    K[:, 1, 3] = K[:, 3, 1] = R[:, 0, 2] + R[:, 2, 0]
+    K[:, 2, 3] = K[:, 3, 2] = R[:, 1, 2] + R[:, 2, 1]
+    b = np.argmax(np.diagonal(K, axis1=1, axis2=2), axis=-1)
+    n = K[np.arange(len(b)), :, b]
+    n *= np.where(n[:, :1] < 0, -1, 1)
+    nv = np.sqrt(np.sum(n[:, 1:] ** 2, axis=-1))
+    angle = 2 * np.arctan2(nv, n[:, 0])
+    with np.errstate(invalid="ignore", divide="ignore"):
+        axis = n[:, 1:] / nv[:, None]
+    axis[nv == 0] = 0
+    return (angle[:, None] * axis).astype(float)
+
+
+def test_rotvec_random_batch_against_long_double():
+    R = Rotation.random(20000, random_state=32).as_matrix()
+    got = rotvec_from_rotation_matrix(R)
+    np.testing.assert_allclose(got, _rotvec_longdouble(R), atol=3e-15, rtol=0)
+    assert np.all(np.linalg.norm(got, axis=-1) <= np.pi + 4 * EPS)
+
+
+def test_rotvec_half_turns_and_shapes():
+    e = _unit(np.array([[1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 1], [1, -2, 0.5]]))
+    R = 2 * e[:, :, None] * e[:, None, :] - np.eye(3)
+    got = rotvec_from_rotation_matrix(R)
+    err = np.minimum(np.abs(got - np.pi * e).max(-1), np.abs(got + np.pi * e).max(-1))
+    assert err.max() <= 3e-15
+    assert rotvec_from_rotation_matrix(np.eye(3)).shape == (3,)
+    assert rotvec_from_rotation_matrix(np.empty((2, 0, 3, 3))).shape == (2, 0, 3)
+    assert quat_from_rotation_matrix(np.empty((0, 3, 3))).shape == (0, 4)
+    with pytest.raises(ValueError, match=r"rotvec_from_rotation_matrix: argument 'R' must have "
+                                         r"shape \(\.\.\., 3, 3\), got shape \(3,\)"):
+        rotvec_from_rotation_matrix([1.0, 0, 0])
+    with pytest.raises(ValueError, match=r"quat_from_rotation_matrix: argument 'R' contains NaN"):
+        quat_from_rotation_matrix(np.full((3, 3), np.nan))
 
 
 # -- composition (notes eq. 2.97-2.99) ----------------------------------------------------------

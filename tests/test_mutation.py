@@ -94,6 +94,10 @@ def _grassmann(p, q):
 def _battery_quaternion():
     p, q = RNG.normal(size=(2, 20, 4))
     np.testing.assert_allclose(rm.quat_mul(p, q), _grassmann(p, q), atol=1e-12)
+    # finite inputs whose sum overflows: the guarded kernel refuses them, the plain one runs
+    big, small = p / np.abs(p).max() * 1e308, q * 1e-10
+    big[:, :2] = 1.7e308
+    np.testing.assert_allclose(rm.quat_mul(big, small), _grassmann(big, small), rtol=1e-12)
     conj = q * np.array([1.0, -1.0, -1.0, -1.0])
     np.testing.assert_allclose(rm.quat_conj(q), conj, atol=1e-12)
     np.testing.assert_allclose(rm.quat_norm(q), np.linalg.norm(q, axis=-1), atol=1e-12)
@@ -124,12 +128,16 @@ BATTERIES = {
 
 # Assignments of the kernels' own values; ``_valid`` and ``_failed`` (the bookkeeping of a
 # guarded kernel, a boolean mask and a count) are not values a sign flip could change.
-_ASSIGN = re.compile(r"^(    [a-zA-Z]\w*(?:\[[^\]]*\])?) = (.+)$")
+_ASSIGN = re.compile(r"^(    (?:    )?[a-zA-Z]\w*(?:\[[^\]]*\])?) = (.+)$")
 _SHAPE = re.compile(r"^    (\w+) : array, shape \(([^)]*)\)$", re.M)
 
 
 def _mutants(source):
-    """(line number, mutated source) for every non-constant assignment inside a kernel."""
+    """(line number, mutated source, its boolean form) for every non-constant assignment.
+
+    The value is negated; where it is a boolean (a branch condition), numpy refuses ``-`` and
+    the boolean form, which negates the condition instead, is the mutant.
+    """
     lines = source.splitlines(keepends=True)
     inside = False
     for i, line in enumerate(lines):
@@ -138,8 +146,10 @@ def _mutants(source):
             continue
         match = _ASSIGN.match(line.rstrip("\n"))
         if inside and match and not re.fullmatch(r"[-+]?[\d.]+", match.group(2)):
-            mutated = f"{match.group(1)} = -({match.group(2)})\n"
-            yield i + 1, "".join(lines[:i] + [mutated] + lines[i + 1:])
+            negated = f"{match.group(1)} = -({match.group(2)})\n"
+            inverted = f"{match.group(1)} = numpy.logical_not({match.group(2)})\n"
+            yield (i + 1, "".join(lines[:i] + [negated] + lines[i + 1:]),
+                   "".join(lines[:i] + [inverted] + lines[i + 1:]))
 
 
 def _load(source, name):
@@ -165,8 +175,9 @@ def _kernel_outputs(module, reference):
         # The out arrays as written, and what the kernel returned (the outputs themselves, or
         # for a guarded kernel the number of items it refused).
         outs = [a for a, (arg, _) in zip(args, shapes, strict=True) if arg.startswith("out_")]
-        results[name] = [np.array(o, copy=True) for o in outs] + [
-            np.array(o, copy=True, dtype=float) for o in (out if isinstance(out, tuple) else (out,))]
+        returned = out if isinstance(out, tuple) else (out,)
+        results[name] = ([np.array(o, copy=True) for o in outs]
+                         + [np.array(o, copy=True, dtype=float) for o in returned])
     return results
 
 
@@ -200,9 +211,14 @@ def test_every_flipped_sign_is_caught(stem, monkeypatch):
     source = (GENERATED / f"{stem}.py").read_text(encoding="utf-8")
     baseline = _kernel_outputs(reference, reference)
     survivors, tried = [], 0
-    for line, mutated in _mutants(source):
+    for line, mutated, inverted in _mutants(source):
         mutant = _load(mutated, f"mutant_{stem}_{line}")
-        if _same(_kernel_outputs(mutant, reference), baseline):
+        try:
+            outputs = _kernel_outputs(mutant, reference)
+        except TypeError:  # "-" of a boolean array: negate the condition instead
+            mutant = _load(inverted, f"mutant_{stem}_{line}")
+            outputs = _kernel_outputs(mutant, reference)
+        if _same(outputs, baseline):
             continue  # an equivalent mutant: the kernel still returns the same values
         tried += 1
         monkeypatch.setattr(public, "_gen", mutant)

@@ -282,13 +282,14 @@ def test_matrix_shapes():
 
 def test_wrappers_call_the_generated_kernels(monkeypatch):
     calls = []
-    real = rq._gen.quat_mul
+    real = rq._gen.quat_mul_checked
 
     def spy(p, q, out):
         calls.append((p.shape, q.shape, out.shape))
         return real(p, q, out)
 
-    monkeypatch.setattr(rq._gen, "quat_mul", spy)
+    spy.__doc__ = real.__doc__  # the backend reads the shapes and the guard from it
+    monkeypatch.setattr(rq._gen, "quat_mul_checked", spy)
     quat_mul(np.ones((2, 1, 4)), np.ones((3, 4)))
     assert calls == [((2, 1, 4), (3, 4), (2, 3, 4))]
 

@@ -82,6 +82,11 @@ def mutation_battery():
                                atol=1e-13)
     np.testing.assert_allclose(qr.quat_rotate(q, v), _rodrigues(axes, angles, v), rtol=0,
                                atol=1e-13)
+    # the careful path (an extreme q.q fails the guard of the one-pass kernel): rescaled,
+    # normalised, rotated by the unit-quaternion kernel
+    extreme = np.concatenate([quats[:12] * 1e-150, quats[12:] * 1e150])
+    np.testing.assert_allclose(qr.quat_rotate(extreme, v), _scipy_apply(quats, v), rtol=0,
+                               atol=1e-13)
     # axis_angle_from_quat: scipy's rotation vector (angle in [0, pi]) for both signs of w.
     assert (quats[:, 0] < 0).any() and (quats[:, 0] > 0).any()
     axis, angle = qr.axis_angle_from_quat(quats)
@@ -148,6 +153,50 @@ def test_quat_rotate_normalises_q(factor):
     v = rng.normal(size=(20, 3))
     np.testing.assert_allclose(qr.quat_rotate(factor * q, v), _scipy_apply(q_unit, v),
                                rtol=0, atol=1e-14)
+
+
+@pytest.mark.parametrize("scale", [1e-150, 1e150, 1e-300])
+def test_quat_rotate_extreme_magnitudes_take_the_careful_path(scale):
+    rng = np.random.default_rng(4)
+    q, v = rng.normal(size=(40, 4)), rng.normal(size=(40, 3))
+    expected = qr.quat_rotate(q, v)
+    np.testing.assert_allclose(qr.quat_rotate(q * scale, v), expected, rtol=0, atol=1e-14)
+    mixed = q.copy()
+    mixed[7] *= scale   # one extreme item sends the whole batch to the careful path
+    np.testing.assert_allclose(qr.quat_rotate(mixed, v), expected, rtol=0, atol=1e-14)
+
+
+def test_quat_rotate_zero_among_many_raises_the_zero_norm_error():
+    q = np.ones((5000, 4))
+    q[4321] = 0.0
+    with pytest.raises(ValueError, match=r"argument 'q' has 1 item\(s\) with zero norm"):
+        qr.quat_rotate(q, np.ones((5000, 3)))
+
+
+def test_quat_rotate_out_aliasing_v_with_a_refused_batch():
+    rng = np.random.default_rng(6)
+    q, v = rng.normal(size=(300, 4)), rng.normal(size=(300, 3))
+    q[250] *= 1e-160     # refused by the guard: the careful path must still see the original v
+    expected = qr.quat_rotate(q, v)
+    got = qr.quat_rotate(q, v, out=v)
+    assert got is v
+    np.testing.assert_allclose(v, expected, rtol=0, atol=1e-15)
+
+
+def test_quat_rotate_hard_cases_against_long_double():
+    axes = np.array([[1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 0], [1, 1, 1], [-1, 1, 1]], float)
+    axes /= np.linalg.norm(axes, axis=1, keepdims=True)
+    halves = np.array([0.0, 1e-12, 1e-8, np.pi - 1e-8, np.pi]) / 2
+    q = np.concatenate([np.broadcast_to(np.cos(halves)[None, :, None], (6, 5, 1)),
+                        np.sin(halves)[None, :, None] * axes[:, None, :]], axis=-1).reshape(-1, 4)
+    q = np.concatenate([q, -q])
+    v = np.resize(np.array([[1.0, 0, 0], [0, 1.0, 0], [0, 0, 1.0], [0.6, 0, -0.8]]), (len(q), 3))
+    ql, vl = q.astype(np.longdouble), v.astype(np.longdouble)
+    w, qv = ql[:, :1], ql[:, 1:]
+    ref = ((w**2 - np.sum(qv * qv, 1, keepdims=True)) * vl
+           + 2 * np.sum(qv * vl, 1, keepdims=True) * qv + 2 * w * np.cross(qv, vl))
+    ref /= np.sum(ql * ql, 1, keepdims=True)
+    assert np.max(np.abs(qr.quat_rotate(q, v) - ref)) < 3e-15
 
 
 def test_quat_rotate_broadcasts():

@@ -19,6 +19,7 @@ from rigidmotion.axis_angle import (
     axis_angle_from_dcm,
     dcm_from_axis_angle,
     rotation_matrix_from_axis_angle,
+    rotation_matrix_from_rotvec,
 )
 from rigidmotion.dcm import dcm_constraints, is_rotation_matrix
 from rigidmotion.euler import (
@@ -32,7 +33,9 @@ from rigidmotion.euler import (
 from rigidmotion.euler_parameters import (
     dcm_from_quat,
     quat_from_dcm,
+    quat_from_rotation_matrix,
     rotation_matrix_from_quat,
+    rotvec_from_rotation_matrix,
 )
 from rigidmotion.planar_slam import (
     planar_motion,
@@ -75,6 +78,7 @@ __all__ = [
     "quat_conj",
     "quat_from_axis_angle",
     "quat_from_dcm",
+    "quat_from_rotation_matrix",
     "quat_inv",
     "quat_left",
     "quat_mul",
@@ -85,6 +89,8 @@ __all__ = [
     "range_bearing_jacobians",
     "rotation_matrix_from_axis_angle",
     "rotation_matrix_from_quat",
+    "rotation_matrix_from_rotvec",
+    "rotvec_from_rotation_matrix",
     "skew",
     "transform",
     "transform_inv",

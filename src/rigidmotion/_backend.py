@@ -32,8 +32,8 @@ import re
 
 import numpy as np
 
-__all__ = ["CHUNK", "backend", "check_out", "chunks", "copy_back", "flat", "flat_out", "run", "run_guarded",
-           "set_backend", "unit_axes", "unit_rows", "warm_up"]
+__all__ = ["CHUNK", "backend", "check_out", "chunks", "copy_back", "flat", "flat_out", "run",
+           "run_guarded", "set_backend", "unit_axes", "unit_rows", "warm_up"]
 
 #: Items per chunk on the numpy path. A chunk of one 3x3 matrix per item is 576 kB; with the
 #: kernel's temporaries it stays within a 1-2 MB L2 cache.
@@ -263,17 +263,24 @@ _RAISED = object()
 
 
 def _run_loop(loop, ins, outs, batch, n, dims, n_in):
-    """Run the uncompiled loop on a few items; what it returns, or _RAISED if math raised."""
+    """Run the uncompiled loop on a few items; what it returns, or _RAISED if math raised.
+
+    The loop's arithmetic is on numpy scalars, whose overflow, division by zero and invalid
+    operations are made to raise here (instead of warning): the numpy variant then runs,
+    which handles such items as it is designed to (a guard refuses them, or the caller checks).
+    """
     if len(batch) == 1 and _flat_already(ins + outs, dims, n):
         try:
-            return loop(*ins, *outs)
+            with np.errstate(all="raise"):
+                return loop(*ins, *outs)
         except (ArithmeticError, ValueError):
             return _RAISED
     flat_ins = [flat(a, batch, n, t) for a, t in zip(ins, dims, strict=False)]
     flat_outs = [np.empty((n,) + o.shape[o.ndim - t:])
                  for o, t in zip(outs, dims[n_in:], strict=True)]
     try:
-        returned = loop(*flat_ins, *flat_outs)
+        with np.errstate(all="raise"):
+            returned = loop(*flat_ins, *flat_outs)
     except (ArithmeticError, ValueError):   # math.sqrt(-1), a division by zero, ...
         return _RAISED
     for o, f in zip(outs, flat_outs, strict=True):

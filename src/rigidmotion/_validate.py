@@ -16,7 +16,8 @@ def _fmt(shape) -> str:
     return "(" + ", ".join(str(n) for n in shape) + ("," if len(shape) == 1 else "") + ")"
 
 
-def as_array(value, name: str, func: str, trailing: tuple[int, ...]) -> np.ndarray:
+def as_array(value, name: str, func: str, trailing: tuple[int, ...],
+             finite: bool = True) -> np.ndarray:
     """Return ``value`` as a finite float64 array of shape ``(..., *trailing)``.
 
     Parameters
@@ -27,6 +28,10 @@ def as_array(value, name: str, func: str, trailing: tuple[int, ...]) -> np.ndarr
         Argument and function name, for the error message.
     trailing : tuple of int
         Required trailing dimensions; ``()`` for a batch of scalars.
+    finite : bool
+        Check for NaN and infinite values. ``False`` only where a guarded kernel (see
+        :mod:`rigidmotion.codegen`) checks them in the same pass, and the caller validates again
+        with ``finite=True`` when the kernel refuses an item.
 
     Raises
     ------
@@ -45,7 +50,7 @@ def as_array(value, name: str, func: str, trailing: tuple[int, ...]) -> np.ndarr
         expected = "(..., " + ", ".join(map(str, trailing)) + ")" if n else "(...)"
         raise ValueError(
             f"{func}: argument '{name}' must have shape {expected}, got shape {_fmt(arr.shape)}")
-    if not _all_finite(arr):
+    if finite and not _all_finite(arr):
         raise ValueError(f"{func}: argument '{name}' contains NaN or infinite values")
     return arr
 

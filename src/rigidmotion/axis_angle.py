@@ -1,7 +1,8 @@
 """Euler axis/angle and the Rodrigues formula (book chapter "Euler axis/angle and the Rodrigues
 formula").
 
-Derived in ``book/axis_angle.ipynb`` from notes §2.4, eq. (2.26)–(2.41).
+Derived in ``book/axis_angle.ipynb`` from notes §2.4, eq. (2.26)–(2.41); rotation vectors
+(axis times angle) through eq. (2.31)–(2.33).
 """
 
 from __future__ import annotations
@@ -14,7 +15,8 @@ from rigidmotion import _backend
 from rigidmotion._generated import axis_angle as _gen
 from rigidmotion._validate import as_array, batch_shape, require_nonzero
 
-__all__ = ["axis_angle_from_dcm", "dcm_from_axis_angle", "rotation_matrix_from_axis_angle"]
+__all__ = ["axis_angle_from_dcm", "dcm_from_axis_angle", "rotation_matrix_from_axis_angle",
+           "rotation_matrix_from_rotvec"]
 
 
 def _norm(v):
@@ -100,6 +102,7 @@ def rotation_matrix_from_axis_angle(axis, angle, *, out=None):
     See Also
     --------
     dcm_from_axis_angle : the passive direction cosine matrix, its transpose.
+    rotation_matrix_from_rotvec : the same from a rotation vector ``axis * angle``.
     axis_angle_from_dcm : the inverse problem.
 
     Examples
@@ -119,6 +122,83 @@ def rotation_matrix_from_axis_angle(axis, angle, *, out=None):
     """
     return _matrix_of_axis_angle(_gen.rotation_matrix_from_axis_angle, axis, angle, out,
                                  "rotation_matrix_from_axis_angle")
+
+
+
+def rotation_matrix_from_rotvec(r, *, out=None):
+    r"""Active rotation matrix :math:`R_{ba}` of a rotation vector :math:`\mathbf r = \Phi e`.
+
+    .. math::
+
+        R_{ba} = E_3 + \operatorname{sinc}\theta\, \mathbf r^\times
+        + \tfrac12 \operatorname{sinc}^2\tfrac{\theta}{2}\, (\mathbf r^\times)^2,
+        \qquad \theta = \lVert \mathbf r \rVert, \quad
+        \operatorname{sinc} x = \frac{\sin x}{x}
+
+    Notes eq. (2.31)–(2.33) with :math:`e = \mathbf r/\theta` and :math:`\Phi = \theta`
+    (derived in the chapter). The half-angle form of :math:`1 - \cos\theta =
+    2\sin^2\frac{\theta}{2}` has no cancellation near :math:`\theta = 0` and is finite there:
+    a zero rotation vector gives the identity. The rotation is *active*, right-handed about
+    :math:`\mathbf r`; the same as ``rotation_matrix_from_axis_angle(r, norm(r))`` and as the
+    matrix exponential :math:`\exp(\mathbf r^\times)`.
+
+    Parameters
+    ----------
+    r : array-like, shape (..., 3)
+        Rotation vectors: the unit axis times the angle in radians, any length.
+    out : ndarray, shape (..., 3, 3), optional
+        Preallocated float64 array of exactly the result's shape to write into (it is
+        returned); a wrong shape or dtype raises ValueError.
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+        :math:`R_{ba}`.
+
+    Raises
+    ------
+    ValueError
+        If ``r`` is not of shape (..., 3) or holds NaN or infinite values.
+
+    See Also
+    --------
+    rotation_matrix_from_axis_angle : the same from a separate axis and angle.
+    axis_angle_from_dcm : the inverse problem (pass ``R.T``; ``axis * angle`` is ``r``).
+
+    Examples
+    --------
+    >>> R = rotation_matrix_from_rotvec([0.0, 0.0, np.pi / 2])
+    >>> R.round(12) + 0.0
+    array([[ 0., -1.,  0.],
+           [ 1.,  0.,  0.],
+           [ 0.,  0.,  1.]])
+    >>> rotation_matrix_from_rotvec([0.0, 0.0, 0.0])
+    array([[1., 0., 0.],
+           [0., 1., 0.],
+           [0., 0., 1.]])
+    """
+    func = "rotation_matrix_from_rotvec"
+    r = as_array(r, "r", func, (3,), finite=False)   # the guarded kernel checks NaN and inf
+    shape = r.shape[:-1]
+    out = _backend.check_out(out, shape + (3, 3), func)
+    if np.may_share_memory(out, r):   # the refused case below reads r after out is written
+        r = np.array(r)
+    # One pass: norm, guard and closed form in one kernel. It refuses a batch only if some
+    # |r|^2 exceeds 1e290 (it would overflow); then the angle comes from an overflow-free norm
+    # and the axis/angle kernel does the work.
+    if not _backend.run_guarded(_gen.rotation_matrix_from_rotvec, r, out):
+        return out
+    r = as_array(r, "r", func, (3,))           # refused: raises for a NaN or an infinity
+    flat_r = r.reshape((-1, 3))
+    flat = _backend.flat_out(out, 2)
+    for part in _backend.chunks(flat_r.shape[0]):
+        rp = flat_r[part]
+        angle = _norm(rp)
+        axis = np.empty_like(rp)
+        axis[...] = _X_AXIS                      # any axis at angle 0
+        np.divide(rp, angle[:, None], out=axis, where=(angle != 0.0)[:, None])
+        _backend.run(_gen.rotation_matrix_from_axis_angle, axis, angle, flat[part])
+    return _backend.copy_back(flat, out)
 
 
 def dcm_from_axis_angle(axis, angle, *, out=None):

@@ -34,15 +34,25 @@ Guarded kernels
 ---------------
 A kernel may carry a *guard*: a condition on its inputs (a sympy Boolean, e.g. that a
 squared norm lies in a range where dividing by it can neither overflow nor lose digits)
-under which its closed form is valid. The guard's subexpressions are printed first; a numpy
-kernel whose guard fails anywhere returns the number of failing items before it evaluates
-anything else, and a loop kernel skips each failing item and returns the count. A guarded
-kernel therefore never divides by zero or produces a warning on the items it refuses, and a
-result of 0 means every output was written. The public function then handles the refused
+under which its closed form is valid. Every guard also requires the sum of all input
+components to be finite, which holds exactly when each is finite unless the sum overflows
+(such inputs are refused too, and only take the slow path): so a public function may leave
+the check for NaN and infinity of its inputs to the kernel, in the same pass over memory.
+
+The guard's subexpressions are printed first; a numpy kernel whose guard fails anywhere
+returns the number of failing items before it evaluates anything else, and a loop kernel
+skips each failing item and returns the count. They are evaluated with numpy's overflow and
+invalid-operation warnings off: they may overflow on exactly the items the guard refuses,
+and none of them reaches an output before the guard has passed. (The uncompiled loop
+variant, run on numpy scalars by the backend with numpy's errors raised, raises there
+instead; the backend then runs the numpy variant.) A guarded kernel therefore never divides
+by zero or produces a warning on the items it refuses, and a result of 0 means every output
+was written. The public function then handles the refused
 batch by a slower path that is valid everywhere (or raises a clear error). Piecewise
-expressions print as ``numpy.select`` in the numpy variant, which evaluates every branch:
+expressions evaluate every branch in the numpy variant:
 they are used only where each branch is a value already computed (a pivot, a sign), never
-where a branch could fail. ``sinc`` prints as ``numpy.sinc`` (which is finite at 0) and as a
+where a branch could fail. (They print as nested ``numpy.where``, several times cheaper than
+``numpy.select``.) ``sinc`` prints as ``numpy.sinc`` (which is finite at 0) and as a
 conditional expression in the loop variant.
 
 This module imports sympy, so ``import rigidmotion`` never imports it: only
@@ -148,12 +158,36 @@ def _subscript(name: str, idx) -> str:
     return name + "[...]" if idx == () else name + "[..., " + ", ".join(map(str, idx)) + "]"
 
 
+class _ArrayPrinter(NumPyPrinter):
+    """sympy's numpy printer, with Piecewise as nested ``numpy.where``.
+
+    ``numpy.select`` (sympy's choice) costs several times more per call than ``numpy.where``
+    on a cache-sized chunk; both evaluate every branch, which the kernels allow only where
+    each branch is a value already computed.
+    """
+
+    def _print_Piecewise(self, expr):
+        *pairs, (last, cond) = expr.args
+        text = (self._print(last) if cond == sympy.true
+                else f"numpy.where({self._print(cond)}, {self._print(last)}, numpy.nan)")
+        for value, condition in reversed(pairs):
+            text = f"numpy.where({self._print(condition)}, {self._print(value)}, {text})"
+        return text
+
+
 class _LoopPrinter(PythonCodePrinter):
     """Python (:mod:`math`) printer for the loop variant, with ``sinc`` finite at 0."""
 
     def _print_sinc(self, expr):
         arg = self._print(expr.args[0])
         return f"(math.sin({arg})/({arg}) if ({arg}) != 0 else 1.0)"
+
+
+def _sum_of(inputs) -> str:
+    """The sum of every input component: finite exactly when every component is finite, or
+    else refused (a sum that overflows refuses finite inputs too, which only costs the slow
+    path)."""
+    return " + ".join(local for _, _, local in inputs)
 
 
 def _renaming(k) -> tuple[dict, list]:
@@ -216,8 +250,8 @@ class GeneratedModule:
             One-sentence description.
         guard : sympy Boolean, optional
             Condition on the inputs under which the outputs are valid (see "Guarded kernels"
-            above). A guarded kernel returns the number of items where it fails instead of
-            its outputs.
+            above); ``sympy.true`` requires finite inputs only. A guarded kernel returns the
+            number of items where it fails instead of its outputs.
         """
         if any(k.name == name for k in self._kernels):
             raise ValueError(f"kernel {name!r} was added twice to module {self.name!r}")
@@ -227,8 +261,7 @@ class GeneratedModule:
                              for _, c in _components(a)))
         if guard is not None:
             guard = sympy.sympify(guard)
-            if not isinstance(guard, sympy.logic.boolalg.Boolean) or guard in (sympy.true,
-                                                                                 sympy.false):
+            if not isinstance(guard, sympy.logic.boolalg.Boolean) or guard == sympy.false:
                 raise TypeError(f"kernel {name!r}: guard must be a sympy condition, got {guard!r}")
             free |= guard.free_symbols
         known = set()
@@ -286,7 +319,10 @@ class GeneratedModule:
         )
         guard = []
         if k.guard is not None:
-            guard = ["", f"    Guard: {k.guard.xreplace(_renaming(k)[0])}",
+            text = str(k.guard.xreplace(_renaming(k)[0]))
+            condition = ("." if k.guard == sympy.true else f", and {text}" if len(text) <= 120
+                         else ", and the condition ``_valid`` below")
+            guard = ["", f"    Guard: the sum of the inputs is finite{condition}",
                      "    Returns the number of items where the guard fails (0: every output",
                      "    is written; otherwise the outputs are not valid)."]
         return [
@@ -299,16 +335,22 @@ class GeneratedModule:
         ]
 
     def _kernel_source(self, k: _Kernel) -> str:
-        printer = NumPyPrinter({"fully_qualified_modules": True, "allow_unknown_functions": False})
+        printer = _ArrayPrinter({"fully_qualified_modules": True,
+                                 "allow_unknown_functions": False})
         inputs, replacements, slots, reduced = self._scalar_code(k)
         lines = [f"    {local} = {_subscript(arg, idx)}" for arg, idx, local in inputs]
         ret = ", ".join("out_" + a for a in k.outputs)
         if k.guard is not None:
             guard, reduced = reduced[-1], reduced[:-1]
             first, replacements = self._split_for_guard(replacements, guard)
+            # What the guard tests may overflow or be invalid (inf - inf) on exactly the items
+            # it refuses; nothing computed here reaches an output.
+            lines.append('    with numpy.errstate(over="ignore", invalid="ignore"):')
             for sym, sub in first:
-                lines.append(f"    {sym} = {printer.doprint(sub)}")
-            lines.append(f"    _valid = {printer.doprint(guard)}")
+                lines.append(f"        {sym} = {printer.doprint(sub)}")
+            finite = f"numpy.isfinite({_sum_of(inputs)})"
+            lines.append(f"        _valid = {finite}" if guard == sympy.true else
+                         f"        _valid = numpy.logical_and({finite}, {printer.doprint(guard)})")
             lines.append("    _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)")
             lines.append("    if _failed:")
             lines.append("        return _failed")
@@ -343,7 +385,9 @@ class GeneratedModule:
             first_part, replacements = self._split_for_guard(replacements, guard)
             for sym, sub in first_part:
                 lines.append(f"        {sym} = {printer.doprint(sub)}")
-            lines.append(f"        if not ({printer.doprint(guard)}):")
+            finite = f"math.isfinite({_sum_of(inputs)})"
+            lines.append(f"        if not {finite}:" if guard == sympy.true else
+                         f"        if not ({finite} and {printer.doprint(guard)}):")
             lines.append("            _failed += 1")
             lines.append("            continue")
         for sym, sub in replacements:

@@ -14,7 +14,8 @@ from rigidmotion import _backend
 from rigidmotion._generated import euler_parameters as _gen
 from rigidmotion._validate import as_array, require_nonzero
 
-__all__ = ["dcm_from_quat", "quat_from_dcm", "rotation_matrix_from_quat"]
+__all__ = ["dcm_from_quat", "quat_from_dcm", "quat_from_rotation_matrix",
+           "rotation_matrix_from_quat", "rotvec_from_rotation_matrix"]
 
 # The four branches of (2.92)-(2.95), in the order of the pivots 4 q_0^2, ..., 4 q_3^2.
 _BRANCHES = ("quat_from_dcm_branch0", "quat_from_dcm_branch1", "quat_from_dcm_branch2",
@@ -25,14 +26,18 @@ _ZERO_Q = "zero norm (a rotation needs a non-zero quaternion)"
 
 
 def _matrix_of_quat(kernel, q, out, func):
-    """Validate ``q`` (..., 4) and evaluate ``kernel`` on the normalised quaternions.
+    """Validate ``q`` (..., 4) and evaluate the normalising ``kernel`` (eq. ep-R-fused).
 
-    Chunk by chunk: each chunk is normalised (dividing by the largest magnitude first where
-    the sum of squares could underflow or overflow, so tiny or huge but non-zero quaternions
-    are normalised correctly) and turned into matrices while it is in cache.
+    One guarded pass: the kernel divides by ``q.q`` inside the closed form. If any item has
+    ``q.q`` outside [1e-280, 1e290] (zero, tiny or huge quaternions), the careful path runs
+    instead, chunk by chunk: each chunk is normalised (dividing by the largest magnitude first
+    where the sum of squares could underflow or overflow) and the same kernel, whose guard the
+    unit rows pass, turns it into matrices; a zero quaternion raises.
     """
     q = as_array(q, "q", func, (4,))
     out = _backend.check_out(out, q.shape[:-1] + (3, 3), func)
+    if not _backend.run_guarded(kernel, q, out):
+        return out
     flat_q = q.reshape((-1, 4))
     flat = _backend.flat_out(out, 2)
     zeros = 0
@@ -40,7 +45,7 @@ def _matrix_of_quat(kernel, q, out, func):
         unit, zero = _backend.unit_rows(flat_q[part])
         zeros += 0 if zero is None else int(np.count_nonzero(zero))
         if not zeros:
-            _backend.run(kernel, unit, flat[part])
+            _backend.run_guarded(kernel, unit, flat[part])   # |unit| = 1: inside the guard
     if zeros:
         require_nonzero(np.zeros(zeros), "q", func, _ZERO_Q)
     return _backend.copy_back(flat, out)
@@ -162,17 +167,20 @@ def quat_from_dcm(C, *, out=None):
     The entries of :math:`C_{ba}` determine every product :math:`4 q_i q_j` linearly
     (notes eq. 2.91), which gives the four formulas (2.92)–(2.95). Formula :math:`i` divides
     by :math:`4 q_i` and is singular where :math:`q_i = 0`. For each matrix this function
-    computes the four pivots of (2.96),
+    takes the four pivots of (2.96),
 
     .. math::
 
         4 q_0^2 = 1 + C_{11} + C_{22} + C_{33}, \quad
         4 q_1^2 = 1 + C_{11} - C_{22} - C_{33}, \quad \ldots,
 
-    and evaluates only the formula of the largest one. The pivots sum to 4, so the largest is
-    at least 1 and the divisor :math:`4 |q_i|` at least 2: the result is accurate to machine
-    precision for every rotation. Of the two quaternions ``q`` and ``-q`` of a rotation, the
-    one with ``w >= 0`` is returned.
+    and uses the formula of the largest one, :math:`b`: its result is proportional to column
+    :math:`b` of :math:`K = 4 q q^T`, so it is computed in one pass as that column divided by
+    its norm (see :func:`quat_from_rotation_matrix`). The pivots sum to 4, so the largest is
+    at least 1 and the result is accurate to machine precision for every rotation. Of the two
+    quaternions ``q`` and ``-q`` of a rotation, the one with ``w >= 0`` is returned. Matrices
+    with huge entries, where the squared norm of the column could overflow, take the branch
+    path (pivots, then each formula on its items, then a normalisation).
 
     Parameters
     ----------
@@ -199,7 +207,7 @@ def quat_from_dcm(C, *, out=None):
     See Also
     --------
     dcm_from_quat : the inverse map.
-    rotation_matrix_from_quat : for an active matrix ``R``, use ``quat_from_dcm(R.T)``.
+    quat_from_rotation_matrix : the same for an active matrix ``R = C^T``.
 
     Examples
     --------
@@ -213,11 +221,143 @@ def quat_from_dcm(C, *, out=None):
     """
     C = as_array(C, "C", "quat_from_dcm", (3, 3))
     out = _backend.check_out(out, C.shape[:-2] + (4,), "quat_from_dcm")
+    if not _backend.run_guarded(_gen.quat_from_dcm, C, out):
+        return out
+    return _quat_by_branches(C, out)
+
+
+def _quat_by_branches(C, out):
+    """The branch path of Shepperd's method, for matrices the fused kernel refuses.
+
+    Pivots first, then each formula (2.92)-(2.95) on the items whose largest pivot it has, then
+    a normalisation; valid for every finite matrix (huge entries included).
+    """
     flat_C = C.reshape((-1, 3, 3))
     flat = _backend.flat_out(out, 1)
     for part in _backend.chunks(flat_C.shape[0]):
         _quat_from_dcm_chunk(flat_C[part], flat[part])
     return _backend.copy_back(flat, out)
+
+
+def quat_from_rotation_matrix(R, *, out=None):
+    r"""Unit quaternion of an active rotation matrix :math:`R_{ba}`, by Shepperd's method.
+
+    The same as :func:`quat_from_dcm` applied to :math:`C_{ba} = R_{ba}^T`, in one pass: the
+    symmetric matrix :math:`K = 4 q q^T` is linear in the entries of ``R`` (notes eq. 2.91 with
+    :math:`C = R^T`), its diagonal holds the pivots (2.96), and with :math:`b` the largest
+    pivot the column :math:`n = K e_b = 4 q_b q` gives
+
+    .. math::
+
+        q = \sigma \frac{n}{|n|}, \qquad \sigma = -1 \text{ if } n_0 < 0 \text{ else } 1,
+
+    the quaternion with ``w >= 0`` (the largest pivot is at least 1, so :math:`|n| \ge 1`).
+
+    Parameters
+    ----------
+    R : array-like, shape (..., 3, 3)
+        Active rotation matrices (``b = R @ a``), assumed orthonormal with determinant +1. For
+        any other matrix the result is a unit quaternion, the normalised output of the formula
+        with the largest pivot, not in general that of the nearest rotation.
+    out : ndarray, shape (..., 4), optional
+        Preallocated float64 array of exactly the result's shape to write into (it is
+        returned); a wrong shape or dtype raises ValueError.
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+        Unit quaternions, Hamilton convention, scalar first ``[w, x, y, z]``, with ``w >= 0``,
+        such that ``rotation_matrix_from_quat(quat_from_rotation_matrix(R))`` is ``R``.
+
+    Raises
+    ------
+    ValueError
+        If ``R`` does not have shape (..., 3, 3) or holds NaN or infinite values.
+
+    See Also
+    --------
+    quat_from_dcm : the same for the passive matrix :math:`C_{ba} = R_{ba}^T`.
+    rotation_matrix_from_quat : the inverse map.
+    rotvec_from_rotation_matrix : the rotation vector of ``R``.
+
+    Examples
+    --------
+    A third of a turn about :math:`(1, 1, 1)`, x to y to z:
+
+    >>> quat_from_rotation_matrix([[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
+    array([0.5, 0.5, 0.5, 0.5])
+    """
+    R = as_array(R, "R", "quat_from_rotation_matrix", (3, 3))
+    out = _backend.check_out(out, R.shape[:-2] + (4,), "quat_from_rotation_matrix")
+    if not _backend.run_guarded(_gen.quat_from_rotation_matrix, R, out):
+        return out
+    return _quat_by_branches(np.swapaxes(R, -1, -2), out)
+
+
+def rotvec_from_rotation_matrix(R, *, out=None):
+    r"""Rotation vector :math:`r = \Phi e` of an active rotation matrix, angle in :math:`[0, \pi]`.
+
+    From the column :math:`n = K e_b` of Shepperd's method (see
+    :func:`quat_from_rotation_matrix`; notes eq. (2.91)–(2.96)), with
+    :math:`\mathbf n = [n_1, n_2, n_3]`, the half angle
+    :math:`h = \operatorname{atan2}(|\mathbf n|, |n_0|)` and
+
+    .. math::
+
+        r = \frac{2 \sigma \mathbf n}{|n| \operatorname{sinc} h}
+          = 2 h \frac{\mathbf q}{|\mathbf q|} , \qquad
+        \operatorname{sinc} h = \frac{\sin h}{h} ,
+
+    which is :math:`\Phi e` for :math:`q = [\cos\frac{\Phi}{2}, e \sin\frac{\Phi}{2}]`
+    (notes eq. (2.78)) with :math:`q_0 \ge 0`. The sinc form has no small divisor: it is exact
+    at :math:`\Phi = 0` and accurate near :math:`\pi`, where the largest pivot is a vector
+    component. At :math:`\Phi = \pi` both :math:`r` and :math:`-r` are valid; one of them is
+    returned. ``R @ a`` turns ``a`` by :math:`\Phi = |r|` about :math:`e = r / |r|`
+    (right-handed).
+
+    Parameters
+    ----------
+    R : array-like, shape (..., 3, 3)
+        Active rotation matrices (``b = R @ a``), assumed orthonormal with determinant +1. For
+        any other matrix the result is the rotation vector of the unit quaternion that
+        :func:`quat_from_rotation_matrix` returns.
+    out : ndarray, shape (..., 3), optional
+        Preallocated float64 array of exactly the result's shape to write into (it is
+        returned); a wrong shape or dtype raises ValueError.
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+        Rotation vectors :math:`\Phi e` with :math:`0 \le \Phi \le \pi`.
+
+    Raises
+    ------
+    ValueError
+        If ``R`` does not have shape (..., 3, 3) or holds NaN or infinite values.
+
+    See Also
+    --------
+    quat_from_rotation_matrix : the unit quaternion of ``R``.
+    rigidmotion.axis_angle.axis_angle_from_dcm : axis and angle of a passive matrix.
+
+    Examples
+    --------
+    A half turn about z:
+
+    >>> rotvec_from_rotation_matrix([[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]])
+    array([0.        , 0.        , 3.14159265])
+    """
+    R = as_array(R, "R", "rotvec_from_rotation_matrix", (3, 3))
+    out = _backend.check_out(out, R.shape[:-2] + (3,), "rotvec_from_rotation_matrix")
+    if not _backend.run_guarded(_gen.rotvec_from_rotation_matrix, R, out):
+        return out
+    # Refused (huge entries): the unit quaternion by the branch path, then its matrix, which
+    # the kernel accepts; a rotation matrix built from q has the same rotation vector.
+    q = _quat_by_branches(np.swapaxes(R, -1, -2), np.empty(R.shape[:-2] + (4,)))
+    unit = rotation_matrix_from_quat(q)
+    failed = _backend.run_guarded(_gen.rotvec_from_rotation_matrix, unit, out)
+    assert not failed, "a matrix of a unit quaternion is inside the guard"
+    return out
 
 
 def _quat_from_dcm_chunk(C, q):

@@ -79,13 +79,19 @@ def quat_mul(p, q, *, out=None):
     >>> quat_mul([1.0, 2.0, 3.0, 4.0], [5.0, 6.0, 7.0, 8.0])
     array([-60.,  12.,  30.,  24.])
     """
-    p = as_array(p, "p", "quat_mul", (4,))
-    q = as_array(q, "q", "quat_mul", (4,))
+    # NaN and infinity are checked by the guarded kernel in its one pass over the data; only
+    # if it refuses an item are the inputs checked again here, which raises for them.
+    p = as_array(p, "p", "quat_mul", (4,), finite=False)
+    q = as_array(q, "q", "quat_mul", (4,), finite=False)
     shape = q.shape[:-1]
     if p.shape[:-1] != shape:  # (equal batch shapes need no broadcasting)
         shape = batch_shape("quat_mul", p=(p, 1), q=(q, 1))
     out = _backend.check_out(out, shape + (4,), "quat_mul")
-    return _backend.run(_gen.quat_mul, p, q, out)
+    if _backend.run_guarded(_gen.quat_mul_checked, p, q, out):
+        as_array(p, "p", "quat_mul", (4,))
+        as_array(q, "q", "quat_mul", (4,))
+        _backend.run(_gen.quat_mul, p, q, out)  # finite, but the guard's sum overflowed
+    return out
 
 
 def quat_conj(q):

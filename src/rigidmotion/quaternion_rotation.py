@@ -182,15 +182,17 @@ def quat_rotate(q, v, *, out=None):
     :math:`q\,[0, \mathbf{v}]\,q^*` is, for a unit quaternion,
     :math:`\mathbf{v} + 2w\,\mathbf{q}_v\times\mathbf{v}
     + 2\,\mathbf{q}_v\times(\mathbf{q}_v\times\mathbf{v})` (derived in the chapter), evaluated
-    here with two cross products. The rotation is active: it turns ``v`` within one frame, by
-    the angle of ``q`` right-handed about its axis, and equals the Rodrigues formula. ``q`` and
-    ``-q`` give the same result.
+    with two cross products; for any other ``q`` the normalisation is folded into the same
+    formula, :math:`\mathbf{b} = \mathbf{v} + (w\,\mathbf{t} + \mathbf{q}_v \times
+    \mathbf{t}) / (q \cdot q)`, so that a batch takes one pass. The rotation is active: it
+    turns ``v`` within one frame, by the angle of ``q`` right-handed about its axis, and equals
+    the Rodrigues formula. ``q`` and ``-q`` give the same result.
 
     Parameters
     ----------
     q : array-like, shape (..., 4)
-        Quaternion ``[w, x, y, z]`` (scalar first). It need not be a unit quaternion: it is
-        normalised first. It must not be zero.
+        Quaternion ``[w, x, y, z]`` (scalar first). It need not be a unit quaternion: the
+        result is that of ``q / |q|``. It must not be zero.
     v : array-like, shape (..., 3)
         Vectors to rotate.
     out : ndarray, shape (..., 3), optional
@@ -228,23 +230,33 @@ def quat_rotate(q, v, *, out=None):
     ValueError: quat_rotate: argument 'q' has 1 item(s) with zero norm (it defines no rotation)
     """
     func = "quat_rotate"
-    q = as_array(q, "q", func, (4,))
-    v = as_array(v, "v", func, (3,))
+    # NaN and infinity are checked by the guarded kernel in its one pass (see below)
+    q = as_array(q, "q", func, (4,), finite=False)
+    v = as_array(v, "v", func, (3,), finite=False)
     shape = v.shape[:-1]
     if q.shape[:-1] != shape:  # (equal batch shapes need no broadcasting)
         shape = batch_shape(func, q=(q, 1), v=(v, 1))
     out = _backend.check_out(out, shape + (3,), func)
+    if np.may_share_memory(out, v) or np.may_share_memory(out, q):
+        # the careful path below reads the inputs after the guarded kernel has written out
+        q, v = np.array(q), np.array(v)
+    # One pass: q.q, the guard and the normalised closed form in one kernel. It refuses the
+    # batch only if some q.q lies outside [1e-280, 1e290] (zero, or extreme magnitudes).
+    if not _backend.run_guarded(_gen.quat_rotate, q, v, out):
+        return out
+    q = as_array(q, "q", func, (4,))   # refused: raises for a NaN or an infinity
+    v = as_array(v, "v", func, (3,))
     n = math.prod(shape)
     flat_q = _backend.flat(q, shape, n, 1)
     flat_v = _backend.flat(v, shape, n, 1)
     flat = _backend.flat_out(out, 1)
     zeros = 0
     for part in _backend.chunks(n):
-        # Normalise one chunk of quaternions while it is in cache, then rotate.
+        # Normalise one chunk of quaternions (rescaling extreme ones), then rotate.
         unit, zero = _backend.unit_rows(flat_q[part])
         zeros += 0 if zero is None else int(np.count_nonzero(zero))
         if not zeros:
-            _backend.run(_gen.quat_rotate, unit, flat_v[part], flat[part])
+            _backend.run(_gen.quat_rotate_unit, unit, flat_v[part], flat[part])
     if zeros:
         require_nonzero(np.zeros(zeros), "q", func, "zero norm (it defines no rotation)")
     return _backend.copy_back(flat, out)

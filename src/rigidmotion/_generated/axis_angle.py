@@ -11,7 +11,7 @@ modules of :mod:`rigidmotion`.
 
 import numpy
 
-__all__ = ["rotation_matrix_from_axis_angle", "dcm_from_axis_angle", "axis_angle_terms"]
+__all__ = ["rotation_matrix_from_axis_angle", "dcm_from_axis_angle", "axis_angle_terms", "rotation_matrix_from_rotvec"]
 
 
 def rotation_matrix_from_axis_angle(e, phi, out_R):
@@ -123,3 +123,48 @@ def axis_angle_terms(C, out_sin_axis, out_cos_angle, out_sym):
     out_sym[..., 2, 1] = x13
     out_sym[..., 2, 2] = -x10 - x5 + 1/2
     return out_sin_axis, out_cos_angle, out_sym
+
+
+def rotation_matrix_from_rotvec(r, out_R):
+    """Active rotation matrix R_ba of the rotation vector r = Phi e (e = r/|r|, Phi = |r|). Notes eq. (2.31)-(2.33).
+
+    r : array, shape (..., 3)
+    out_R : array, shape (..., 3, 3)
+
+    Guard: the sum of the inputs is finite, and r_0**2 + r_1**2 + r_2**2 <= 1.0e+290
+    Returns the number of items where the guard fails (0: every output
+    is written; otherwise the outputs are not valid).
+    """
+    r_0 = r[..., 0]
+    r_1 = r[..., 1]
+    r_2 = r[..., 2]
+    with numpy.errstate(over="ignore", invalid="ignore"):
+        x0 = r_1**2
+        x1 = r_2**2
+        x2 = x0 + x1
+        x3 = r_0**2
+        x4 = x2 + x3
+        _valid = numpy.logical_and(numpy.isfinite(r_0 + r_1 + r_2), numpy.less_equal(x4, 1.0e+290))
+    _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
+    if _failed:
+        return _failed
+    x5 = numpy.sqrt(x4)
+    x6 = numpy.sinc((1/2)*x5/numpy.pi)**2
+    x7 = (1/2)*x6
+    x8 = numpy.sinc(x5/numpy.pi)
+    x9 = r_2*x8
+    x10 = r_0*x7
+    x11 = r_1*x10
+    x12 = r_1*x8
+    x13 = r_2*x10
+    x14 = r_0*x8
+    out_R[..., 0, 0] = -x2*x7 + 1
+    out_R[..., 0, 1] = x11 - x9
+    out_R[..., 0, 2] = x12 + x13
+    out_R[..., 1, 0] = x11 + x9
+    out_R[..., 1, 1] = x7*(-x1 - x3) + 1
+    out_R[..., 1, 2] = (1/2)*r_1*r_2*x6 - x14
+    out_R[..., 2, 0] = -x12 + x13
+    out_R[..., 2, 1] = r_1*r_2*x7 + x14
+    out_R[..., 2, 2] = x7*(-x0 - x3) + 1
+    return 0

@@ -11,7 +11,7 @@ modules of :mod:`rigidmotion`.
 
 import numpy
 
-__all__ = ["quat_mul", "quat_conj", "quat_norm", "quat_inv", "quat_left", "quat_right"]
+__all__ = ["quat_mul", "quat_mul_checked", "quat_conj", "quat_norm", "quat_inv", "quat_left", "quat_right"]
 
 
 def quat_mul(p, q, out_pq):
@@ -34,6 +34,37 @@ def quat_mul(p, q, out_pq):
     out_pq[..., 2] = p_0*q_2 - p_1*q_3 + p_2*q_0 + p_3*q_1
     out_pq[..., 3] = p_0*q_3 + p_1*q_2 - p_2*q_1 + p_3*q_0
     return out_pq
+
+
+def quat_mul_checked(p, q, out_pq):
+    """Hamilton product pq of two quaternions, refusing items with a NaN or an infinity. Notes eq. (2.58), (2.62).
+
+    p : array, shape (..., 4)
+    q : array, shape (..., 4)
+    out_pq : array, shape (..., 4)
+
+    Guard: the sum of the inputs is finite.
+    Returns the number of items where the guard fails (0: every output
+    is written; otherwise the outputs are not valid).
+    """
+    p_0 = p[..., 0]
+    p_1 = p[..., 1]
+    p_2 = p[..., 2]
+    p_3 = p[..., 3]
+    q_0 = q[..., 0]
+    q_1 = q[..., 1]
+    q_2 = q[..., 2]
+    q_3 = q[..., 3]
+    with numpy.errstate(over="ignore", invalid="ignore"):
+        _valid = numpy.isfinite(p_0 + p_1 + p_2 + p_3 + q_0 + q_1 + q_2 + q_3)
+    _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
+    if _failed:
+        return _failed
+    out_pq[..., 0] = p_0*q_0 - p_1*q_1 - p_2*q_2 - p_3*q_3
+    out_pq[..., 1] = p_0*q_1 + p_1*q_0 + p_2*q_3 - p_3*q_2
+    out_pq[..., 2] = p_0*q_2 - p_1*q_3 + p_2*q_0 + p_3*q_1
+    out_pq[..., 3] = p_0*q_3 + p_1*q_2 - p_2*q_1 + p_3*q_0
+    return 0
 
 
 def quat_conj(q, out_q_conj):

@@ -11,7 +11,7 @@ modules of :mod:`rigidmotion`.
 
 import numpy
 
-__all__ = ["quat_from_axis_angle", "axis_angle_from_quat", "quat_rotate"]
+__all__ = ["quat_from_axis_angle", "axis_angle_from_quat", "quat_rotate", "quat_rotate_unit"]
 
 
 def quat_from_axis_angle(axis, angle, out_q):
@@ -55,6 +55,42 @@ def axis_angle_from_quat(q, out_axis, out_angle):
 
 
 def quat_rotate(q, v, out_v):
+    """Vector part of q v q^-1 for any quaternion q, as v + (w t + q_v x t)/(q.q), t = 2 q_v x v. Notes eq. (2.78), (2.80).
+
+    q : array, shape (..., 4)
+    v : array, shape (..., 3)
+    out_v : array, shape (..., 3)
+
+    Guard: the sum of the inputs is finite, and (q_0**2 + q_1**2 + q_2**2 + q_3**2 >= 1.0e-280) & (q_0**2 + q_1**2 + q_2**2 + q_3**2 <= 1.0e+290)
+    Returns the number of items where the guard fails (0: every output
+    is written; otherwise the outputs are not valid).
+    """
+    q_0 = q[..., 0]
+    q_1 = q[..., 1]
+    q_2 = q[..., 2]
+    q_3 = q[..., 3]
+    v_0 = v[..., 0]
+    v_1 = v[..., 1]
+    v_2 = v[..., 2]
+    with numpy.errstate(over="ignore", invalid="ignore"):
+        x0 = q_0**2 + q_1**2 + q_2**2 + q_3**2
+        _valid = numpy.logical_and(numpy.isfinite(q_0 + q_1 + q_2 + q_3 + v_0 + v_1 + v_2), numpy.logical_and.reduce((numpy.greater_equal(x0, 1.0e-280),numpy.less_equal(x0, 1.0e+290))))
+    _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
+    if _failed:
+        return _failed
+    x1 = x0**(-1.0)
+    x2 = 2*q_2
+    x3 = 2*v_1
+    x4 = -q_3*x3 + v_2*x2
+    x5 = q_1*x3 - v_0*x2
+    x6 = -2*q_1*v_2 + 2*q_3*v_0
+    out_v[..., 0] = v_0 + x1*(q_0*x4 + q_2*x5 - q_3*x6)
+    out_v[..., 1] = v_1 + x1*(q_0*x6 - q_1*x5 + q_3*x4)
+    out_v[..., 2] = v_2 + x1*(q_0*x5 + q_1*x6 - q_2*x4)
+    return 0
+
+
+def quat_rotate_unit(q, v, out_v):
     """Vector part of q v q* for a unit quaternion q, as v + w t + q_v x t, t = 2 q_v x v. Notes eq. (2.78), (2.80).
 
     q : array, shape (..., 4)

@@ -12,7 +12,7 @@ functions with ``numba.njit(cache=True, error_model="numpy")`` when numba is ins
 
 import math
 
-__all__ = ["rotation_matrix_from_axis_angle", "dcm_from_axis_angle", "axis_angle_terms"]
+__all__ = ["rotation_matrix_from_axis_angle", "dcm_from_axis_angle", "axis_angle_terms", "rotation_matrix_from_rotvec"]
 
 
 def rotation_matrix_from_axis_angle(e, phi_all, out_R):
@@ -127,3 +127,48 @@ def axis_angle_terms(C, out_sin_axis, out_cos_angle, out_sym):
         out_sym[_i, 2, 1] = x13
         out_sym[_i, 2, 2] = -x10 - x5 + 1/2
     return out_sin_axis, out_cos_angle, out_sym
+
+
+def rotation_matrix_from_rotvec(r, out_R):
+    """Active rotation matrix R_ba of the rotation vector r = Phi e (e = r/|r|, Phi = |r|). Notes eq. (2.31)-(2.33).
+
+    r : array, shape (..., 3)
+    out_R : array, shape (..., 3, 3)
+
+    Guard: the sum of the inputs is finite, and r_0**2 + r_1**2 + r_2**2 <= 1.0e+290
+    Returns the number of items where the guard fails (0: every output
+    is written; otherwise the outputs are not valid).
+    """
+    _failed = 0
+    for _i in range(out_R.shape[0]):
+        r_0 = r[_i, 0]
+        r_1 = r[_i, 1]
+        r_2 = r[_i, 2]
+        x0 = r_1**2
+        x1 = r_2**2
+        x2 = x0 + x1
+        x3 = r_0**2
+        x4 = x2 + x3
+        if not (math.isfinite(r_0 + r_1 + r_2) and (x4 <= 1.0e+290)):
+            _failed += 1
+            continue
+        x5 = math.sqrt(x4)
+        x6 = (math.sin((1/2)*x5)/((1/2)*x5) if ((1/2)*x5) != 0 else 1.0)**2
+        x7 = (1/2)*x6
+        x8 = (math.sin(x5)/(x5) if (x5) != 0 else 1.0)
+        x9 = r_2*x8
+        x10 = r_0*x7
+        x11 = r_1*x10
+        x12 = r_1*x8
+        x13 = r_2*x10
+        x14 = r_0*x8
+        out_R[_i, 0, 0] = -x2*x7 + 1
+        out_R[_i, 0, 1] = x11 - x9
+        out_R[_i, 0, 2] = x12 + x13
+        out_R[_i, 1, 0] = x11 + x9
+        out_R[_i, 1, 1] = x7*(-x1 - x3) + 1
+        out_R[_i, 1, 2] = (1/2)*r_1*r_2*x6 - x14
+        out_R[_i, 2, 0] = -x12 + x13
+        out_R[_i, 2, 1] = r_1*r_2*x7 + x14
+        out_R[_i, 2, 2] = x7*(-x0 - x3) + 1
+    return _failed

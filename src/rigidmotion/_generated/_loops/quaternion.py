@@ -12,7 +12,7 @@ functions with ``numba.njit(cache=True, error_model="numpy")`` when numba is ins
 
 import math
 
-__all__ = ["quat_mul", "quat_conj", "quat_norm", "quat_inv", "quat_left", "quat_right"]
+__all__ = ["quat_mul", "quat_mul_checked", "quat_conj", "quat_norm", "quat_inv", "quat_left", "quat_right"]
 
 
 def quat_mul(p, q, out_pq):
@@ -36,6 +36,37 @@ def quat_mul(p, q, out_pq):
         out_pq[_i, 2] = p_0*q_2 - p_1*q_3 + p_2*q_0 + p_3*q_1
         out_pq[_i, 3] = p_0*q_3 + p_1*q_2 - p_2*q_1 + p_3*q_0
     return out_pq
+
+
+def quat_mul_checked(p, q, out_pq):
+    """Hamilton product pq of two quaternions, refusing items with a NaN or an infinity. Notes eq. (2.58), (2.62).
+
+    p : array, shape (..., 4)
+    q : array, shape (..., 4)
+    out_pq : array, shape (..., 4)
+
+    Guard: the sum of the inputs is finite.
+    Returns the number of items where the guard fails (0: every output
+    is written; otherwise the outputs are not valid).
+    """
+    _failed = 0
+    for _i in range(out_pq.shape[0]):
+        p_0 = p[_i, 0]
+        p_1 = p[_i, 1]
+        p_2 = p[_i, 2]
+        p_3 = p[_i, 3]
+        q_0 = q[_i, 0]
+        q_1 = q[_i, 1]
+        q_2 = q[_i, 2]
+        q_3 = q[_i, 3]
+        if not math.isfinite(p_0 + p_1 + p_2 + p_3 + q_0 + q_1 + q_2 + q_3):
+            _failed += 1
+            continue
+        out_pq[_i, 0] = p_0*q_0 - p_1*q_1 - p_2*q_2 - p_3*q_3
+        out_pq[_i, 1] = p_0*q_1 + p_1*q_0 + p_2*q_3 - p_3*q_2
+        out_pq[_i, 2] = p_0*q_2 - p_1*q_3 + p_2*q_0 + p_3*q_1
+        out_pq[_i, 3] = p_0*q_3 + p_1*q_2 - p_2*q_1 + p_3*q_0
+    return _failed
 
 
 def quat_conj(q, out_q_conj):

@@ -12,7 +12,7 @@ functions with ``numba.njit(cache=True, error_model="numpy")`` when numba is ins
 
 import math
 
-__all__ = ["quat_from_axis_angle", "axis_angle_from_quat", "quat_rotate"]
+__all__ = ["quat_from_axis_angle", "axis_angle_from_quat", "quat_rotate", "quat_rotate_unit"]
 
 
 def quat_from_axis_angle(axis, angle_all, out_q):
@@ -58,6 +58,42 @@ def axis_angle_from_quat(q, out_axis, out_angle):
 
 
 def quat_rotate(q, v, out_v):
+    """Vector part of q v q^-1 for any quaternion q, as v + (w t + q_v x t)/(q.q), t = 2 q_v x v. Notes eq. (2.78), (2.80).
+
+    q : array, shape (..., 4)
+    v : array, shape (..., 3)
+    out_v : array, shape (..., 3)
+
+    Guard: the sum of the inputs is finite, and (q_0**2 + q_1**2 + q_2**2 + q_3**2 >= 1.0e-280) & (q_0**2 + q_1**2 + q_2**2 + q_3**2 <= 1.0e+290)
+    Returns the number of items where the guard fails (0: every output
+    is written; otherwise the outputs are not valid).
+    """
+    _failed = 0
+    for _i in range(out_v.shape[0]):
+        q_0 = q[_i, 0]
+        q_1 = q[_i, 1]
+        q_2 = q[_i, 2]
+        q_3 = q[_i, 3]
+        v_0 = v[_i, 0]
+        v_1 = v[_i, 1]
+        v_2 = v[_i, 2]
+        x0 = q_0**2 + q_1**2 + q_2**2 + q_3**2
+        if not (math.isfinite(q_0 + q_1 + q_2 + q_3 + v_0 + v_1 + v_2) and (x0 >= 1.0e-280) and (x0 <= 1.0e+290)):
+            _failed += 1
+            continue
+        x1 = 1/x0
+        x2 = 2*q_2
+        x3 = 2*v_1
+        x4 = -q_3*x3 + v_2*x2
+        x5 = q_1*x3 - v_0*x2
+        x6 = -2*q_1*v_2 + 2*q_3*v_0
+        out_v[_i, 0] = v_0 + x1*(q_0*x4 + q_2*x5 - q_3*x6)
+        out_v[_i, 1] = v_1 + x1*(q_0*x6 - q_1*x5 + q_3*x4)
+        out_v[_i, 2] = v_2 + x1*(q_0*x5 + q_1*x6 - q_2*x4)
+    return _failed
+
+
+def quat_rotate_unit(q, v, out_v):
     """Vector part of q v q* for a unit quaternion q, as v + w t + q_v x t, t = 2 q_v x v. Notes eq. (2.78), (2.80).
 
     q : array, shape (..., 4)
