@@ -298,4 +298,5 @@ def compile_lines(results: dict) -> list[str]:
             f"{data['empty_cache_first_calls_s']:.1f} s",
             f"the same with numba's on-disk cache (a second process): "
             f"{data['cached_first_calls_s']:.2f} s",
-            f"import rigidmotion in that process: {fmt_time(data['import_rigidmotion_s'])}"]
+            f"importing numpy and rigidmotion in that process: "
+            f"{fmt_time(data['import_rigidmotion_s'])}"]
