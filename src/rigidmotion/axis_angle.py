@@ -194,9 +194,7 @@ def rotation_matrix_from_rotvec(r, *, out=None):
     for part in _backend.chunks(flat_r.shape[0]):
         rp = flat_r[part]
         angle = _norm(rp)
-        axis = np.empty_like(rp)
-        axis[...] = _X_AXIS                      # any axis at angle 0
-        np.divide(rp, angle[:, None], out=axis, where=(angle != 0.0)[:, None])
+        axis, _ = _backend.unit_axes(rp, angle)  # r = 0 only at angle 0: [1, 0, 0] there
         _backend.run(_gen.rotation_matrix_from_axis_angle, axis, angle, flat[part])
     return _backend.copy_back(flat, out)
 
