@@ -393,7 +393,7 @@ def test_the_drift_check_covers_the_loop_files(tmp_path, monkeypatch):
     monkeypatch.setenv("RIGIDMOTION_EXPORT", "1")
     assert module().export() == "src/rigidmotion/_generated/demo.py: 1 kernels written"
     loop_file = tmp_path / "_loops" / "demo.py"
-    assert "for _i in range(out_b.shape[0]):" in loop_file.read_text()
+    assert "for _i in prange(out_b.shape[0]):" in loop_file.read_text()
     monkeypatch.delenv("RIGIDMOTION_EXPORT")
     assert module().export().endswith("1 kernels match the committed file")
     loop_file.write_text(loop_file.read_text().replace("math.cos(t)", "-math.cos(t)"))
@@ -402,3 +402,44 @@ def test_the_drift_check_covers_the_loop_files(tmp_path, monkeypatch):
     loop_file.unlink()
     with pytest.raises(codegen.GeneratedCodeDrift, match=r"_loops/demo\.py differs(.|\n)*@@ -0,0 "):
         module().export()
+
+
+def _guarded_kernels():
+    return [(n, k) for n, k in _kernels() if _backend._spec(k)[2]]
+
+
+@needs_numba
+@pytest.mark.parametrize("kernel", [k for _, k in _guarded_kernels()],
+                         ids=[n for n, _ in _guarded_kernels()])
+def test_the_parallel_loop_computes_and_counts_what_the_serial_loop_does(kernel):
+    """The parallel compilation of a guarded loop: the same outputs, the same refused count
+    (a sum reduced over the threads), on a batch with refused items spread through it."""
+    dims, n_in, _ = _backend._spec(kernel)
+    shapes = re.findall(r"^    (\w+) : array, shape \(([^)]*)\)$", kernel.__doc__, re.M)
+    rng = np.random.default_rng(12)
+    n = _backend.PARALLEL + 5
+    args = []
+    for _, spec in shapes:
+        item = tuple(int(d) for d in spec.replace("...", "").split(",") if d.strip())
+        args.append(rng.uniform(0.2, 0.9, size=(n,) + item))
+    bad = rng.choice(n, size=37, replace=False)
+    args[0][bad] = np.nan                               # refused by every guard
+    serial = [np.zeros_like(a) for a in args[n_in:]]
+    parallel = [np.zeros_like(a) for a in args[n_in:]]
+    assert _backend._compiled_variant(kernel)(*args[:n_in], *serial) == 37
+    assert _backend._parallel_variant(kernel)(*args[:n_in], *parallel) == 37
+    for a, b in zip(parallel, serial, strict=True):
+        np.testing.assert_array_equal(a, b)
+
+
+@needs_numba
+def test_a_large_batch_runs_serially_while_another_thread_runs_a_parallel_loop(use):
+    use("numba")
+    q = _quaternions(np.random.default_rng(5), _backend.PARALLEL * 2)
+    expected = rm.rotation_matrix_from_quat(q)
+    assert _backend._parallel_lock.acquire(blocking=False)
+    try:                                                # as if another thread held it
+        got = rm.rotation_matrix_from_quat(q)
+    finally:
+        _backend._parallel_lock.release()
+    np.testing.assert_array_equal(got, expected)

@@ -144,3 +144,52 @@ def test_a_guarded_kernel_counts_what_it_refuses_without_a_warning(tmp_path, mon
         bad[3] = q[3]
         assert kernel(bad, h, np.empty((6, 4)), np.empty(6)) == 2
     assert "Guard: the sum of the inputs is finite" in kernel.__doc__
+
+
+def _steps_module():
+    # A column chosen once by a Piecewise, then normalised: the chosen value is a step.
+    a, b = sp.Matrix(sp.symbols("a0:3", real=True)), sp.Matrix(sp.symbols("b0:3", real=True))
+    pick = a.dot(a) >= b.dot(b)
+    n = sp.Matrix(sp.symbols("n0:3", real=True))
+    n2 = sp.Symbol("n2_sum", real=True)
+    steps = {n[j]: sp.Piecewise((a[j], pick), (b[j], True)) for j in range(3)}
+    steps[n2] = n.dot(n)
+    m = codegen.GeneratedModule("steps", notebook="book/demo.ipynb", title="Steps demo.")
+    m.add("longer_unit", inputs={"a": a, "b": b}, outputs={"u": n / sp.sqrt(n2)},
+          equations="(0.3)", doc="Test kernel.", guard=sp.And(n2 >= 1e-280, n2 <= 1e290),
+          steps=steps)
+    return m
+
+
+@pytest.mark.parametrize("variant", ["numpy", "loop"])
+def test_steps_are_computed_once_and_used_by_outputs_and_guard(tmp_path, monkeypatch, variant):
+    monkeypatch.setenv("RIGIDMOTION_GENERATED_DIR", str(tmp_path))
+    monkeypatch.setenv("RIGIDMOTION_EXPORT", "1")
+    _steps_module().export()
+    path = tmp_path / ("steps.py" if variant == "numpy" else "_loops/steps.py")
+    source = path.read_text()
+    assert source.count("n2_sum = ") == 1              # one assignment of the step
+    assert "numpy.where" not in source.split("n2_sum = ")[1].split("\n")[0]
+    kernel = _load(path).longer_unit
+    rng = np.random.default_rng(4)
+    a, b = rng.normal(size=(7, 3)), rng.normal(size=(7, 3))
+    u = np.empty((7, 3))
+    assert kernel(a, b, u) == 0
+    longer = np.where((np.sum(a * a, -1) >= np.sum(b * b, -1))[:, None], a, b)
+    np.testing.assert_allclose(u, longer / np.linalg.norm(longer, axis=-1)[:, None], rtol=1e-15)
+    a[2], b[2] = 0.0, 0.0                              # both zero: the guard refuses it
+    assert kernel(a, b, np.empty((7, 3))) == 1
+
+
+def test_steps_must_be_new_symbols_used_in_order():
+    x, y = sp.symbols("x y", real=True)
+    m = codegen.GeneratedModule("bad", notebook="book/demo.ipynb", title="Bad.")
+    s, t = sp.symbols("s t", real=True)
+    with pytest.raises(ValueError, match="earlier steps: t"):
+        m.add("k", inputs={"x": x}, outputs={"o": s}, equations="(0)", doc="K.",
+              steps={s: t + x, t: x})
+    with pytest.raises(ValueError, match="must be a new symbol"):
+        m.add("k", inputs={"x": x}, outputs={"o": x}, equations="(0)", doc="K.",
+              steps={sp.Symbol("x7"): x})
+    with pytest.raises(ValueError, match="must be a new symbol"):
+        m.add("k", inputs={"x": x}, outputs={"o": x}, equations="(0)", doc="K.", steps={x: 2 * x})

@@ -13,7 +13,14 @@ printed by :mod:`rigidmotion.codegen` from the same sympy expressions:
     Python loop over a few items costs less than numpy's overhead per call.
 ``numba``
     ``rigidmotion._generated._loops.<module>``: one loop over the flattened batch, compiled
-    by ``numba.njit(cache=True)`` on first use and cached on disk.
+    by ``numba.njit(cache=True)`` on first use and cached on disk. A batch of at least
+    :data:`PARALLEL` items runs a second compilation of the same loop, with
+    ``parallel=True``, which spreads the items over numba's threads (as many as
+    ``numba.get_num_threads()``: ``NUMBA_NUM_THREADS=1`` or ``numba.set_num_threads(1)``
+    turns threads off). One parallel kernel runs at a time: a call from a second Python
+    thread meanwhile runs the serial loop, since numba's built-in ``workqueue`` threading
+    layer does not allow concurrent parallel calls. The results do not depend on the
+    number of threads: every item is computed by the same code on its own.
 
 The numba variant is used when numba is installed, unless the environment variable
 ``RIGIDMOTION_BACKEND`` is ``numpy`` (``numba`` forces it, and fails if numba is missing).
@@ -29,10 +36,12 @@ import importlib.util
 import math
 import os
 import re
+import threading
+import types
 
 import numpy as np
 
-__all__ = ["CHUNK", "backend", "check_out", "chunks", "copy_back", "flat", "flat_out", "run",
+__all__ = ["CHUNK", "PARALLEL", "backend", "check_out", "chunks", "copy_back", "flat", "flat_out", "run",
            "run_guarded", "set_backend", "unit_axes", "unit_rows", "warm_up"]
 
 #: Items per chunk on the numpy path. A chunk of one 3x3 matrix per item is 576 kB; with the
@@ -45,6 +54,8 @@ DIRECT = 256
 #: Options of the compiled loops: cached on disk; IEEE division (inf/nan, as numpy gives)
 #: instead of Python's ZeroDivisionError.
 NJIT_OPTIONS = {"cache": True, "error_model": "numpy", "nogil": True}
+#: From this many items on, the compiled path runs the parallel loop (if there are threads).
+PARALLEL = 4096
 
 _ENV = "RIGIDMOTION_BACKEND"
 _CHOICES = ("numpy", "numba")
@@ -56,6 +67,8 @@ _forced: list[str | None] = [None]     # set_backend() overrides the environment
 _specs: dict = {}                      # kernel -> (trailing ndims of each argument, n inputs)
 _loops: dict = {}                      # numpy kernel -> its loop variant, or None
 _compiled: dict = {}                   # numpy kernel -> its compiled loop variant, or None
+_parallel: dict = {}                   # numpy kernel -> its compiled parallel loop, or None
+_parallel_lock = threading.Lock()      # held while a parallel loop runs
 
 
 def _resolve() -> str:
@@ -135,6 +148,47 @@ def _compiled_variant(kernel):
     return loop
 
 
+def _parallel_variant(kernel):
+    """The loop variant compiled with ``parallel=True``, its ``prange`` bound to numba's.
+
+    A copy of the loop function whose globals bind ``prange`` to ``numba.prange``; its
+    qualified name ends in ``_parallel`` so that numba caches it apart from the serial loop.
+    """
+    try:
+        return _parallel[kernel]
+    except KeyError:
+        pass
+    loop = _loop_variant(kernel)
+    if loop is not None:
+        import numba
+
+        scope = dict(loop.__globals__, prange=numba.prange)
+        copy = types.FunctionType(loop.__code__, scope, loop.__name__, loop.__defaults__,
+                                  loop.__closure__)
+        copy.__qualname__ = loop.__qualname__ + "_parallel"
+        copy.__doc__ = loop.__doc__
+        copy.__module__ = loop.__module__
+        loop = numba.njit(parallel=True, **NJIT_OPTIONS)(copy)
+    _parallel[kernel] = loop
+    return loop
+
+
+def _threads() -> int:
+    import numba
+
+    return numba.get_num_threads()
+
+
+def _call_compiled(kernel, variant, args, n):
+    """Call the compiled loop, or its parallel variant for a large batch when possible."""
+    if n >= PARALLEL and _threads() > 1 and _parallel_lock.acquire(blocking=False):
+        try:
+            return _parallel_variant(kernel)(*args)
+        finally:
+            _parallel_lock.release()
+    return variant(*args)
+
+
 def flat(a: np.ndarray, batch: tuple[int, ...], n: int, trailing: int) -> np.ndarray:
     """``a`` broadcast to ``batch`` and reshaped to ``(n, *item_shape)`` (a view if possible)."""
     item = a.shape[a.ndim - trailing:]
@@ -205,16 +259,17 @@ def _evaluate(kernel, args, dims, n_in, guarded) -> int:
         if variant is not None:
             if len(batch) == 1 and _flat_already(args, dims, batch[0]):
                 # the common case (the public functions pass flattened chunks): no reshaping
-                return _count(variant(*args), guarded)
+                return _count(_call_compiled(kernel, variant, args, batch[0]), guarded)
             n = math.prod(batch)
             flat_ins = [_flat_c(a, batch, n, t) for a, t in zip(ins, dims, strict=False)]
             if all(o.flags.c_contiguous and o.flags.writeable for o in outs):
-                return _count(variant(*flat_ins, *(o.reshape((n,) + o.shape[o.ndim - t:])
-                                                   for o, t in zip(outs, dims[n_in:],
-                                                                   strict=True))), guarded)
+                flat_outs = [o.reshape((n,) + o.shape[o.ndim - t:])
+                             for o, t in zip(outs, dims[n_in:], strict=True)]
+                return _count(_call_compiled(kernel, variant, (*flat_ins, *flat_outs), n),
+                              guarded)
             tmp = [np.empty((n,) + o.shape[o.ndim - t:])
                    for o, t in zip(outs, dims[n_in:], strict=True)]
-            failed = _count(variant(*flat_ins, *tmp), guarded)
+            failed = _count(_call_compiled(kernel, variant, (*flat_ins, *tmp), n), guarded)
             for o, f in zip(outs, tmp, strict=True):
                 o[...] = f.reshape(o.shape)
             return failed
@@ -335,7 +390,8 @@ def copy_back(flat: np.ndarray, out: np.ndarray) -> np.ndarray:
 
 
 def warm_up() -> int:
-    """Compile (or load from numba's cache) every kernel now; return how many.
+    """Compile (or load from numba's cache) every kernel now, serial and parallel; return how
+    many kernels.
 
     Nothing to do on the numpy path. Useful before timing, or in a test session whose tests
     have deadlines: the first call of a kernel otherwise pays for importing numba and
@@ -355,8 +411,9 @@ def warm_up() -> int:
             shapes = [tuple(int(d) for d in s.replace("...", "").split(",") if d.strip())
                       for _, s in _SHAPE.findall(kernel.__doc__ or "")]
             if len(shapes) == len(dims):
-                (run_guarded if guarded else run)(kernel, *(np.full((1,) + s, 0.5)
-                                                            for s in shapes))
+                for n in (1, PARALLEL):
+                    (run_guarded if guarded else run)(kernel, *(np.full((n,) + s, 0.5)
+                                                                for s in shapes))
                 count += 1
     return count
 

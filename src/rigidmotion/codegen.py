@@ -29,6 +29,19 @@ evaluates the printed scalar expressions item by item, with :mod:`math` function
 only when the first kernel is called), and runs them uncompiled for a handful of items,
 where a Python loop beats numpy's per-call overhead. The drift check covers both files, so
 the compiled code can no more drift from the derivation than the numpy code can.
+The item loop is written ``for _i in prange(n)`` with ``prange = range`` in the module, so
+that the backend can also compile a parallel variant, with ``numba.prange``: each item reads
+its own inputs and writes its own outputs, and the only value shared between items is the
+count of refused items of a guarded kernel, a sum that numba reduces over the threads.
+
+Steps
+-----
+A kernel may name intermediate values, *steps*: ``steps={n_0: expr_0, n_1: expr_1}``, each
+computed once, in order, before the outputs, and used by later steps, the outputs and the
+guard through its symbol. This keeps a value that the derivation chose once (a column picked
+by a Piecewise, say) a single value in the printed code: sympy folds a power or a sum of a
+Piecewise into its branches, and its common-subexpression elimination cannot undo that. The
+expression of a kernel is that of its outputs with the steps substituted back.
 
 Guarded kernels
 ---------------
@@ -64,6 +77,7 @@ from __future__ import annotations
 import difflib
 import os
 import pathlib
+import re
 from dataclasses import dataclass
 
 import sympy
@@ -101,10 +115,14 @@ the same common-subexpression-eliminated scalar expressions as loops over a flat
 batch: every argument has its batch flattened into the first axis, all of the same
 length, followed by the trailing dimensions given in the docstrings.
 :mod:`rigidmotion._backend` flattens and broadcasts the arguments, and compiles these
-functions with ``numba.njit(cache=True, error_model="numpy")`` when numba is installed.
+functions with ``numba.njit(cache=True, error_model="numpy")`` when numba is installed,
+and for large batches also with ``parallel=True`` and ``prange`` bound to ``numba.prange``:
+every item is independent of the others, so the items may be spread over threads.
 """
 
 import math
+
+prange = range
 '''
 
 
@@ -182,6 +200,47 @@ class _LoopPrinter(PythonCodePrinter):
         arg = self._print(expr.args[0])
         return f"(math.sin({arg})/({arg}) if ({arg}) != 0 else 1.0)"
 
+    # Conditions as ``&`` and ``|`` of booleans instead of ``and`` and ``or``: every operand is
+    # evaluated (they are comparisons of values already computed) and no branch is taken, so a
+    # compiled loop has no branch to mispredict on random data.
+    def _print_And(self, expr):
+        return "(" + " & ".join(f"({self._print(a)})" for a in expr.args) + ")"
+
+    def _print_Or(self, expr):
+        return "(" + " | ".join(f"({self._print(a)})" for a in expr.args) + ")"
+
+
+def _is_plain_arithmetic(expr) -> bool:
+    """Sums and products of symbols, numbers and positive integer powers: nothing that can
+    raise or divide."""
+    if expr.is_Symbol or expr.is_Number:
+        return True
+    if isinstance(expr, sympy.Pow):
+        return (expr.exp.is_Integer and expr.exp > 0) and _is_plain_arithmetic(expr.base)
+    if isinstance(expr, (sympy.Add, sympy.Mul)):
+        return all(_is_plain_arithmetic(a) for a in expr.args)
+    return False
+
+
+def _loop_assignment(printer, sym, sub) -> list[str]:
+    """The loop variant's lines that assign ``sub`` to ``sym``.
+
+    A Piecewise whose values are plain arithmetic is assigned as a chain of two-way choices,
+    the last value first: ``v = d``, ``v = c if c2 else v``, ... Each is a select between two
+    values already computed, which the compiler makes without a branch. A nested conditional
+    expression instead joins all its values at one point, which becomes a branch per choice,
+    mispredicted on random data (the choice of pivot of Shepperd's method, say).
+    """
+    if isinstance(sub, sympy.Piecewise) and all(_is_plain_arithmetic(v) for v, _ in sub.args):
+        *pairs, (last, cond) = sub.args
+        if cond == sympy.true:
+            lines = [f"        {sym} = {printer.doprint(last)}"]
+            for value, condition in reversed(pairs):
+                lines.append(f"        {sym} = ({printer.doprint(value)}) "
+                             f"if {printer.doprint(condition)} else {sym}")
+            return lines
+    return [f"        {sym} = {printer.doprint(sub)}"]
+
 
 def _sum_of(inputs) -> str:
     """The sum of every input component: finite exactly when every component is finite, or
@@ -190,12 +249,19 @@ def _sum_of(inputs) -> str:
     return " + ".join(local for _, _, local in inputs)
 
 
+_CSE_NAME = re.compile(r"^x\d+$")
+
+
+def _renaming_of(arg, arr) -> list[str]:
+    """The local names of the components of the input ``arg``."""
+    return [arg if idx == () else arg + "_" + "".join(map(str, idx)) for idx, _ in _components(arr)]
+
+
 def _renaming(k) -> tuple[dict, list]:
     """Each input component's symbol -> ``<argument>_<index>``, and (argument, index, name)."""
     rename, inputs = {}, []
     for arg, arr in k.inputs.items():
-        for idx, sym in _components(arr):
-            local = arg if idx == () else arg + "_" + "".join(map(str, idx))
+        for (idx, sym), local in zip(_components(arr), _renaming_of(arg, arr), strict=True):
             rename[sym] = sympy.Symbol(local, real=True)
             inputs.append((arg, idx, local))
     return rename, inputs
@@ -209,6 +275,7 @@ class _Kernel:
     equations: str
     doc: str
     guard: object = None
+    steps: dict = None
 
 
 class GeneratedModule:
@@ -231,7 +298,7 @@ class GeneratedModule:
         self._kernels: list[_Kernel] = []
 
     def add(self, name: str, inputs: dict, outputs: dict, equations: str, doc: str,
-            guard=None) -> None:
+            guard=None, steps=None) -> None:
         """Add a kernel.
 
         Parameters
@@ -252,6 +319,12 @@ class GeneratedModule:
             Condition on the inputs under which the outputs are valid (see "Guarded kernels"
             above); ``sympy.true`` requires finite inputs only. A guarded kernel returns the
             number of items where it fails instead of its outputs.
+        steps : dict of sympy Symbol to sympy expression, optional
+            Named intermediate values (see "Steps" above), in the order they are computed.
+            Each expression may use the inputs and earlier steps; the outputs and the guard
+            may use every step. A step's name must be a Python identifier that is neither
+            an input's local name nor of the form ``x<number>`` (the names of common
+            subexpressions).
         """
         if any(k.name == name for k in self._kernels):
             raise ValueError(f"kernel {name!r} was added twice to module {self.name!r}")
@@ -270,13 +343,27 @@ class GeneratedModule:
                 if not isinstance(sym, sympy.Symbol):
                     raise TypeError(f"input components of {name!r} must be symbols, got {sym!r}")
                 known.add(sym)
+        steps = dict(steps or {})
+        taken = {local for arg, arr in ins.items() for local in _renaming_of(arg, arr)}
+        for sym, expr in steps.items():
+            if (not isinstance(sym, sympy.Symbol) or not sym.name.isidentifier()
+                    or sym.name in taken or _CSE_NAME.match(sym.name) or sym in known
+                    or sym.name.startswith("_")):
+                raise ValueError(f"kernel {name!r}: step {sym!r} must be a new symbol whose name "
+                                 "is an identifier, not an input's or x<number>")
+            later = sympy.sympify(expr).free_symbols - known
+            if later:
+                raise ValueError(f"kernel {name!r}: step {sym} uses symbols that are neither "
+                                 "inputs nor earlier steps: " + ", ".join(sorted(map(str, later))))
+            known.add(sym)
+            taken.add(sym.name)
         unknown = free - known
         if unknown:
             raise ValueError(
                 f"kernel {name!r}: outputs use symbols that are not inputs: "
                 + ", ".join(sorted(map(str, unknown)))
             )
-        self._kernels.append(_Kernel(name, ins, outs, equations, doc, guard))
+        self._kernels.append(_Kernel(name, ins, outs, equations, doc, guard, steps))
 
     # -- printing -------------------------------------------------------------------------
 
@@ -291,7 +378,9 @@ class GeneratedModule:
         # Rename each input component to <argument>_<index> so that the printed code does not
         # depend on how the notebook spelled its symbols.
         rename, inputs = _renaming(k)
-        exprs, slots = [], []
+        steps = k.steps or {}
+        exprs = [sympy.sympify(e).xreplace(rename) for e in steps.values()]
+        slots = []
         for arg, arr in k.outputs.items():
             for idx, comp in _components(arr):
                 exprs.append(sympy.sympify(comp).xreplace(rename))
@@ -299,7 +388,18 @@ class GeneratedModule:
         if k.guard is not None:
             exprs.append(k.guard.xreplace(rename))
         replacements, reduced = sympy.cse(exprs, symbols=sympy.numbered_symbols("x"))
-        return inputs, replacements, slots, reduced
+        # Each step is assigned as soon as what it uses is: the order of sympy.cse, with the
+        # steps' own values in between.
+        pending = list(replacements) + list(zip(steps, reduced[:len(steps)], strict=True))
+        names = {sym for sym, _ in pending}
+        ordered, done = [], set()
+        while pending:
+            ready = next(j for j, (_, sub) in enumerate(pending)
+                         if (sub.free_symbols & names) <= done)
+            sym, sub = pending.pop(ready)
+            ordered.append((sym, sub))
+            done.add(sym)
+        return inputs, ordered, slots, reduced[len(steps):]
 
     @staticmethod
     def _split_for_guard(replacements, guard):
@@ -372,7 +472,7 @@ class GeneratedModule:
         scalar = {arg for arg, arr in k.inputs.items() if arr.shape == ()}
         params = [a + "_all" if a in scalar else a for a in k.inputs]
         first = next(iter(k.outputs))
-        lines = [f"    for _i in range(out_{first}.shape[0]):"]
+        lines = [f"    for _i in prange(out_{first}.shape[0]):"]
         ret = ", ".join("out_" + a for a in k.outputs)
         if k.guard is not None:
             lines.insert(0, "    _failed = 0")
@@ -384,14 +484,14 @@ class GeneratedModule:
             guard, reduced = reduced[-1], reduced[:-1]
             first_part, replacements = self._split_for_guard(replacements, guard)
             for sym, sub in first_part:
-                lines.append(f"        {sym} = {printer.doprint(sub)}")
+                lines.extend(_loop_assignment(printer, sym, sub))
             finite = f"math.isfinite({_sum_of(inputs)})"
             lines.append(f"        if not {finite}:" if guard == sympy.true else
                          f"        if not ({finite} and {printer.doprint(guard)}):")
             lines.append("            _failed += 1")
             lines.append("            continue")
         for sym, sub in replacements:
-            lines.append(f"        {sym} = {printer.doprint(sub)}")
+            lines.extend(_loop_assignment(printer, sym, sub))
         for (arg, idx), expr in zip(slots, reduced, strict=True):
             lines.append(f"        {_loop_subscript('out_' + arg, idx)} = {printer.doprint(expr)}")
         args = params + ["out_" + a for a in k.outputs]

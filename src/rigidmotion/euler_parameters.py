@@ -34,10 +34,13 @@ def _matrix_of_quat(kernel, q, out, func):
     where the sum of squares could underflow or overflow) and the same kernel, whose guard the
     unit rows pass, turns it into matrices; a zero quaternion raises.
     """
-    q = as_array(q, "q", func, (4,))
+    # NaN and infinity are checked by the guarded kernel in its one pass over the data; only
+    # if it refuses an item is ``q`` checked again here, which raises for them.
+    q = as_array(q, "q", func, (4,), finite=False)
     out = _backend.check_out(out, q.shape[:-1] + (3, 3), func)
     if not _backend.run_guarded(kernel, q, out):
         return out
+    as_array(q, "q", func, (4,))
     flat_q = q.reshape((-1, 4))
     flat = _backend.flat_out(out, 2)
     zeros = 0
@@ -219,10 +222,11 @@ def quat_from_dcm(C, *, out=None):
     >>> quat_from_dcm([[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]])
     array([0., 1., 0., 0.])
     """
-    C = as_array(C, "C", "quat_from_dcm", (3, 3))
+    C = as_array(C, "C", "quat_from_dcm", (3, 3), finite=False)   # the kernel checks NaN, inf
     out = _backend.check_out(out, C.shape[:-2] + (4,), "quat_from_dcm")
     if not _backend.run_guarded(_gen.quat_from_dcm, C, out):
         return out
+    as_array(C, "C", "quat_from_dcm", (3, 3))                        # raises for NaN, inf
     return _quat_by_branches(C, out)
 
 
@@ -287,10 +291,11 @@ def quat_from_rotation_matrix(R, *, out=None):
     >>> quat_from_rotation_matrix([[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
     array([0.5, 0.5, 0.5, 0.5])
     """
-    R = as_array(R, "R", "quat_from_rotation_matrix", (3, 3))
+    R = as_array(R, "R", "quat_from_rotation_matrix", (3, 3), finite=False)
     out = _backend.check_out(out, R.shape[:-2] + (4,), "quat_from_rotation_matrix")
     if not _backend.run_guarded(_gen.quat_from_rotation_matrix, R, out):
         return out
+    as_array(R, "R", "quat_from_rotation_matrix", (3, 3))            # raises for NaN, inf
     return _quat_by_branches(np.swapaxes(R, -1, -2), out)
 
 
@@ -347,10 +352,11 @@ def rotvec_from_rotation_matrix(R, *, out=None):
     >>> rotvec_from_rotation_matrix([[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]])
     array([0.        , 0.        , 3.14159265])
     """
-    R = as_array(R, "R", "rotvec_from_rotation_matrix", (3, 3))
+    R = as_array(R, "R", "rotvec_from_rotation_matrix", (3, 3), finite=False)
     out = _backend.check_out(out, R.shape[:-2] + (3,), "rotvec_from_rotation_matrix")
     if not _backend.run_guarded(_gen.rotvec_from_rotation_matrix, R, out):
         return out
+    as_array(R, "R", "rotvec_from_rotation_matrix", (3, 3))          # raises for NaN, inf
     # Refused (huge entries): the unit quaternion by the branch path, then its matrix, which
     # the kernel accepts; a rotation matrix built from q has the same rotation vector.
     q = _quat_by_branches(np.swapaxes(R, -1, -2), np.empty(R.shape[:-2] + (4,)))

@@ -131,7 +131,7 @@ def rotation_matrix_from_rotvec(r, out_R):
     r : array, shape (..., 3)
     out_R : array, shape (..., 3, 3)
 
-    Guard: the sum of the inputs is finite, and r_0**2 + r_1**2 + r_2**2 <= 1.0e+290
+    Guard: the sum of the inputs is finite, and theta_sq <= 1.0e+290
     Returns the number of items where the guard fails (0: every output
     is written; otherwise the outputs are not valid).
     """
@@ -139,32 +139,41 @@ def rotation_matrix_from_rotvec(r, out_R):
     r_1 = r[..., 1]
     r_2 = r[..., 2]
     with numpy.errstate(over="ignore", invalid="ignore"):
-        x0 = r_1**2
-        x1 = r_2**2
-        x2 = x0 + x1
-        x3 = r_0**2
-        x4 = x2 + x3
-        _valid = numpy.logical_and(numpy.isfinite(r_0 + r_1 + r_2), numpy.less_equal(x4, 1.0e+290))
+        theta_sq = r_0**2 + r_1**2 + r_2**2
+        _valid = numpy.logical_and(numpy.isfinite(r_0 + r_1 + r_2), numpy.less_equal(theta_sq, 1.0e+290))
     _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
-    x5 = numpy.sqrt(x4)
-    x6 = numpy.sinc((1/2)*x5/numpy.pi)**2
-    x7 = (1/2)*x6
-    x8 = numpy.sinc(x5/numpy.pi)
-    x9 = r_2*x8
-    x10 = r_0*x7
-    x11 = r_1*x10
-    x12 = r_1*x8
-    x13 = r_2*x10
-    x14 = r_0*x8
-    out_R[..., 0, 0] = -x2*x7 + 1
-    out_R[..., 0, 1] = x11 - x9
-    out_R[..., 0, 2] = x12 + x13
-    out_R[..., 1, 0] = x11 + x9
-    out_R[..., 1, 1] = x7*(-x1 - x3) + 1
-    out_R[..., 1, 2] = (1/2)*r_1*r_2*x6 - x14
-    out_R[..., 2, 0] = -x12 + x13
-    out_R[..., 2, 1] = r_1*r_2*x7 + x14
-    out_R[..., 2, 2] = x7*(-x0 - x3) + 1
+    theta = numpy.sqrt(theta_sq)
+    x0 = numpy.greater(theta, 0)
+    t = numpy.tan((1/4)*theta)
+    x2 = t**2
+    u_num = numpy.where(x0, t, 1)
+    u_den = numpy.where(x0, theta, 4)
+    x1 = u_num/u_den
+    sigma_0 = r_0*x1
+    x13 = sigma_0**2
+    sigma_1 = r_1*x1
+    x3 = sigma_1**2
+    sigma_2 = r_2*x1
+    x4 = sigma_2**2
+    w = (x2 + 1)**(-1.0)
+    x5 = w**2
+    x6 = 8*x5
+    x7 = sigma_0*x6
+    x8 = sigma_1*x7
+    x9 = 4*x5*(1 - x2)
+    x10 = sigma_2*x9
+    x11 = sigma_2*x7
+    x12 = sigma_1*x9
+    x14 = sigma_0*x9
+    out_R[..., 0, 0] = x6*(-x3 - x4) + 1
+    out_R[..., 0, 1] = -x10 + x8
+    out_R[..., 0, 2] = x11 + x12
+    out_R[..., 1, 0] = x10 + x8
+    out_R[..., 1, 1] = x6*(-x13 - x4) + 1
+    out_R[..., 1, 2] = 8*sigma_1*sigma_2*x5 - x14
+    out_R[..., 2, 0] = x11 - x12
+    out_R[..., 2, 1] = sigma_1*sigma_2*x6 + x14
+    out_R[..., 2, 2] = x6*(-x13 - x3) + 1
     return 0

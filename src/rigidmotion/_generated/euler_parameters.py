@@ -108,7 +108,7 @@ def quat_from_dcm(C, out_q):
     C : array, shape (..., 3, 3)
     out_q : array, shape (..., 4)
 
-    Guard: the sum of the inputs is finite, and the condition ``_valid`` below
+    Guard: the sum of the inputs is finite, and (n_sq >= 1.0e-280) & (n_sq <= 1.0e+290)
     Returns the number of items where the guard fails (0: every output
     is written; otherwise the outputs are not valid).
     """
@@ -124,41 +124,35 @@ def quat_from_dcm(C, out_q):
     with numpy.errstate(over="ignore", invalid="ignore"):
         x0 = C_00 + C_11
         x1 = C_22 + x0
-        x2 = x1 + 1
-        x3 = -C_22
-        x4 = x0 + x3
-        x5 = C_00 - C_11
-        x6 = C_22 + x5
-        x7 = -C_00 + C_11 + C_22
-        x8 = numpy.logical_and.reduce((numpy.greater_equal(x1, -x4),numpy.greater_equal(x1, -x6),numpy.greater_equal(x1, -x7)))
-        x9 = C_12 - C_21
-        x10 = numpy.logical_and.reduce((numpy.less_equal(x7, x4),numpy.less_equal(x7, x6)))
-        x11 = C_02 - C_20
-        x12 = -x11
-        x13 = numpy.less_equal(x6, x4)
-        x14 = C_01 - C_10
-        x15 = x9**2
-        x16 = x12**2
-        x17 = x14**2
-        x18 = C_01 + C_10
-        x19 = x18**2
-        x20 = C_02 + C_20
-        x21 = x20**2
-        x22 = x3 + x5 + 1
-        x23 = C_12 + C_21
-        x24 = x23**2
-        x25 = 1 - x6
-        x26 = 1 - x4
-        x27 = numpy.where(x8, x2**2, numpy.where(x10, x15, numpy.where(x13, x16, x17))) + numpy.where(x8, x15 + x16 + x17, numpy.where(x10, x19 + x21 + x22**2, numpy.where(x13, x19 + x24 + x25**2, x21 + x24 + x26**2)))
-        _valid = numpy.logical_and(numpy.isfinite(C_00 + C_01 + C_02 + C_10 + C_11 + C_12 + C_20 + C_21 + C_22), numpy.logical_and.reduce((numpy.greater_equal(x27, 1.0e-280),numpy.less_equal(x27, 1.0e+290))))
+        x2 = -C_22
+        x3 = x0 + x2
+        x4 = C_00 - C_11
+        x5 = C_22 + x4
+        x6 = -C_00 + C_11 + C_22
+        x7 = numpy.logical_and.reduce((numpy.greater_equal(x1, -x3),numpy.greater_equal(x1, -x5),numpy.greater_equal(x1, -x6)))
+        x8 = C_12 - C_21
+        x9 = numpy.logical_and.reduce((numpy.less_equal(x6, x3),numpy.less_equal(x6, x5)))
+        x10 = -C_02 + C_20
+        x11 = numpy.less_equal(x5, x3)
+        x12 = C_01 - C_10
+        x13 = C_01 + C_10
+        x14 = C_02 + C_20
+        x15 = C_12 + C_21
+        n_0 = numpy.where(x7, x1 + 1, numpy.where(x9, x8, numpy.where(x11, x10, x12)))
+        n_1 = numpy.where(x7, x8, numpy.where(x9, x2 + x4 + 1, numpy.where(x11, x13, x14)))
+        n_2 = numpy.where(x7, x10, numpy.where(x9, x13, numpy.where(x11, 1 - x5, x15)))
+        n_3 = numpy.where(x7, x12, numpy.where(x9, x14, numpy.where(x11, x15, 1 - x3)))
+        nv_sq = n_1**2 + n_2**2 + n_3**2
+        n_sq = n_0**2 + nv_sq
+        _valid = numpy.logical_and(numpy.isfinite(C_00 + C_01 + C_02 + C_10 + C_11 + C_12 + C_20 + C_21 + C_22), numpy.logical_and.reduce((numpy.greater_equal(n_sq, 1.0e-280),numpy.less_equal(n_sq, 1.0e+290))))
     _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
-    x28 = numpy.where(numpy.where(x8, numpy.less(x1, -1), numpy.where(x10, numpy.less(x9, 0), numpy.where(x13, numpy.greater(x11, 0), numpy.less(x14, 0)))), -1, 1)/numpy.sqrt(x27)
-    out_q[..., 0] = x28*numpy.where(x8, x2, numpy.where(x10, x9, numpy.where(x13, x12, x14)))
-    out_q[..., 1] = x28*numpy.where(x8, x9, numpy.where(x10, x22, numpy.where(x13, x18, x20)))
-    out_q[..., 2] = x28*numpy.where(x8, x12, numpy.where(x10, x18, numpy.where(x13, x25, x23)))
-    out_q[..., 3] = x28*numpy.where(x8, x14, numpy.where(x10, x20, numpy.where(x13, x23, x26)))
+    x16 = numpy.where(numpy.less(n_0, 0), -1, 1)/numpy.sqrt(n_sq)
+    out_q[..., 0] = n_0*x16
+    out_q[..., 1] = n_1*x16
+    out_q[..., 2] = n_2*x16
+    out_q[..., 3] = n_3*x16
     return 0
 
 
@@ -168,7 +162,7 @@ def quat_from_rotation_matrix(R, out_q):
     R : array, shape (..., 3, 3)
     out_q : array, shape (..., 4)
 
-    Guard: the sum of the inputs is finite, and the condition ``_valid`` below
+    Guard: the sum of the inputs is finite, and (n_sq >= 1.0e-280) & (n_sq <= 1.0e+290)
     Returns the number of items where the guard fails (0: every output
     is written; otherwise the outputs are not valid).
     """
@@ -184,42 +178,35 @@ def quat_from_rotation_matrix(R, out_q):
     with numpy.errstate(over="ignore", invalid="ignore"):
         x0 = R_00 + R_11
         x1 = R_22 + x0
-        x2 = x1 + 1
-        x3 = -R_22
-        x4 = x0 + x3
-        x5 = R_00 - R_11
-        x6 = R_22 + x5
-        x7 = -R_00 + R_11 + R_22
-        x8 = numpy.logical_and.reduce((numpy.greater_equal(x1, -x4),numpy.greater_equal(x1, -x6),numpy.greater_equal(x1, -x7)))
-        x9 = R_12 - R_21
-        x10 = -x9
-        x11 = numpy.logical_and.reduce((numpy.less_equal(x7, x4),numpy.less_equal(x7, x6)))
-        x12 = R_02 - R_20
-        x13 = numpy.less_equal(x6, x4)
-        x14 = R_01 - R_10
-        x15 = -x14
-        x16 = x10**2
-        x17 = x12**2
-        x18 = x15**2
-        x19 = R_01 + R_10
-        x20 = x19**2
-        x21 = R_02 + R_20
-        x22 = x21**2
-        x23 = x3 + x5 + 1
-        x24 = R_12 + R_21
-        x25 = x24**2
-        x26 = 1 - x6
-        x27 = 1 - x4
-        x28 = numpy.where(x8, x2**2, numpy.where(x11, x16, numpy.where(x13, x17, x18))) + numpy.where(x8, x16 + x17 + x18, numpy.where(x11, x20 + x22 + x23**2, numpy.where(x13, x20 + x25 + x26**2, x22 + x25 + x27**2)))
-        _valid = numpy.logical_and(numpy.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22), numpy.logical_and.reduce((numpy.greater_equal(x28, 1.0e-280),numpy.less_equal(x28, 1.0e+290))))
+        x2 = -R_22
+        x3 = x0 + x2
+        x4 = R_00 - R_11
+        x5 = R_22 + x4
+        x6 = -R_00 + R_11 + R_22
+        x7 = numpy.logical_and.reduce((numpy.greater_equal(x1, -x3),numpy.greater_equal(x1, -x5),numpy.greater_equal(x1, -x6)))
+        x8 = -R_12 + R_21
+        x9 = numpy.logical_and.reduce((numpy.less_equal(x6, x3),numpy.less_equal(x6, x5)))
+        x10 = R_02 - R_20
+        x11 = numpy.less_equal(x5, x3)
+        x12 = -R_01 + R_10
+        x13 = R_01 + R_10
+        x14 = R_02 + R_20
+        x15 = R_12 + R_21
+        n_0 = numpy.where(x7, x1 + 1, numpy.where(x9, x8, numpy.where(x11, x10, x12)))
+        n_1 = numpy.where(x7, x8, numpy.where(x9, x2 + x4 + 1, numpy.where(x11, x13, x14)))
+        n_2 = numpy.where(x7, x10, numpy.where(x9, x13, numpy.where(x11, 1 - x5, x15)))
+        n_3 = numpy.where(x7, x12, numpy.where(x9, x14, numpy.where(x11, x15, 1 - x3)))
+        nv_sq = n_1**2 + n_2**2 + n_3**2
+        n_sq = n_0**2 + nv_sq
+        _valid = numpy.logical_and(numpy.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22), numpy.logical_and.reduce((numpy.greater_equal(n_sq, 1.0e-280),numpy.less_equal(n_sq, 1.0e+290))))
     _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
-    x29 = numpy.where(numpy.where(x8, numpy.less(x1, -1), numpy.where(x11, numpy.greater(x9, 0), numpy.where(x13, numpy.less(x12, 0), numpy.greater(x14, 0)))), -1, 1)/numpy.sqrt(x28)
-    out_q[..., 0] = x29*numpy.where(x8, x2, numpy.where(x11, x10, numpy.where(x13, x12, x15)))
-    out_q[..., 1] = x29*numpy.where(x8, x10, numpy.where(x11, x23, numpy.where(x13, x19, x21)))
-    out_q[..., 2] = x29*numpy.where(x8, x12, numpy.where(x11, x19, numpy.where(x13, x26, x24)))
-    out_q[..., 3] = x29*numpy.where(x8, x15, numpy.where(x11, x21, numpy.where(x13, x24, x27)))
+    x16 = numpy.where(numpy.less(n_0, 0), -1, 1)/numpy.sqrt(n_sq)
+    out_q[..., 0] = n_0*x16
+    out_q[..., 1] = n_1*x16
+    out_q[..., 2] = n_2*x16
+    out_q[..., 3] = n_3*x16
     return 0
 
 
@@ -229,7 +216,7 @@ def rotvec_from_rotation_matrix(R, out_r):
     R : array, shape (..., 3, 3)
     out_r : array, shape (..., 3)
 
-    Guard: the sum of the inputs is finite, and the condition ``_valid`` below
+    Guard: the sum of the inputs is finite, and (n_sq >= 1.0e-280) & (n_sq <= 1.0e+290)
     Returns the number of items where the guard fails (0: every output
     is written; otherwise the outputs are not valid).
     """
@@ -243,47 +230,42 @@ def rotvec_from_rotation_matrix(R, out_r):
     R_21 = R[..., 2, 1]
     R_22 = R[..., 2, 2]
     with numpy.errstate(over="ignore", invalid="ignore"):
-        x0 = R_12 - R_21
-        x1 = -x0
-        x2 = R_00 + R_11
-        x3 = R_22 + x2
-        x4 = -R_22
-        x5 = x2 + x4
-        x6 = R_00 - R_11
-        x7 = R_22 + x6
-        x8 = -R_00 + R_11 + R_22
-        x9 = numpy.logical_and.reduce((numpy.greater_equal(x3, -x5),numpy.greater_equal(x3, -x7),numpy.greater_equal(x3, -x8)))
-        x10 = x4 + x6 + 1
-        x11 = numpy.logical_and.reduce((numpy.less_equal(x8, x5),numpy.less_equal(x8, x7)))
-        x12 = R_01 + R_10
-        x13 = numpy.less_equal(x7, x5)
+        x0 = R_00 + R_11
+        x1 = R_22 + x0
+        x2 = -R_22
+        x3 = x0 + x2
+        x4 = R_00 - R_11
+        x5 = R_22 + x4
+        x6 = -R_00 + R_11 + R_22
+        x7 = numpy.logical_and.reduce((numpy.greater_equal(x1, -x3),numpy.greater_equal(x1, -x5),numpy.greater_equal(x1, -x6)))
+        x8 = -R_12 + R_21
+        x9 = numpy.logical_and.reduce((numpy.less_equal(x6, x3),numpy.less_equal(x6, x5)))
+        x10 = R_02 - R_20
+        x11 = numpy.less_equal(x5, x3)
+        x12 = -R_01 + R_10
+        x13 = R_01 + R_10
         x14 = R_02 + R_20
-        x15 = x3 + 1
-        x16 = x1**2
-        x17 = R_02 - R_20
-        x18 = x17**2
-        x19 = R_01 - R_10
-        x20 = -x19
-        x21 = x20**2
-        x22 = x16 + x18 + x21
-        x23 = x12**2
-        x24 = x14**2
-        x25 = x10**2 + x23 + x24
-        x26 = R_12 + R_21
-        x27 = x26**2
-        x28 = 1 - x7
-        x29 = x23 + x27 + x28**2
-        x30 = 1 - x5
-        x31 = x24 + x27 + x30**2
-        x32 = numpy.where(x9, x15**2, numpy.where(x11, x16, numpy.where(x13, x18, x21))) + numpy.where(x9, x22, numpy.where(x11, x25, numpy.where(x13, x29, x31)))
-        _valid = numpy.logical_and(numpy.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22), numpy.logical_and.reduce((numpy.greater_equal(x32, 1.0e-280),numpy.less_equal(x32, 1.0e+290))))
+        x15 = R_12 + R_21
+        n_0 = numpy.where(x7, x1 + 1, numpy.where(x9, x8, numpy.where(x11, x10, x12)))
+        n_1 = numpy.where(x7, x8, numpy.where(x9, x2 + x4 + 1, numpy.where(x11, x13, x14)))
+        n_2 = numpy.where(x7, x10, numpy.where(x9, x13, numpy.where(x11, 1 - x5, x15)))
+        n_3 = numpy.where(x7, x12, numpy.where(x9, x14, numpy.where(x11, x15, 1 - x3)))
+        nv_sq = n_1**2 + n_2**2 + n_3**2
+        n_sq = n_0**2 + nv_sq
+        _valid = numpy.logical_and(numpy.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22), numpy.logical_and.reduce((numpy.greater_equal(n_sq, 1.0e-280),numpy.less_equal(n_sq, 1.0e+290))))
     _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
-    x33 = 2*numpy.where(numpy.where(x9, numpy.less(x3, -1), numpy.where(x11, numpy.greater(x0, 0), numpy.where(x13, numpy.less(x17, 0), numpy.greater(x19, 0)))), -1, 1)/(numpy.sqrt(x32)*numpy.sinc(numpy.arctan2(numpy.where(x9, numpy.sqrt(x22), numpy.where(x11, numpy.sqrt(x25), numpy.where(x13, numpy.sqrt(x29), numpy.sqrt(x31)))), numpy.where(x9, abs(x15), numpy.where(x11, abs(x0), numpy.where(x13, abs(x17), abs(x19)))))/numpy.pi))
-    out_r[..., 0] = x33*numpy.where(x9, x1, numpy.where(x11, x10, numpy.where(x13, x12, x14)))
-    out_r[..., 1] = x33*numpy.where(x9, x17, numpy.where(x11, x12, numpy.where(x13, x28, x26)))
-    out_r[..., 2] = x33*numpy.where(x9, x20, numpy.where(x11, x14, numpy.where(x13, x26, x30)))
+    x16 = abs(n_0)
+    x17 = numpy.greater(nv_sq, 0)
+    nv = numpy.sqrt(nv_sq)
+    h = numpy.arctan2(nv, x16)
+    f_num = numpy.where(x17, h, 1)
+    f_den = numpy.where(x17, nv, x16)
+    x18 = 2*f_num*numpy.where(numpy.less(n_0, 0), -1, 1)/f_den
+    out_r[..., 0] = n_1*x18
+    out_r[..., 1] = n_2*x18
+    out_r[..., 2] = n_3*x18
     return 0
 
 

@@ -7,10 +7,14 @@ the same common-subexpression-eliminated scalar expressions as loops over a flat
 batch: every argument has its batch flattened into the first axis, all of the same
 length, followed by the trailing dimensions given in the docstrings.
 :mod:`rigidmotion._backend` flattens and broadcasts the arguments, and compiles these
-functions with ``numba.njit(cache=True, error_model="numpy")`` when numba is installed.
+functions with ``numba.njit(cache=True, error_model="numpy")`` when numba is installed,
+and for large batches also with ``parallel=True`` and ``prange`` bound to ``numba.prange``:
+every item is independent of the others, so the items may be spread over threads.
 """
 
 import math
+
+prange = range
 
 __all__ = ["rotation_matrix_from_axis_angle", "dcm_from_axis_angle", "axis_angle_terms", "rotation_matrix_from_rotvec"]
 
@@ -22,7 +26,7 @@ def rotation_matrix_from_axis_angle(e, phi_all, out_R):
     phi : array, shape (...)
     out_R : array, shape (..., 3, 3)
     """
-    for _i in range(out_R.shape[0]):
+    for _i in prange(out_R.shape[0]):
         e_0 = e[_i, 0]
         e_1 = e[_i, 1]
         e_2 = e[_i, 2]
@@ -55,7 +59,7 @@ def dcm_from_axis_angle(e, phi_all, out_C):
     phi : array, shape (...)
     out_C : array, shape (..., 3, 3)
     """
-    for _i in range(out_C.shape[0]):
+    for _i in prange(out_C.shape[0]):
         e_0 = e[_i, 0]
         e_1 = e[_i, 1]
         e_2 = e[_i, 2]
@@ -89,7 +93,7 @@ def axis_angle_terms(C, out_sin_axis, out_cos_angle, out_sym):
     out_cos_angle : array, shape (...)
     out_sym : array, shape (..., 3, 3)
     """
-    for _i in range(out_sin_axis.shape[0]):
+    for _i in prange(out_sin_axis.shape[0]):
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]
@@ -135,40 +139,51 @@ def rotation_matrix_from_rotvec(r, out_R):
     r : array, shape (..., 3)
     out_R : array, shape (..., 3, 3)
 
-    Guard: the sum of the inputs is finite, and r_0**2 + r_1**2 + r_2**2 <= 1.0e+290
+    Guard: the sum of the inputs is finite, and theta_sq <= 1.0e+290
     Returns the number of items where the guard fails (0: every output
     is written; otherwise the outputs are not valid).
     """
     _failed = 0
-    for _i in range(out_R.shape[0]):
+    for _i in prange(out_R.shape[0]):
         r_0 = r[_i, 0]
         r_1 = r[_i, 1]
         r_2 = r[_i, 2]
-        x0 = r_1**2
-        x1 = r_2**2
-        x2 = x0 + x1
-        x3 = r_0**2
-        x4 = x2 + x3
-        if not (math.isfinite(r_0 + r_1 + r_2) and (x4 <= 1.0e+290)):
+        theta_sq = r_0**2 + r_1**2 + r_2**2
+        if not (math.isfinite(r_0 + r_1 + r_2) and (theta_sq <= 1.0e+290)):
             _failed += 1
             continue
-        x5 = math.sqrt(x4)
-        x6 = (math.sin((1/2)*x5)/((1/2)*x5) if ((1/2)*x5) != 0 else 1.0)**2
-        x7 = (1/2)*x6
-        x8 = (math.sin(x5)/(x5) if (x5) != 0 else 1.0)
-        x9 = r_2*x8
-        x10 = r_0*x7
-        x11 = r_1*x10
-        x12 = r_1*x8
-        x13 = r_2*x10
-        x14 = r_0*x8
-        out_R[_i, 0, 0] = -x2*x7 + 1
-        out_R[_i, 0, 1] = x11 - x9
-        out_R[_i, 0, 2] = x12 + x13
-        out_R[_i, 1, 0] = x11 + x9
-        out_R[_i, 1, 1] = x7*(-x1 - x3) + 1
-        out_R[_i, 1, 2] = (1/2)*r_1*r_2*x6 - x14
-        out_R[_i, 2, 0] = -x12 + x13
-        out_R[_i, 2, 1] = r_1*r_2*x7 + x14
-        out_R[_i, 2, 2] = x7*(-x0 - x3) + 1
+        theta = math.sqrt(theta_sq)
+        x0 = (theta > 0)
+        t = math.tan((1/4)*theta)
+        x2 = t**2
+        u_num = 1
+        u_num = (t) if x0 else u_num
+        u_den = 4
+        u_den = (theta) if x0 else u_den
+        x1 = u_num/u_den
+        sigma_0 = r_0*x1
+        x13 = sigma_0**2
+        sigma_1 = r_1*x1
+        x3 = sigma_1**2
+        sigma_2 = r_2*x1
+        x4 = sigma_2**2
+        w = 1/(x2 + 1)
+        x5 = w**2
+        x6 = 8*x5
+        x7 = sigma_0*x6
+        x8 = sigma_1*x7
+        x9 = 4*x5*(1 - x2)
+        x10 = sigma_2*x9
+        x11 = sigma_2*x7
+        x12 = sigma_1*x9
+        x14 = sigma_0*x9
+        out_R[_i, 0, 0] = x6*(-x3 - x4) + 1
+        out_R[_i, 0, 1] = -x10 + x8
+        out_R[_i, 0, 2] = x11 + x12
+        out_R[_i, 1, 0] = x10 + x8
+        out_R[_i, 1, 1] = x6*(-x13 - x4) + 1
+        out_R[_i, 1, 2] = 8*sigma_1*sigma_2*x5 - x14
+        out_R[_i, 2, 0] = x11 - x12
+        out_R[_i, 2, 1] = sigma_1*sigma_2*x6 + x14
+        out_R[_i, 2, 2] = x6*(-x13 - x3) + 1
     return _failed

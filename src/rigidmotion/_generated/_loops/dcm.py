@@ -7,10 +7,14 @@ the same common-subexpression-eliminated scalar expressions as loops over a flat
 batch: every argument has its batch flattened into the first axis, all of the same
 length, followed by the trailing dimensions given in the docstrings.
 :mod:`rigidmotion._backend` flattens and broadcasts the arguments, and compiles these
-functions with ``numba.njit(cache=True, error_model="numpy")`` when numba is installed.
+functions with ``numba.njit(cache=True, error_model="numpy")`` when numba is installed,
+and for large batches also with ``parallel=True`` and ``prange`` bound to ``numba.prange``:
+every item is independent of the others, so the items may be spread over threads.
 """
 
 import math
+
+prange = range
 
 __all__ = ["dcm_constraints", "dcm_det"]
 
@@ -21,7 +25,7 @@ def dcm_constraints(C, out_r):
     C : array, shape (..., 3, 3)
     out_r : array, shape (..., 6)
     """
-    for _i in range(out_r.shape[0]):
+    for _i in prange(out_r.shape[0]):
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]
@@ -46,7 +50,7 @@ def dcm_det(C, out_d):
     C : array, shape (..., 3, 3)
     out_d : array, shape (...)
     """
-    for _i in range(out_d.shape[0]):
+    for _i in prange(out_d.shape[0]):
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]

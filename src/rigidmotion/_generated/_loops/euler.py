@@ -7,10 +7,14 @@ the same common-subexpression-eliminated scalar expressions as loops over a flat
 batch: every argument has its batch flattened into the first axis, all of the same
 length, followed by the trailing dimensions given in the docstrings.
 :mod:`rigidmotion._backend` flattens and broadcasts the arguments, and compiles these
-functions with ``numba.njit(cache=True, error_model="numpy")`` when numba is installed.
+functions with ``numba.njit(cache=True, error_model="numpy")`` when numba is installed,
+and for large batches also with ``parallel=True`` and ``prange`` bound to ``numba.prange``:
+every item is independent of the others, so the items may be spread over threads.
 """
 
 import math
+
+prange = range
 
 __all__ = ["dcm_x", "dcm_y", "dcm_z", "dcm_from_euler_zxz", "dcm_from_euler_xyx", "dcm_from_euler_yzy", "dcm_from_euler_zyz", "dcm_from_euler_xzx", "dcm_from_euler_yxy", "dcm_from_euler_xyz", "dcm_from_euler_yzx", "dcm_from_euler_zxy", "dcm_from_euler_xzy", "dcm_from_euler_zyx", "dcm_from_euler_yxz", "euler_from_dcm_zxz", "euler_from_dcm_xyx", "euler_from_dcm_yzy", "euler_from_dcm_zyz", "euler_from_dcm_xzx", "euler_from_dcm_yxy", "euler_from_dcm_xyz", "euler_from_dcm_yzx", "euler_from_dcm_zxy", "euler_from_dcm_xzy", "euler_from_dcm_zyx", "euler_from_dcm_yxz"]
 
@@ -21,7 +25,7 @@ def dcm_x(angle_all, out_C):
     angle : array, shape (...)
     out_C : array, shape (..., 3, 3)
     """
-    for _i in range(out_C.shape[0]):
+    for _i in prange(out_C.shape[0]):
         angle = angle_all[_i]
         x0 = math.cos(angle)
         x1 = math.sin(angle)
@@ -43,7 +47,7 @@ def dcm_y(angle_all, out_C):
     angle : array, shape (...)
     out_C : array, shape (..., 3, 3)
     """
-    for _i in range(out_C.shape[0]):
+    for _i in prange(out_C.shape[0]):
         angle = angle_all[_i]
         x0 = math.cos(angle)
         x1 = math.sin(angle)
@@ -65,7 +69,7 @@ def dcm_z(angle_all, out_C):
     angle : array, shape (...)
     out_C : array, shape (..., 3, 3)
     """
-    for _i in range(out_C.shape[0]):
+    for _i in prange(out_C.shape[0]):
         angle = angle_all[_i]
         x0 = math.cos(angle)
         x1 = math.sin(angle)
@@ -87,7 +91,7 @@ def dcm_from_euler_zxz(angles, out_C):
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
-    for _i in range(out_C.shape[0]):
+    for _i in prange(out_C.shape[0]):
         angles_0 = angles[_i, 0]
         angles_1 = angles[_i, 1]
         angles_2 = angles[_i, 2]
@@ -118,7 +122,7 @@ def dcm_from_euler_xyx(angles, out_C):
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
-    for _i in range(out_C.shape[0]):
+    for _i in prange(out_C.shape[0]):
         angles_0 = angles[_i, 0]
         angles_1 = angles[_i, 1]
         angles_2 = angles[_i, 2]
@@ -149,7 +153,7 @@ def dcm_from_euler_yzy(angles, out_C):
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
-    for _i in range(out_C.shape[0]):
+    for _i in prange(out_C.shape[0]):
         angles_0 = angles[_i, 0]
         angles_1 = angles[_i, 1]
         angles_2 = angles[_i, 2]
@@ -180,7 +184,7 @@ def dcm_from_euler_zyz(angles, out_C):
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
-    for _i in range(out_C.shape[0]):
+    for _i in prange(out_C.shape[0]):
         angles_0 = angles[_i, 0]
         angles_1 = angles[_i, 1]
         angles_2 = angles[_i, 2]
@@ -211,7 +215,7 @@ def dcm_from_euler_xzx(angles, out_C):
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
-    for _i in range(out_C.shape[0]):
+    for _i in prange(out_C.shape[0]):
         angles_0 = angles[_i, 0]
         angles_1 = angles[_i, 1]
         angles_2 = angles[_i, 2]
@@ -242,7 +246,7 @@ def dcm_from_euler_yxy(angles, out_C):
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
-    for _i in range(out_C.shape[0]):
+    for _i in prange(out_C.shape[0]):
         angles_0 = angles[_i, 0]
         angles_1 = angles[_i, 1]
         angles_2 = angles[_i, 2]
@@ -273,7 +277,7 @@ def dcm_from_euler_xyz(angles, out_C):
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
-    for _i in range(out_C.shape[0]):
+    for _i in prange(out_C.shape[0]):
         angles_0 = angles[_i, 0]
         angles_1 = angles[_i, 1]
         angles_2 = angles[_i, 2]
@@ -304,7 +308,7 @@ def dcm_from_euler_yzx(angles, out_C):
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
-    for _i in range(out_C.shape[0]):
+    for _i in prange(out_C.shape[0]):
         angles_0 = angles[_i, 0]
         angles_1 = angles[_i, 1]
         angles_2 = angles[_i, 2]
@@ -335,7 +339,7 @@ def dcm_from_euler_zxy(angles, out_C):
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
-    for _i in range(out_C.shape[0]):
+    for _i in prange(out_C.shape[0]):
         angles_0 = angles[_i, 0]
         angles_1 = angles[_i, 1]
         angles_2 = angles[_i, 2]
@@ -366,7 +370,7 @@ def dcm_from_euler_xzy(angles, out_C):
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
-    for _i in range(out_C.shape[0]):
+    for _i in prange(out_C.shape[0]):
         angles_0 = angles[_i, 0]
         angles_1 = angles[_i, 1]
         angles_2 = angles[_i, 2]
@@ -397,7 +401,7 @@ def dcm_from_euler_zyx(angles, out_C):
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
-    for _i in range(out_C.shape[0]):
+    for _i in prange(out_C.shape[0]):
         angles_0 = angles[_i, 0]
         angles_1 = angles[_i, 1]
         angles_2 = angles[_i, 2]
@@ -428,7 +432,7 @@ def dcm_from_euler_yxz(angles, out_C):
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
-    for _i in range(out_C.shape[0]):
+    for _i in prange(out_C.shape[0]):
         angles_0 = angles[_i, 0]
         angles_1 = angles[_i, 1]
         angles_2 = angles[_i, 2]
@@ -460,7 +464,7 @@ def euler_from_dcm_zxz(C, out_angles, out_first_locked):
     out_angles : array, shape (..., 3)
     out_first_locked : array, shape (...)
     """
-    for _i in range(out_angles.shape[0]):
+    for _i in prange(out_angles.shape[0]):
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]
@@ -484,7 +488,7 @@ def euler_from_dcm_xyx(C, out_angles, out_first_locked):
     out_angles : array, shape (..., 3)
     out_first_locked : array, shape (...)
     """
-    for _i in range(out_angles.shape[0]):
+    for _i in prange(out_angles.shape[0]):
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]
@@ -508,7 +512,7 @@ def euler_from_dcm_yzy(C, out_angles, out_first_locked):
     out_angles : array, shape (..., 3)
     out_first_locked : array, shape (...)
     """
-    for _i in range(out_angles.shape[0]):
+    for _i in prange(out_angles.shape[0]):
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]
@@ -532,7 +536,7 @@ def euler_from_dcm_zyz(C, out_angles, out_first_locked):
     out_angles : array, shape (..., 3)
     out_first_locked : array, shape (...)
     """
-    for _i in range(out_angles.shape[0]):
+    for _i in prange(out_angles.shape[0]):
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]
@@ -556,7 +560,7 @@ def euler_from_dcm_xzx(C, out_angles, out_first_locked):
     out_angles : array, shape (..., 3)
     out_first_locked : array, shape (...)
     """
-    for _i in range(out_angles.shape[0]):
+    for _i in prange(out_angles.shape[0]):
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]
@@ -580,7 +584,7 @@ def euler_from_dcm_yxy(C, out_angles, out_first_locked):
     out_angles : array, shape (..., 3)
     out_first_locked : array, shape (...)
     """
-    for _i in range(out_angles.shape[0]):
+    for _i in prange(out_angles.shape[0]):
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]
@@ -604,7 +608,7 @@ def euler_from_dcm_xyz(C, out_angles, out_first_locked):
     out_angles : array, shape (..., 3)
     out_first_locked : array, shape (...)
     """
-    for _i in range(out_angles.shape[0]):
+    for _i in prange(out_angles.shape[0]):
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]
@@ -628,7 +632,7 @@ def euler_from_dcm_yzx(C, out_angles, out_first_locked):
     out_angles : array, shape (..., 3)
     out_first_locked : array, shape (...)
     """
-    for _i in range(out_angles.shape[0]):
+    for _i in prange(out_angles.shape[0]):
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]
@@ -652,7 +656,7 @@ def euler_from_dcm_zxy(C, out_angles, out_first_locked):
     out_angles : array, shape (..., 3)
     out_first_locked : array, shape (...)
     """
-    for _i in range(out_angles.shape[0]):
+    for _i in prange(out_angles.shape[0]):
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]
@@ -676,7 +680,7 @@ def euler_from_dcm_xzy(C, out_angles, out_first_locked):
     out_angles : array, shape (..., 3)
     out_first_locked : array, shape (...)
     """
-    for _i in range(out_angles.shape[0]):
+    for _i in prange(out_angles.shape[0]):
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]
@@ -700,7 +704,7 @@ def euler_from_dcm_zyx(C, out_angles, out_first_locked):
     out_angles : array, shape (..., 3)
     out_first_locked : array, shape (...)
     """
-    for _i in range(out_angles.shape[0]):
+    for _i in prange(out_angles.shape[0]):
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]
@@ -724,7 +728,7 @@ def euler_from_dcm_yxz(C, out_angles, out_first_locked):
     out_angles : array, shape (..., 3)
     out_first_locked : array, shape (...)
     """
-    for _i in range(out_angles.shape[0]):
+    for _i in prange(out_angles.shape[0]):
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]

@@ -7,10 +7,14 @@ the same common-subexpression-eliminated scalar expressions as loops over a flat
 batch: every argument has its batch flattened into the first axis, all of the same
 length, followed by the trailing dimensions given in the docstrings.
 :mod:`rigidmotion._backend` flattens and broadcasts the arguments, and compiles these
-functions with ``numba.njit(cache=True, error_model="numpy")`` when numba is installed.
+functions with ``numba.njit(cache=True, error_model="numpy")`` when numba is installed,
+and for large batches also with ``parallel=True`` and ``prange`` bound to ``numba.prange``:
+every item is independent of the others, so the items may be spread over threads.
 """
 
 import math
+
+prange = range
 
 __all__ = ["rotation_matrix_from_quat", "dcm_from_quat", "quat_from_dcm", "quat_from_rotation_matrix", "rotvec_from_rotation_matrix", "quat_from_dcm_pivots", "quat_from_dcm_branch0", "quat_from_dcm_branch1", "quat_from_dcm_branch2", "quat_from_dcm_branch3"]
 
@@ -26,7 +30,7 @@ def rotation_matrix_from_quat(q, out_R):
     is written; otherwise the outputs are not valid).
     """
     _failed = 0
-    for _i in range(out_R.shape[0]):
+    for _i in prange(out_R.shape[0]):
         q_0 = q[_i, 0]
         q_1 = q[_i, 1]
         q_2 = q[_i, 2]
@@ -35,7 +39,7 @@ def rotation_matrix_from_quat(q, out_R):
         x2 = q_3**2
         x4 = q_1**2
         x5 = q_0**2 + x0 + x2 + x4
-        if not (math.isfinite(q_0 + q_1 + q_2 + q_3) and (x5 >= 1.0e-280) and (x5 <= 1.0e+290)):
+        if not (math.isfinite(q_0 + q_1 + q_2 + q_3) and (((x5 >= 1.0e-280)) & ((x5 <= 1.0e+290)))):
             _failed += 1
             continue
         x1 = 2*x0
@@ -70,7 +74,7 @@ def dcm_from_quat(q, out_C):
     is written; otherwise the outputs are not valid).
     """
     _failed = 0
-    for _i in range(out_C.shape[0]):
+    for _i in prange(out_C.shape[0]):
         q_0 = q[_i, 0]
         q_1 = q[_i, 1]
         q_2 = q[_i, 2]
@@ -79,7 +83,7 @@ def dcm_from_quat(q, out_C):
         x2 = q_3**2
         x4 = q_1**2
         x5 = q_0**2 + x0 + x2 + x4
-        if not (math.isfinite(q_0 + q_1 + q_2 + q_3) and (x5 >= 1.0e-280) and (x5 <= 1.0e+290)):
+        if not (math.isfinite(q_0 + q_1 + q_2 + q_3) and (((x5 >= 1.0e-280)) & ((x5 <= 1.0e+290)))):
             _failed += 1
             continue
         x1 = 2*x0
@@ -109,12 +113,12 @@ def quat_from_dcm(C, out_q):
     C : array, shape (..., 3, 3)
     out_q : array, shape (..., 4)
 
-    Guard: the sum of the inputs is finite, and the condition ``_valid`` below
+    Guard: the sum of the inputs is finite, and (n_sq >= 1.0e-280) & (n_sq <= 1.0e+290)
     Returns the number of items where the guard fails (0: every output
     is written; otherwise the outputs are not valid).
     """
     _failed = 0
-    for _i in range(out_q.shape[0]):
+    for _i in prange(out_q.shape[0]):
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]
@@ -126,40 +130,46 @@ def quat_from_dcm(C, out_q):
         C_22 = C[_i, 2, 2]
         x0 = C_00 + C_11
         x1 = C_22 + x0
-        x2 = x1 + 1
-        x3 = -C_22
-        x4 = x0 + x3
-        x5 = C_00 - C_11
-        x6 = C_22 + x5
-        x7 = -C_00 + C_11 + C_22
-        x8 = (x1 >= -x4) and (x1 >= -x6) and (x1 >= -x7)
-        x9 = C_12 - C_21
-        x10 = (x7 <= x4) and (x7 <= x6)
-        x11 = C_02 - C_20
-        x12 = -x11
-        x13 = (x6 <= x4)
-        x14 = C_01 - C_10
-        x15 = x9**2
-        x16 = x12**2
-        x17 = x14**2
-        x18 = C_01 + C_10
-        x19 = x18**2
-        x20 = C_02 + C_20
-        x21 = x20**2
-        x22 = x3 + x5 + 1
-        x23 = C_12 + C_21
-        x24 = x23**2
-        x25 = 1 - x6
-        x26 = 1 - x4
-        x27 = ((x2**2) if x8 else (x15) if x10 else (x16) if x13 else (x17)) + ((x15 + x16 + x17) if x8 else (x19 + x21 + x22**2) if x10 else (x19 + x24 + x25**2) if x13 else (x21 + x24 + x26**2))
-        if not (math.isfinite(C_00 + C_01 + C_02 + C_10 + C_11 + C_12 + C_20 + C_21 + C_22) and (x27 >= 1.0e-280) and (x27 <= 1.0e+290)):
+        x2 = -C_22
+        x3 = x0 + x2
+        x4 = C_00 - C_11
+        x5 = C_22 + x4
+        x6 = -C_00 + C_11 + C_22
+        x7 = (((x1 >= -x3)) & ((x1 >= -x5)) & ((x1 >= -x6)))
+        x8 = C_12 - C_21
+        x9 = (((x6 <= x3)) & ((x6 <= x5)))
+        x10 = -C_02 + C_20
+        x11 = (x5 <= x3)
+        x12 = C_01 - C_10
+        x13 = C_01 + C_10
+        x14 = C_02 + C_20
+        x15 = C_12 + C_21
+        n_0 = x12
+        n_0 = (x10) if x11 else n_0
+        n_0 = (x8) if x9 else n_0
+        n_0 = (x1 + 1) if x7 else n_0
+        n_1 = x14
+        n_1 = (x13) if x11 else n_1
+        n_1 = (x2 + x4 + 1) if x9 else n_1
+        n_1 = (x8) if x7 else n_1
+        n_2 = x15
+        n_2 = (1 - x5) if x11 else n_2
+        n_2 = (x13) if x9 else n_2
+        n_2 = (x10) if x7 else n_2
+        n_3 = 1 - x3
+        n_3 = (x15) if x11 else n_3
+        n_3 = (x14) if x9 else n_3
+        n_3 = (x12) if x7 else n_3
+        nv_sq = n_1**2 + n_2**2 + n_3**2
+        n_sq = n_0**2 + nv_sq
+        if not (math.isfinite(C_00 + C_01 + C_02 + C_10 + C_11 + C_12 + C_20 + C_21 + C_22) and (((n_sq >= 1.0e-280)) & ((n_sq <= 1.0e+290)))):
             _failed += 1
             continue
-        x28 = ((-1) if (((x1 < -1)) if x8 else ((((x9 < 0)) if x10 else ((((x11 > 0)) if x13 else ((x14 < 0))))))) else (1))/math.sqrt(x27)
-        out_q[_i, 0] = x28*((x2) if x8 else (x9) if x10 else (x12) if x13 else (x14))
-        out_q[_i, 1] = x28*((x9) if x8 else (x22) if x10 else (x18) if x13 else (x20))
-        out_q[_i, 2] = x28*((x12) if x8 else (x18) if x10 else (x25) if x13 else (x23))
-        out_q[_i, 3] = x28*((x14) if x8 else (x20) if x10 else (x23) if x13 else (x26))
+        x16 = ((-1) if (n_0 < 0) else (1))/math.sqrt(n_sq)
+        out_q[_i, 0] = n_0*x16
+        out_q[_i, 1] = n_1*x16
+        out_q[_i, 2] = n_2*x16
+        out_q[_i, 3] = n_3*x16
     return _failed
 
 
@@ -169,12 +179,12 @@ def quat_from_rotation_matrix(R, out_q):
     R : array, shape (..., 3, 3)
     out_q : array, shape (..., 4)
 
-    Guard: the sum of the inputs is finite, and the condition ``_valid`` below
+    Guard: the sum of the inputs is finite, and (n_sq >= 1.0e-280) & (n_sq <= 1.0e+290)
     Returns the number of items where the guard fails (0: every output
     is written; otherwise the outputs are not valid).
     """
     _failed = 0
-    for _i in range(out_q.shape[0]):
+    for _i in prange(out_q.shape[0]):
         R_00 = R[_i, 0, 0]
         R_01 = R[_i, 0, 1]
         R_02 = R[_i, 0, 2]
@@ -186,41 +196,46 @@ def quat_from_rotation_matrix(R, out_q):
         R_22 = R[_i, 2, 2]
         x0 = R_00 + R_11
         x1 = R_22 + x0
-        x2 = x1 + 1
-        x3 = -R_22
-        x4 = x0 + x3
-        x5 = R_00 - R_11
-        x6 = R_22 + x5
-        x7 = -R_00 + R_11 + R_22
-        x8 = (x1 >= -x4) and (x1 >= -x6) and (x1 >= -x7)
-        x9 = R_12 - R_21
-        x10 = -x9
-        x11 = (x7 <= x4) and (x7 <= x6)
-        x12 = R_02 - R_20
-        x13 = (x6 <= x4)
-        x14 = R_01 - R_10
-        x15 = -x14
-        x16 = x10**2
-        x17 = x12**2
-        x18 = x15**2
-        x19 = R_01 + R_10
-        x20 = x19**2
-        x21 = R_02 + R_20
-        x22 = x21**2
-        x23 = x3 + x5 + 1
-        x24 = R_12 + R_21
-        x25 = x24**2
-        x26 = 1 - x6
-        x27 = 1 - x4
-        x28 = ((x2**2) if x8 else (x16) if x11 else (x17) if x13 else (x18)) + ((x16 + x17 + x18) if x8 else (x20 + x22 + x23**2) if x11 else (x20 + x25 + x26**2) if x13 else (x22 + x25 + x27**2))
-        if not (math.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22) and (x28 >= 1.0e-280) and (x28 <= 1.0e+290)):
+        x2 = -R_22
+        x3 = x0 + x2
+        x4 = R_00 - R_11
+        x5 = R_22 + x4
+        x6 = -R_00 + R_11 + R_22
+        x7 = (((x1 >= -x3)) & ((x1 >= -x5)) & ((x1 >= -x6)))
+        x8 = -R_12 + R_21
+        x9 = (((x6 <= x3)) & ((x6 <= x5)))
+        x10 = R_02 - R_20
+        x11 = (x5 <= x3)
+        x12 = -R_01 + R_10
+        x13 = R_01 + R_10
+        x14 = R_02 + R_20
+        x15 = R_12 + R_21
+        n_0 = x12
+        n_0 = (x10) if x11 else n_0
+        n_0 = (x8) if x9 else n_0
+        n_0 = (x1 + 1) if x7 else n_0
+        n_1 = x14
+        n_1 = (x13) if x11 else n_1
+        n_1 = (x2 + x4 + 1) if x9 else n_1
+        n_1 = (x8) if x7 else n_1
+        n_2 = x15
+        n_2 = (1 - x5) if x11 else n_2
+        n_2 = (x13) if x9 else n_2
+        n_2 = (x10) if x7 else n_2
+        n_3 = 1 - x3
+        n_3 = (x15) if x11 else n_3
+        n_3 = (x14) if x9 else n_3
+        n_3 = (x12) if x7 else n_3
+        nv_sq = n_1**2 + n_2**2 + n_3**2
+        n_sq = n_0**2 + nv_sq
+        if not (math.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22) and (((n_sq >= 1.0e-280)) & ((n_sq <= 1.0e+290)))):
             _failed += 1
             continue
-        x29 = ((-1) if (((x1 < -1)) if x8 else ((((x9 > 0)) if x11 else ((((x12 < 0)) if x13 else ((x14 > 0))))))) else (1))/math.sqrt(x28)
-        out_q[_i, 0] = x29*((x2) if x8 else (x10) if x11 else (x12) if x13 else (x15))
-        out_q[_i, 1] = x29*((x10) if x8 else (x23) if x11 else (x19) if x13 else (x21))
-        out_q[_i, 2] = x29*((x12) if x8 else (x19) if x11 else (x26) if x13 else (x24))
-        out_q[_i, 3] = x29*((x15) if x8 else (x21) if x11 else (x24) if x13 else (x27))
+        x16 = ((-1) if (n_0 < 0) else (1))/math.sqrt(n_sq)
+        out_q[_i, 0] = n_0*x16
+        out_q[_i, 1] = n_1*x16
+        out_q[_i, 2] = n_2*x16
+        out_q[_i, 3] = n_3*x16
     return _failed
 
 
@@ -230,12 +245,12 @@ def rotvec_from_rotation_matrix(R, out_r):
     R : array, shape (..., 3, 3)
     out_r : array, shape (..., 3)
 
-    Guard: the sum of the inputs is finite, and the condition ``_valid`` below
+    Guard: the sum of the inputs is finite, and (n_sq >= 1.0e-280) & (n_sq <= 1.0e+290)
     Returns the number of items where the guard fails (0: every output
     is written; otherwise the outputs are not valid).
     """
     _failed = 0
-    for _i in range(out_r.shape[0]):
+    for _i in prange(out_r.shape[0]):
         R_00 = R[_i, 0, 0]
         R_01 = R[_i, 0, 1]
         R_02 = R[_i, 0, 2]
@@ -245,46 +260,55 @@ def rotvec_from_rotation_matrix(R, out_r):
         R_20 = R[_i, 2, 0]
         R_21 = R[_i, 2, 1]
         R_22 = R[_i, 2, 2]
-        x0 = R_12 - R_21
-        x1 = -x0
-        x2 = R_00 + R_11
-        x3 = R_22 + x2
-        x4 = -R_22
-        x5 = x2 + x4
-        x6 = R_00 - R_11
-        x7 = R_22 + x6
-        x8 = -R_00 + R_11 + R_22
-        x9 = (x3 >= -x5) and (x3 >= -x7) and (x3 >= -x8)
-        x10 = x4 + x6 + 1
-        x11 = (x8 <= x5) and (x8 <= x7)
-        x12 = R_01 + R_10
-        x13 = (x7 <= x5)
+        x0 = R_00 + R_11
+        x1 = R_22 + x0
+        x2 = -R_22
+        x3 = x0 + x2
+        x4 = R_00 - R_11
+        x5 = R_22 + x4
+        x6 = -R_00 + R_11 + R_22
+        x7 = (((x1 >= -x3)) & ((x1 >= -x5)) & ((x1 >= -x6)))
+        x8 = -R_12 + R_21
+        x9 = (((x6 <= x3)) & ((x6 <= x5)))
+        x10 = R_02 - R_20
+        x11 = (x5 <= x3)
+        x12 = -R_01 + R_10
+        x13 = R_01 + R_10
         x14 = R_02 + R_20
-        x15 = x3 + 1
-        x16 = x1**2
-        x17 = R_02 - R_20
-        x18 = x17**2
-        x19 = R_01 - R_10
-        x20 = -x19
-        x21 = x20**2
-        x22 = x16 + x18 + x21
-        x23 = x12**2
-        x24 = x14**2
-        x25 = x10**2 + x23 + x24
-        x26 = R_12 + R_21
-        x27 = x26**2
-        x28 = 1 - x7
-        x29 = x23 + x27 + x28**2
-        x30 = 1 - x5
-        x31 = x24 + x27 + x30**2
-        x32 = ((x15**2) if x9 else (x16) if x11 else (x18) if x13 else (x21)) + ((x22) if x9 else (x25) if x11 else (x29) if x13 else (x31))
-        if not (math.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22) and (x32 >= 1.0e-280) and (x32 <= 1.0e+290)):
+        x15 = R_12 + R_21
+        n_0 = x12
+        n_0 = (x10) if x11 else n_0
+        n_0 = (x8) if x9 else n_0
+        n_0 = (x1 + 1) if x7 else n_0
+        n_1 = x14
+        n_1 = (x13) if x11 else n_1
+        n_1 = (x2 + x4 + 1) if x9 else n_1
+        n_1 = (x8) if x7 else n_1
+        n_2 = x15
+        n_2 = (1 - x5) if x11 else n_2
+        n_2 = (x13) if x9 else n_2
+        n_2 = (x10) if x7 else n_2
+        n_3 = 1 - x3
+        n_3 = (x15) if x11 else n_3
+        n_3 = (x14) if x9 else n_3
+        n_3 = (x12) if x7 else n_3
+        nv_sq = n_1**2 + n_2**2 + n_3**2
+        n_sq = n_0**2 + nv_sq
+        if not (math.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22) and (((n_sq >= 1.0e-280)) & ((n_sq <= 1.0e+290)))):
             _failed += 1
             continue
-        x33 = 2*((-1) if (((x3 < -1)) if x9 else ((((x0 > 0)) if x11 else ((((x17 < 0)) if x13 else ((x19 > 0))))))) else (1))/(math.sqrt(x32)*(math.sin(math.atan2(((math.sqrt(x22)) if x9 else (math.sqrt(x25)) if x11 else (math.sqrt(x29)) if x13 else (math.sqrt(x31))), ((abs(x15)) if x9 else (abs(x0)) if x11 else (abs(x17)) if x13 else (abs(x19)))))/(math.atan2(((math.sqrt(x22)) if x9 else (math.sqrt(x25)) if x11 else (math.sqrt(x29)) if x13 else (math.sqrt(x31))), ((abs(x15)) if x9 else (abs(x0)) if x11 else (abs(x17)) if x13 else (abs(x19))))) if (math.atan2(((math.sqrt(x22)) if x9 else (math.sqrt(x25)) if x11 else (math.sqrt(x29)) if x13 else (math.sqrt(x31))), ((abs(x15)) if x9 else (abs(x0)) if x11 else (abs(x17)) if x13 else (abs(x19))))) != 0 else 1.0))
-        out_r[_i, 0] = x33*((x1) if x9 else (x10) if x11 else (x12) if x13 else (x14))
-        out_r[_i, 1] = x33*((x17) if x9 else (x12) if x11 else (x28) if x13 else (x26))
-        out_r[_i, 2] = x33*((x20) if x9 else (x14) if x11 else (x26) if x13 else (x30))
+        x16 = abs(n_0)
+        x17 = (nv_sq > 0)
+        nv = math.sqrt(nv_sq)
+        h = math.atan2(nv, x16)
+        f_num = 1
+        f_num = (h) if x17 else f_num
+        f_den = x16
+        f_den = (nv) if x17 else f_den
+        x18 = 2*f_num*((-1) if (n_0 < 0) else (1))/f_den
+        out_r[_i, 0] = n_1*x18
+        out_r[_i, 1] = n_2*x18
+        out_r[_i, 2] = n_3*x18
     return _failed
 
 
@@ -294,7 +318,7 @@ def quat_from_dcm_pivots(C, out_t):
     C : array, shape (..., 3, 3)
     out_t : array, shape (..., 4)
     """
-    for _i in range(out_t.shape[0]):
+    for _i in prange(out_t.shape[0]):
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]
@@ -321,7 +345,7 @@ def quat_from_dcm_branch0(C, out_q):
     C : array, shape (..., 3, 3)
     out_q : array, shape (..., 4)
     """
-    for _i in range(out_q.shape[0]):
+    for _i in prange(out_q.shape[0]):
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]
@@ -346,7 +370,7 @@ def quat_from_dcm_branch1(C, out_q):
     C : array, shape (..., 3, 3)
     out_q : array, shape (..., 4)
     """
-    for _i in range(out_q.shape[0]):
+    for _i in prange(out_q.shape[0]):
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]
@@ -373,7 +397,7 @@ def quat_from_dcm_branch2(C, out_q):
     C : array, shape (..., 3, 3)
     out_q : array, shape (..., 4)
     """
-    for _i in range(out_q.shape[0]):
+    for _i in prange(out_q.shape[0]):
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]
@@ -400,7 +424,7 @@ def quat_from_dcm_branch3(C, out_q):
     C : array, shape (..., 3, 3)
     out_q : array, shape (..., 4)
     """
-    for _i in range(out_q.shape[0]):
+    for _i in prange(out_q.shape[0]):
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]

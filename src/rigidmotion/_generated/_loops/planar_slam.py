@@ -7,10 +7,14 @@ the same common-subexpression-eliminated scalar expressions as loops over a flat
 batch: every argument has its batch flattened into the first axis, all of the same
 length, followed by the trailing dimensions given in the docstrings.
 :mod:`rigidmotion._backend` flattens and broadcasts the arguments, and compiles these
-functions with ``numba.njit(cache=True, error_model="numpy")`` when numba is installed.
+functions with ``numba.njit(cache=True, error_model="numpy")`` when numba is installed,
+and for large batches also with ``parallel=True`` and ``prange`` bound to ``numba.prange``:
+every item is independent of the others, so the items may be spread over threads.
 """
 
 import math
+
+prange = range
 
 __all__ = ["planar_motion", "planar_motion_jacobians", "range_bearing", "range_bearing_jacobians"]
 
@@ -22,7 +26,7 @@ def planar_motion(x, u, out_x_next):
     u : array, shape (..., 3)
     out_x_next : array, shape (..., 3)
     """
-    for _i in range(out_x_next.shape[0]):
+    for _i in prange(out_x_next.shape[0]):
         x_0 = x[_i, 0]
         x_1 = x[_i, 1]
         x_2 = x[_i, 2]
@@ -46,7 +50,7 @@ def planar_motion_jacobians(x, u, out_F, out_G):
     out_F : array, shape (..., 3, 3)
     out_G : array, shape (..., 3, 3)
     """
-    for _i in range(out_F.shape[0]):
+    for _i in prange(out_F.shape[0]):
         x_0 = x[_i, 0]
         x_1 = x[_i, 1]
         x_2 = x[_i, 2]
@@ -83,7 +87,7 @@ def range_bearing(x, y, out_z):
     y : array, shape (..., 2)
     out_z : array, shape (..., 2)
     """
-    for _i in range(out_z.shape[0]):
+    for _i in prange(out_z.shape[0]):
         x_0 = x[_i, 0]
         x_1 = x[_i, 1]
         x_2 = x[_i, 2]
@@ -106,7 +110,7 @@ def range_bearing_jacobians(x, y, out_H_x, out_H_y):
     out_H_x : array, shape (..., 2, 3)
     out_H_y : array, shape (..., 2, 2)
     """
-    for _i in range(out_H_x.shape[0]):
+    for _i in prange(out_H_x.shape[0]):
         x_0 = x[_i, 0]
         x_1 = x[_i, 1]
         x_2 = x[_i, 2]

@@ -7,10 +7,14 @@ the same common-subexpression-eliminated scalar expressions as loops over a flat
 batch: every argument has its batch flattened into the first axis, all of the same
 length, followed by the trailing dimensions given in the docstrings.
 :mod:`rigidmotion._backend` flattens and broadcasts the arguments, and compiles these
-functions with ``numba.njit(cache=True, error_model="numpy")`` when numba is installed.
+functions with ``numba.njit(cache=True, error_model="numpy")`` when numba is installed,
+and for large batches also with ``parallel=True`` and ``prange`` bound to ``numba.prange``:
+every item is independent of the others, so the items may be spread over threads.
 """
 
 import math
+
+prange = range
 
 __all__ = ["quat_mul", "quat_mul_checked", "quat_conj", "quat_norm", "quat_inv", "quat_left", "quat_right"]
 
@@ -22,7 +26,7 @@ def quat_mul(p, q, out_pq):
     q : array, shape (..., 4)
     out_pq : array, shape (..., 4)
     """
-    for _i in range(out_pq.shape[0]):
+    for _i in prange(out_pq.shape[0]):
         p_0 = p[_i, 0]
         p_1 = p[_i, 1]
         p_2 = p[_i, 2]
@@ -50,7 +54,7 @@ def quat_mul_checked(p, q, out_pq):
     is written; otherwise the outputs are not valid).
     """
     _failed = 0
-    for _i in range(out_pq.shape[0]):
+    for _i in prange(out_pq.shape[0]):
         p_0 = p[_i, 0]
         p_1 = p[_i, 1]
         p_2 = p[_i, 2]
@@ -75,7 +79,7 @@ def quat_conj(q, out_q_conj):
     q : array, shape (..., 4)
     out_q_conj : array, shape (..., 4)
     """
-    for _i in range(out_q_conj.shape[0]):
+    for _i in prange(out_q_conj.shape[0]):
         q_0 = q[_i, 0]
         q_1 = q[_i, 1]
         q_2 = q[_i, 2]
@@ -93,7 +97,7 @@ def quat_norm(q, out_norm):
     q : array, shape (..., 4)
     out_norm : array, shape (...)
     """
-    for _i in range(out_norm.shape[0]):
+    for _i in prange(out_norm.shape[0]):
         q_0 = q[_i, 0]
         q_1 = q[_i, 1]
         q_2 = q[_i, 2]
@@ -108,7 +112,7 @@ def quat_inv(q, out_q_inv):
     q : array, shape (..., 4)
     out_q_inv : array, shape (..., 4)
     """
-    for _i in range(out_q_inv.shape[0]):
+    for _i in prange(out_q_inv.shape[0]):
         q_0 = q[_i, 0]
         q_1 = q[_i, 1]
         q_2 = q[_i, 2]
@@ -127,7 +131,7 @@ def quat_left(q, out_L):
     q : array, shape (..., 4)
     out_L : array, shape (..., 4, 4)
     """
-    for _i in range(out_L.shape[0]):
+    for _i in prange(out_L.shape[0]):
         q_0 = q[_i, 0]
         q_1 = q[_i, 1]
         q_2 = q[_i, 2]
@@ -160,7 +164,7 @@ def quat_right(q, out_R):
     q : array, shape (..., 4)
     out_R : array, shape (..., 4, 4)
     """
-    for _i in range(out_R.shape[0]):
+    for _i in prange(out_R.shape[0]):
         q_0 = q[_i, 0]
         q_1 = q[_i, 1]
         q_2 = q[_i, 2]

@@ -7,10 +7,14 @@ the same common-subexpression-eliminated scalar expressions as loops over a flat
 batch: every argument has its batch flattened into the first axis, all of the same
 length, followed by the trailing dimensions given in the docstrings.
 :mod:`rigidmotion._backend` flattens and broadcasts the arguments, and compiles these
-functions with ``numba.njit(cache=True, error_model="numpy")`` when numba is installed.
+functions with ``numba.njit(cache=True, error_model="numpy")`` when numba is installed,
+and for large batches also with ``parallel=True`` and ``prange`` bound to ``numba.prange``:
+every item is independent of the others, so the items may be spread over threads.
 """
 
 import math
+
+prange = range
 
 __all__ = ["quat_from_axis_angle", "axis_angle_from_quat", "quat_rotate", "quat_rotate_unit"]
 
@@ -22,7 +26,7 @@ def quat_from_axis_angle(axis, angle_all, out_q):
     angle : array, shape (...)
     out_q : array, shape (..., 4)
     """
-    for _i in range(out_q.shape[0]):
+    for _i in prange(out_q.shape[0]):
         axis_0 = axis[_i, 0]
         axis_1 = axis[_i, 1]
         axis_2 = axis[_i, 2]
@@ -43,7 +47,7 @@ def axis_angle_from_quat(q, out_axis, out_angle):
     out_axis : array, shape (..., 3)
     out_angle : array, shape (...)
     """
-    for _i in range(out_axis.shape[0]):
+    for _i in prange(out_axis.shape[0]):
         q_0 = q[_i, 0]
         q_1 = q[_i, 1]
         q_2 = q[_i, 2]
@@ -69,7 +73,7 @@ def quat_rotate(q, v, out_v):
     is written; otherwise the outputs are not valid).
     """
     _failed = 0
-    for _i in range(out_v.shape[0]):
+    for _i in prange(out_v.shape[0]):
         q_0 = q[_i, 0]
         q_1 = q[_i, 1]
         q_2 = q[_i, 2]
@@ -78,7 +82,7 @@ def quat_rotate(q, v, out_v):
         v_1 = v[_i, 1]
         v_2 = v[_i, 2]
         x0 = q_0**2 + q_1**2 + q_2**2 + q_3**2
-        if not (math.isfinite(q_0 + q_1 + q_2 + q_3 + v_0 + v_1 + v_2) and (x0 >= 1.0e-280) and (x0 <= 1.0e+290)):
+        if not (math.isfinite(q_0 + q_1 + q_2 + q_3 + v_0 + v_1 + v_2) and (((x0 >= 1.0e-280)) & ((x0 <= 1.0e+290)))):
             _failed += 1
             continue
         x1 = 1/x0
@@ -100,7 +104,7 @@ def quat_rotate_unit(q, v, out_v):
     v : array, shape (..., 3)
     out_v : array, shape (..., 3)
     """
-    for _i in range(out_v.shape[0]):
+    for _i in prange(out_v.shape[0]):
         q_0 = q[_i, 0]
         q_1 = q[_i, 1]
         q_2 = q[_i, 2]

@@ -7,10 +7,14 @@ the same common-subexpression-eliminated scalar expressions as loops over a flat
 batch: every argument has its batch flattened into the first axis, all of the same
 length, followed by the trailing dimensions given in the docstrings.
 :mod:`rigidmotion._backend` flattens and broadcasts the arguments, and compiles these
-functions with ``numba.njit(cache=True, error_model="numpy")`` when numba is installed.
+functions with ``numba.njit(cache=True, error_model="numpy")`` when numba is installed,
+and for large batches also with ``parallel=True`` and ``prange`` bound to ``numba.prange``:
+every item is independent of the others, so the items may be spread over threads.
 """
 
 import math
+
+prange = range
 
 __all__ = ["transform", "transform_inv", "transform_point"]
 
@@ -22,7 +26,7 @@ def transform(R, t, out_T):
     t : array, shape (..., 3)
     out_T : array, shape (..., 4, 4)
     """
-    for _i in range(out_T.shape[0]):
+    for _i in prange(out_T.shape[0]):
         R_00 = R[_i, 0, 0]
         R_01 = R[_i, 0, 1]
         R_02 = R[_i, 0, 2]
@@ -61,7 +65,7 @@ def transform_inv(R, t, out_T_inv):
     t : array, shape (..., 3)
     out_T_inv : array, shape (..., 4, 4)
     """
-    for _i in range(out_T_inv.shape[0]):
+    for _i in prange(out_T_inv.shape[0]):
         R_00 = R[_i, 0, 0]
         R_01 = R[_i, 0, 1]
         R_02 = R[_i, 0, 2]
@@ -101,7 +105,7 @@ def transform_point(R, t, p, out_q):
     p : array, shape (..., 3)
     out_q : array, shape (..., 3)
     """
-    for _i in range(out_q.shape[0]):
+    for _i in prange(out_q.shape[0]):
         R_00 = R[_i, 0, 0]
         R_01 = R[_i, 0, 1]
         R_02 = R[_i, 0, 2]

@@ -7,10 +7,14 @@ the same common-subexpression-eliminated scalar expressions as loops over a flat
 batch: every argument has its batch flattened into the first axis, all of the same
 length, followed by the trailing dimensions given in the docstrings.
 :mod:`rigidmotion._backend` flattens and broadcasts the arguments, and compiles these
-functions with ``numba.njit(cache=True, error_model="numpy")`` when numba is installed.
+functions with ``numba.njit(cache=True, error_model="numpy")`` when numba is installed,
+and for large batches also with ``parallel=True`` and ``prange`` bound to ``numba.prange``:
+every item is independent of the others, so the items may be spread over threads.
 """
 
 import math
+
+prange = range
 
 __all__ = ["skew", "vee"]
 
@@ -21,7 +25,7 @@ def skew(u, out_S):
     u : array, shape (..., 3)
     out_S : array, shape (..., 3, 3)
     """
-    for _i in range(out_S.shape[0]):
+    for _i in prange(out_S.shape[0]):
         u_0 = u[_i, 0]
         u_1 = u[_i, 1]
         u_2 = u[_i, 2]
@@ -43,7 +47,7 @@ def vee(S, out_u):
     S : array, shape (..., 3, 3)
     out_u : array, shape (..., 3)
     """
-    for _i in range(out_u.shape[0]):
+    for _i in prange(out_u.shape[0]):
         S_00 = S[_i, 0, 0]
         S_01 = S[_i, 0, 1]
         S_02 = S[_i, 0, 2]
