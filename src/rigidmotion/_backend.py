@@ -41,8 +41,8 @@ import types
 
 import numpy as np
 
-__all__ = ["CHUNK", "PARALLEL", "backend", "check_out", "chunks", "copy_back", "flat", "flat_out", "run",
-           "run_guarded", "set_backend", "unit_axes", "unit_rows", "warm_up"]
+__all__ = ["CHUNK", "PARALLEL", "backend", "check_out", "chunks", "copy_back", "flat", "flat_out",
+           "run", "run_guarded", "set_backend", "unit_axes", "unit_rows", "warm_up"]
 
 #: Items per chunk on the numpy path. A chunk of one 3x3 matrix per item is 576 kB; with the
 #: kernel's temporaries it stays within a 1-2 MB L2 cache.
