@@ -115,17 +115,40 @@ class Variant:
 # The libraries, each through its public API
 # --------------------------------------------------------------------------------------------
 
+def _one_thread(fn):
+    """``fn`` called with numba limited to one thread (the compiled path's serial loop)."""
+    import numba
+
+    def call(*args):
+        threads = numba.get_num_threads()
+        numba.set_num_threads(1)
+        try:
+            return fn(*args)
+        finally:
+            numba.set_num_threads(threads)
+    return call
+
+
 def _rigidmotion():
     import rigidmotion as rm
+    from rigidmotion import _backend
 
-    return {
-        "q2m": [("default", "rotation_matrix_from_quat(q)", rm.rotation_matrix_from_quat)],
-        "m2q": [("default", "quat_from_rotation_matrix(R)", rm.quat_from_rotation_matrix)],
-        "mul": [("default", "quat_mul(p, q)", rm.quat_mul)],
-        "rv2m": [("default", "rotation_matrix_from_rotvec(r)", rm.rotation_matrix_from_rotvec)],
-        "m2rv": [("default", "rotvec_from_rotation_matrix(R)", rm.rotvec_from_rotation_matrix)],
-        "rotate": [("default", "quat_rotate(q, v)", rm.quat_rotate)],
+    calls = {
+        "q2m": ("rotation_matrix_from_quat(q)", rm.rotation_matrix_from_quat),
+        "m2q": ("quat_from_rotation_matrix(R)", rm.quat_from_rotation_matrix),
+        "mul": ("quat_mul(p, q)", rm.quat_mul),
+        "rv2m": ("rotation_matrix_from_rotvec(r)", rm.rotation_matrix_from_rotvec),
+        "m2rv": ("rotvec_from_rotation_matrix(R)", rm.rotvec_from_rotation_matrix),
+        "rotate": ("quat_rotate(q, v)", rm.quat_rotate),
     }
+    variants = {task: [("default", call, fn)] for task, (call, fn) in calls.items()}
+    if _backend.backend() == "numba":
+        # The compiled path spreads large batches over numba's threads; the same call on one
+        # thread shows what the serial loop does (reported, not used for the targets).
+        for task, (call, fn) in calls.items():
+            variants[task].append(("one thread", f"{call} with numba.set_num_threads(1)",
+                                   _one_thread(fn)))
+    return variants
 
 
 def _scipy():

@@ -143,7 +143,16 @@ def test_a_guarded_kernel_counts_what_it_refuses_without_a_warning(tmp_path, mon
             kernel(bad, h, np.empty((6, 4)), np.empty(6))
         bad[3] = q[3]
         assert kernel(bad, h, np.empty((6, 4)), np.empty(6)) == 2
-    assert "Guard: the sum of the inputs is finite" in kernel.__doc__
+    # q is checked by the guard's bound on q.q (a NaN or an infinity makes it false), h by
+    # its own finiteness check
+    assert "Guard: h is finite, and" in kernel.__doc__
+    for where, value in (((0, 1), np.inf), ((2, 0), -np.inf), ((5, 3), np.nan)):
+        worse = q.copy()
+        worse[where] = value
+        assert kernel(worse, h, np.empty((6, 4)), np.empty(6)) == 1
+    odd_h = h.copy()
+    odd_h[2] = np.nan
+    assert kernel(q, odd_h, np.empty((6, 4)), np.empty(6)) == 1
 
 
 def _steps_module():

@@ -51,6 +51,8 @@ under which its closed form is valid. Every guard also requires the sum of all i
 components to be finite, which holds exactly when each is finite unless the sum overflows
 (such inputs are refused too, and only take the slow path): so a public function may leave
 the check for NaN and infinity of its inputs to the kernel, in the same pass over memory.
+Components that the guard bounds through a sum of squares, ``q.q <= 1e290`` say, are left
+out of that sum: a NaN or an infinity among them already makes the guard false.
 
 The guard's subexpressions are printed first; a numpy kernel whose guard fails anywhere
 returns the number of failing items before it evaluates anything else, and a loop kernel
@@ -192,6 +194,20 @@ class _ArrayPrinter(NumPyPrinter):
             text = f"numpy.where({self._print(condition)}, {self._print(value)}, {text})"
         return text
 
+    # ``numpy.logical_and(a, b)`` pairwise: sympy's ``numpy.logical_and.reduce((a, b, c))``
+    # first copies its operands into one stacked array.
+    def _print_And(self, expr):
+        return self._pairwise("numpy.logical_and", expr.args)
+
+    def _print_Or(self, expr):
+        return self._pairwise("numpy.logical_or", expr.args)
+
+    def _pairwise(self, func, args):
+        text = self._print(args[0])
+        for arg in args[1:]:
+            text = f"{func}({text}, {self._print(arg)})"
+        return text
+
 
 class _LoopPrinter(PythonCodePrinter):
     """Python (:mod:`math`) printer for the loop variant, with ``sinc`` finite at 0."""
@@ -242,11 +258,50 @@ def _loop_assignment(printer, sym, sub) -> list[str]:
     return [f"        {sym} = {printer.doprint(sub)}"]
 
 
-def _sum_of(inputs) -> str:
-    """The sum of every input component: finite exactly when every component is finite, or
-    else refused (a sum that overflows refuses finite inputs too, which only costs the slow
-    path)."""
-    return " + ".join(local for _, _, local in inputs)
+def _covered_by_guard(k) -> set:
+    """Input components whose NaN or infinity the guard itself refuses.
+
+    A guard that bounds a sum of squares from above, ``c_1 x_1**2 + ... <= b`` with positive
+    numbers ``c_i`` (the steps substituted back), is false for a NaN or an infinity in any of
+    the ``x_i``: the sum is then NaN or infinite. Those components need no finiteness check
+    of their own. Returns their local names.
+    """
+    if k.guard is None or k.guard == sympy.true:
+        return set()
+    rename, _ = _renaming(k)
+    steps = list((k.steps or {}).items())
+    covered = set()
+    parts = k.guard.args if isinstance(k.guard, sympy.And) else (k.guard,)
+    for rel in parts:
+        if isinstance(rel, (sympy.LessThan, sympy.StrictLessThan)):
+            side, bound = rel.lhs, rel.rhs
+        elif isinstance(rel, (sympy.GreaterThan, sympy.StrictGreaterThan)):
+            side, bound = rel.rhs, rel.lhs
+        else:
+            continue
+        if not (bound.is_Number and bound.is_finite):
+            continue
+        for sym, value in reversed(steps):
+            side = side.subs(sym, value)
+        side = sympy.expand(side.xreplace(rename))
+        terms = side.args if isinstance(side, sympy.Add) else (side,)
+        squares = []
+        for term in terms:
+            coeff, rest = term.as_coeff_Mul()
+            if not (coeff.is_positive and isinstance(rest, sympy.Pow) and rest.exp == 2
+                    and rest.base.is_Symbol):
+                break
+            squares.append(rest.base.name)
+        else:
+            covered |= set(squares)
+    return covered
+
+
+def _sum_of(inputs, covered=frozenset()) -> str:
+    """The sum of the input components the guard does not cover: finite exactly when each is
+    finite, or else refused (a sum that overflows refuses finite inputs too, which only costs
+    the slow path). Empty if the guard covers them all."""
+    return " + ".join(local for _, _, local in inputs if local not in covered)
 
 
 _CSE_NAME = re.compile(r"^x\d+$")
@@ -422,7 +477,19 @@ class GeneratedModule:
             text = str(k.guard.xreplace(_renaming(k)[0]))
             condition = ("." if k.guard == sympy.true else f", and {text}" if len(text) <= 120
                          else ", and the condition ``_valid`` below")
-            guard = ["", f"    Guard: the sum of the inputs is finite{condition}",
+            inputs = _renaming(k)[1]
+            covered = _covered_by_guard(k)
+            checked = [local for _, _, local in inputs if local not in covered]
+            if not checked:
+                what = "    Guard: "
+                condition = condition[len(", and "):] if condition.startswith(", and ") else \
+                    condition
+                condition = condition.rstrip(".") + " (false for a NaN or an infinity in any input)"
+            elif covered:
+                what = f"    Guard: {' + '.join(checked)} is finite"
+            else:
+                what = "    Guard: the sum of the inputs is finite"
+            guard = ["", f"{what}{condition}",
                      "    Returns the number of items where the guard fails (0: every output",
                      "    is written; otherwise the outputs are not valid)."]
         return [
@@ -448,8 +515,10 @@ class GeneratedModule:
             lines.append('    with numpy.errstate(over="ignore", invalid="ignore"):')
             for sym, sub in first:
                 lines.append(f"        {sym} = {printer.doprint(sub)}")
-            finite = f"numpy.isfinite({_sum_of(inputs)})"
+            total = _sum_of(inputs, _covered_by_guard(k))
+            finite = f"numpy.isfinite({total})"
             lines.append(f"        _valid = {finite}" if guard == sympy.true else
+                         f"        _valid = {printer.doprint(guard)}" if not total else
                          f"        _valid = numpy.logical_and({finite}, {printer.doprint(guard)})")
             lines.append("    _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)")
             lines.append("    if _failed:")
@@ -485,8 +554,10 @@ class GeneratedModule:
             first_part, replacements = self._split_for_guard(replacements, guard)
             for sym, sub in first_part:
                 lines.extend(_loop_assignment(printer, sym, sub))
-            finite = f"math.isfinite({_sum_of(inputs)})"
+            total = _sum_of(inputs, _covered_by_guard(k))
+            finite = f"math.isfinite({total})"
             lines.append(f"        if not {finite}:" if guard == sympy.true else
+                         f"        if not {printer.doprint(guard)}:" if not total else
                          f"        if not ({finite} and {printer.doprint(guard)}):")
             lines.append("            _failed += 1")
             lines.append("            continue")

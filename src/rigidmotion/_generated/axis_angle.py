@@ -131,7 +131,7 @@ def rotation_matrix_from_rotvec(r, out_R):
     r : array, shape (..., 3)
     out_R : array, shape (..., 3, 3)
 
-    Guard: the sum of the inputs is finite, and theta_sq <= 1.0e+290
+    Guard: theta_sq <= 1.0e+290 (false for a NaN or an infinity in any input)
     Returns the number of items where the guard fails (0: every output
     is written; otherwise the outputs are not valid).
     """
@@ -140,7 +140,7 @@ def rotation_matrix_from_rotvec(r, out_R):
     r_2 = r[..., 2]
     with numpy.errstate(over="ignore", invalid="ignore"):
         theta_sq = r_0**2 + r_1**2 + r_2**2
-        _valid = numpy.logical_and(numpy.isfinite(r_0 + r_1 + r_2), numpy.less_equal(theta_sq, 1.0e+290))
+        _valid = numpy.less_equal(theta_sq, 1.0e+290)
     _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed

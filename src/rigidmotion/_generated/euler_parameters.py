@@ -20,7 +20,7 @@ def rotation_matrix_from_quat(q, out_R):
     q : array, shape (..., 4)
     out_R : array, shape (..., 3, 3)
 
-    Guard: the sum of the inputs is finite, and (q_0**2 + q_1**2 + q_2**2 + q_3**2 >= 1.0e-280) & (q_0**2 + q_1**2 + q_2**2 + q_3**2 <= 1.0e+290)
+    Guard: (q_0**2 + q_1**2 + q_2**2 + q_3**2 >= 1.0e-280) & (q_0**2 + q_1**2 + q_2**2 + q_3**2 <= 1.0e+290) (false for a NaN or an infinity in any input)
     Returns the number of items where the guard fails (0: every output
     is written; otherwise the outputs are not valid).
     """
@@ -33,7 +33,7 @@ def rotation_matrix_from_quat(q, out_R):
         x2 = q_3**2
         x4 = q_1**2
         x5 = q_0**2 + x0 + x2 + x4
-        _valid = numpy.logical_and(numpy.isfinite(q_0 + q_1 + q_2 + q_3), numpy.logical_and.reduce((numpy.greater_equal(x5, 1.0e-280),numpy.less_equal(x5, 1.0e+290))))
+        _valid = numpy.logical_and(numpy.greater_equal(x5, 1.0e-280), numpy.less_equal(x5, 1.0e+290))
     _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
@@ -64,7 +64,7 @@ def dcm_from_quat(q, out_C):
     q : array, shape (..., 4)
     out_C : array, shape (..., 3, 3)
 
-    Guard: the sum of the inputs is finite, and (q_0**2 + q_1**2 + q_2**2 + q_3**2 >= 1.0e-280) & (q_0**2 + q_1**2 + q_2**2 + q_3**2 <= 1.0e+290)
+    Guard: (q_0**2 + q_1**2 + q_2**2 + q_3**2 >= 1.0e-280) & (q_0**2 + q_1**2 + q_2**2 + q_3**2 <= 1.0e+290) (false for a NaN or an infinity in any input)
     Returns the number of items where the guard fails (0: every output
     is written; otherwise the outputs are not valid).
     """
@@ -77,7 +77,7 @@ def dcm_from_quat(q, out_C):
         x2 = q_3**2
         x4 = q_1**2
         x5 = q_0**2 + x0 + x2 + x4
-        _valid = numpy.logical_and(numpy.isfinite(q_0 + q_1 + q_2 + q_3), numpy.logical_and.reduce((numpy.greater_equal(x5, 1.0e-280),numpy.less_equal(x5, 1.0e+290))))
+        _valid = numpy.logical_and(numpy.greater_equal(x5, 1.0e-280), numpy.less_equal(x5, 1.0e+290))
     _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
@@ -129,9 +129,9 @@ def quat_from_dcm(C, out_q):
         x4 = C_00 - C_11
         x5 = C_22 + x4
         x6 = -C_00 + C_11 + C_22
-        x7 = numpy.logical_and.reduce((numpy.greater_equal(x1, -x3),numpy.greater_equal(x1, -x5),numpy.greater_equal(x1, -x6)))
+        x7 = numpy.logical_and(numpy.logical_and(numpy.greater_equal(x1, -x3), numpy.greater_equal(x1, -x5)), numpy.greater_equal(x1, -x6))
         x8 = C_12 - C_21
-        x9 = numpy.logical_and.reduce((numpy.less_equal(x6, x3),numpy.less_equal(x6, x5)))
+        x9 = numpy.logical_and(numpy.less_equal(x6, x3), numpy.less_equal(x6, x5))
         x10 = -C_02 + C_20
         x11 = numpy.less_equal(x5, x3)
         x12 = C_01 - C_10
@@ -144,7 +144,7 @@ def quat_from_dcm(C, out_q):
         n_3 = numpy.where(x7, x12, numpy.where(x9, x14, numpy.where(x11, x15, 1 - x3)))
         nv_sq = n_1**2 + n_2**2 + n_3**2
         n_sq = n_0**2 + nv_sq
-        _valid = numpy.logical_and(numpy.isfinite(C_00 + C_01 + C_02 + C_10 + C_11 + C_12 + C_20 + C_21 + C_22), numpy.logical_and.reduce((numpy.greater_equal(n_sq, 1.0e-280),numpy.less_equal(n_sq, 1.0e+290))))
+        _valid = numpy.logical_and(numpy.isfinite(C_00 + C_01 + C_02 + C_10 + C_11 + C_12 + C_20 + C_21 + C_22), numpy.logical_and(numpy.greater_equal(n_sq, 1.0e-280), numpy.less_equal(n_sq, 1.0e+290)))
     _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
@@ -183,9 +183,9 @@ def quat_from_rotation_matrix(R, out_q):
         x4 = R_00 - R_11
         x5 = R_22 + x4
         x6 = -R_00 + R_11 + R_22
-        x7 = numpy.logical_and.reduce((numpy.greater_equal(x1, -x3),numpy.greater_equal(x1, -x5),numpy.greater_equal(x1, -x6)))
+        x7 = numpy.logical_and(numpy.logical_and(numpy.greater_equal(x1, -x3), numpy.greater_equal(x1, -x5)), numpy.greater_equal(x1, -x6))
         x8 = -R_12 + R_21
-        x9 = numpy.logical_and.reduce((numpy.less_equal(x6, x3),numpy.less_equal(x6, x5)))
+        x9 = numpy.logical_and(numpy.less_equal(x6, x3), numpy.less_equal(x6, x5))
         x10 = R_02 - R_20
         x11 = numpy.less_equal(x5, x3)
         x12 = -R_01 + R_10
@@ -198,7 +198,7 @@ def quat_from_rotation_matrix(R, out_q):
         n_3 = numpy.where(x7, x12, numpy.where(x9, x14, numpy.where(x11, x15, 1 - x3)))
         nv_sq = n_1**2 + n_2**2 + n_3**2
         n_sq = n_0**2 + nv_sq
-        _valid = numpy.logical_and(numpy.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22), numpy.logical_and.reduce((numpy.greater_equal(n_sq, 1.0e-280),numpy.less_equal(n_sq, 1.0e+290))))
+        _valid = numpy.logical_and(numpy.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22), numpy.logical_and(numpy.greater_equal(n_sq, 1.0e-280), numpy.less_equal(n_sq, 1.0e+290)))
     _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
@@ -237,9 +237,9 @@ def rotvec_from_rotation_matrix(R, out_r):
         x4 = R_00 - R_11
         x5 = R_22 + x4
         x6 = -R_00 + R_11 + R_22
-        x7 = numpy.logical_and.reduce((numpy.greater_equal(x1, -x3),numpy.greater_equal(x1, -x5),numpy.greater_equal(x1, -x6)))
+        x7 = numpy.logical_and(numpy.logical_and(numpy.greater_equal(x1, -x3), numpy.greater_equal(x1, -x5)), numpy.greater_equal(x1, -x6))
         x8 = -R_12 + R_21
-        x9 = numpy.logical_and.reduce((numpy.less_equal(x6, x3),numpy.less_equal(x6, x5)))
+        x9 = numpy.logical_and(numpy.less_equal(x6, x3), numpy.less_equal(x6, x5))
         x10 = R_02 - R_20
         x11 = numpy.less_equal(x5, x3)
         x12 = -R_01 + R_10
@@ -252,7 +252,7 @@ def rotvec_from_rotation_matrix(R, out_r):
         n_3 = numpy.where(x7, x12, numpy.where(x9, x14, numpy.where(x11, x15, 1 - x3)))
         nv_sq = n_1**2 + n_2**2 + n_3**2
         n_sq = n_0**2 + nv_sq
-        _valid = numpy.logical_and(numpy.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22), numpy.logical_and.reduce((numpy.greater_equal(n_sq, 1.0e-280),numpy.less_equal(n_sq, 1.0e+290))))
+        _valid = numpy.logical_and(numpy.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22), numpy.logical_and(numpy.greater_equal(n_sq, 1.0e-280), numpy.less_equal(n_sq, 1.0e+290)))
     _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed

@@ -61,7 +61,7 @@ def quat_rotate(q, v, out_v):
     v : array, shape (..., 3)
     out_v : array, shape (..., 3)
 
-    Guard: the sum of the inputs is finite, and (q_0**2 + q_1**2 + q_2**2 + q_3**2 >= 1.0e-280) & (q_0**2 + q_1**2 + q_2**2 + q_3**2 <= 1.0e+290)
+    Guard: v_0 + v_1 + v_2 is finite, and (q_0**2 + q_1**2 + q_2**2 + q_3**2 >= 1.0e-280) & (q_0**2 + q_1**2 + q_2**2 + q_3**2 <= 1.0e+290)
     Returns the number of items where the guard fails (0: every output
     is written; otherwise the outputs are not valid).
     """
@@ -74,7 +74,7 @@ def quat_rotate(q, v, out_v):
     v_2 = v[..., 2]
     with numpy.errstate(over="ignore", invalid="ignore"):
         x0 = q_0**2 + q_1**2 + q_2**2 + q_3**2
-        _valid = numpy.logical_and(numpy.isfinite(q_0 + q_1 + q_2 + q_3 + v_0 + v_1 + v_2), numpy.logical_and.reduce((numpy.greater_equal(x0, 1.0e-280),numpy.less_equal(x0, 1.0e+290))))
+        _valid = numpy.logical_and(numpy.isfinite(v_0 + v_1 + v_2), numpy.logical_and(numpy.greater_equal(x0, 1.0e-280), numpy.less_equal(x0, 1.0e+290)))
     _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed

@@ -139,7 +139,7 @@ def rotation_matrix_from_rotvec(r, out_R):
     r : array, shape (..., 3)
     out_R : array, shape (..., 3, 3)
 
-    Guard: the sum of the inputs is finite, and theta_sq <= 1.0e+290
+    Guard: theta_sq <= 1.0e+290 (false for a NaN or an infinity in any input)
     Returns the number of items where the guard fails (0: every output
     is written; otherwise the outputs are not valid).
     """
@@ -149,7 +149,7 @@ def rotation_matrix_from_rotvec(r, out_R):
         r_1 = r[_i, 1]
         r_2 = r[_i, 2]
         theta_sq = r_0**2 + r_1**2 + r_2**2
-        if not (math.isfinite(r_0 + r_1 + r_2) and (theta_sq <= 1.0e+290)):
+        if not (theta_sq <= 1.0e+290):
             _failed += 1
             continue
         theta = math.sqrt(theta_sq)

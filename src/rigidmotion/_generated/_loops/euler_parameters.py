@@ -25,7 +25,7 @@ def rotation_matrix_from_quat(q, out_R):
     q : array, shape (..., 4)
     out_R : array, shape (..., 3, 3)
 
-    Guard: the sum of the inputs is finite, and (q_0**2 + q_1**2 + q_2**2 + q_3**2 >= 1.0e-280) & (q_0**2 + q_1**2 + q_2**2 + q_3**2 <= 1.0e+290)
+    Guard: (q_0**2 + q_1**2 + q_2**2 + q_3**2 >= 1.0e-280) & (q_0**2 + q_1**2 + q_2**2 + q_3**2 <= 1.0e+290) (false for a NaN or an infinity in any input)
     Returns the number of items where the guard fails (0: every output
     is written; otherwise the outputs are not valid).
     """
@@ -39,7 +39,7 @@ def rotation_matrix_from_quat(q, out_R):
         x2 = q_3**2
         x4 = q_1**2
         x5 = q_0**2 + x0 + x2 + x4
-        if not (math.isfinite(q_0 + q_1 + q_2 + q_3) and (((x5 >= 1.0e-280)) & ((x5 <= 1.0e+290)))):
+        if not (((x5 >= 1.0e-280)) & ((x5 <= 1.0e+290))):
             _failed += 1
             continue
         x1 = 2*x0
@@ -69,7 +69,7 @@ def dcm_from_quat(q, out_C):
     q : array, shape (..., 4)
     out_C : array, shape (..., 3, 3)
 
-    Guard: the sum of the inputs is finite, and (q_0**2 + q_1**2 + q_2**2 + q_3**2 >= 1.0e-280) & (q_0**2 + q_1**2 + q_2**2 + q_3**2 <= 1.0e+290)
+    Guard: (q_0**2 + q_1**2 + q_2**2 + q_3**2 >= 1.0e-280) & (q_0**2 + q_1**2 + q_2**2 + q_3**2 <= 1.0e+290) (false for a NaN or an infinity in any input)
     Returns the number of items where the guard fails (0: every output
     is written; otherwise the outputs are not valid).
     """
@@ -83,7 +83,7 @@ def dcm_from_quat(q, out_C):
         x2 = q_3**2
         x4 = q_1**2
         x5 = q_0**2 + x0 + x2 + x4
-        if not (math.isfinite(q_0 + q_1 + q_2 + q_3) and (((x5 >= 1.0e-280)) & ((x5 <= 1.0e+290)))):
+        if not (((x5 >= 1.0e-280)) & ((x5 <= 1.0e+290))):
             _failed += 1
             continue
         x1 = 2*x0

@@ -68,7 +68,7 @@ def quat_rotate(q, v, out_v):
     v : array, shape (..., 3)
     out_v : array, shape (..., 3)
 
-    Guard: the sum of the inputs is finite, and (q_0**2 + q_1**2 + q_2**2 + q_3**2 >= 1.0e-280) & (q_0**2 + q_1**2 + q_2**2 + q_3**2 <= 1.0e+290)
+    Guard: v_0 + v_1 + v_2 is finite, and (q_0**2 + q_1**2 + q_2**2 + q_3**2 >= 1.0e-280) & (q_0**2 + q_1**2 + q_2**2 + q_3**2 <= 1.0e+290)
     Returns the number of items where the guard fails (0: every output
     is written; otherwise the outputs are not valid).
     """
@@ -82,7 +82,7 @@ def quat_rotate(q, v, out_v):
         v_1 = v[_i, 1]
         v_2 = v[_i, 2]
         x0 = q_0**2 + q_1**2 + q_2**2 + q_3**2
-        if not (math.isfinite(q_0 + q_1 + q_2 + q_3 + v_0 + v_1 + v_2) and (((x0 >= 1.0e-280)) & ((x0 <= 1.0e+290)))):
+        if not (math.isfinite(v_0 + v_1 + v_2) and (((x0 >= 1.0e-280)) & ((x0 <= 1.0e+290)))):
             _failed += 1
             continue
         x1 = 1/x0
