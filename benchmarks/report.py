@@ -298,5 +298,9 @@ def compile_lines(results: dict) -> list[str]:
             f"{data['empty_cache_first_calls_s']:.1f} s",
             f"the same with numba's on-disk cache (a second process): "
             f"{data['cached_first_calls_s']:.2f} s",
+            *([f"then the first calls on 8192 items (the parallel loops): "
+               f"{data['empty_cache_first_large_calls_s']:.1f} s with the empty cache, "
+               f"{data['cached_first_large_calls_s']:.2f} s cached"]
+              if "cached_first_large_calls_s" in data else []),
             f"importing numpy and rigidmotion in that process: "
             f"{fmt_time(data['import_rigidmotion_s'])}"]

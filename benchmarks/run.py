@@ -812,8 +812,13 @@ R = rm.rotation_matrix_from_quat(q)
 rm.quat_from_rotation_matrix(R); rm.quat_mul(q, q)
 rm.rotation_matrix_from_rotvec(v); rm.rotvec_from_rotation_matrix(R); rm.quat_rotate(q, v)
 t2 = time.perf_counter()
+# a large batch: the parallel loops (compiled separately) when numba has several threads
+q = np.tile(q, (8192, 1)); v = np.tile(v, (8192, 1)); R = rm.rotation_matrix_from_quat(q)
+rm.quat_from_rotation_matrix(R); rm.quat_mul(q, q)
+rm.rotation_matrix_from_rotvec(v); rm.rotvec_from_rotation_matrix(R); rm.quat_rotate(q, v)
+t3 = time.perf_counter()
 import json
-print(json.dumps({"import_s": t1 - t0, "first_calls_s": t2 - t1}))
+print(json.dumps({"import_s": t1 - t0, "first_calls_s": t2 - t1, "first_large_calls_s": t3 - t2}))
 """
 
 
@@ -828,9 +833,12 @@ def run_compile(log, cache_dir):
     runs = [json.loads(_python(_FIRST_CALLS, env)[1]) for _ in range(3)]
     return {
         "what": "the first call of each of the six tasks' functions on one item, in a fresh "
-                "process; 'empty cache' compiles, 'cached' loads numba's on-disk cache",
+                "process; 'empty cache' compiles, 'cached' loads numba's on-disk cache; then "
+                "the first calls on 8192 items (the parallel loops)",
         "empty_cache_first_calls_s": runs[0]["first_calls_s"],
         "cached_first_calls_s": min(r["first_calls_s"] for r in runs[1:]),
+        "empty_cache_first_large_calls_s": runs[0]["first_large_calls_s"],
+        "cached_first_large_calls_s": min(r["first_large_calls_s"] for r in runs[1:]),
         "import_rigidmotion_s": min(r["import_s"] for r in runs),
     }
 

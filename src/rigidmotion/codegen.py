@@ -194,6 +194,13 @@ class _ArrayPrinter(NumPyPrinter):
             text = f"numpy.where({self._print(condition)}, {self._print(value)}, {text})"
         return text
 
+    # A reciprocal as a division: sympy's numpy printer writes ``x**(-1.0)``, and numpy's
+    # power with a negative exponent costs several times a division.
+    def _print_Pow(self, expr, rational=False):
+        if expr.exp == -1:
+            return "1/" + self.parenthesize(expr.base, 1000)
+        return super()._print_Pow(expr, rational=rational)
+
     # ``numpy.logical_and(a, b)`` pairwise: sympy's ``numpy.logical_and.reduce((a, b, c))``
     # first copies its operands into one stacked array.
     def _print_And(self, expr):

@@ -157,7 +157,7 @@ def rotation_matrix_from_rotvec(r, out_R):
     x3 = sigma_1**2
     sigma_2 = r_2*x1
     x4 = sigma_2**2
-    w = (x2 + 1)**(-1.0)
+    w = 1/(x2 + 1)
     x5 = w**2
     x6 = 8*x5
     x7 = sigma_0*x6

@@ -39,7 +39,7 @@ def rotation_matrix_from_quat(q, out_R):
         return _failed
     x1 = 2*x0
     x3 = 2*x2
-    x6 = x5**(-1.0)
+    x6 = 1/(x5)
     x7 = 2*q_0
     x8 = q_3*x7
     x9 = q_2*x7
@@ -83,7 +83,7 @@ def dcm_from_quat(q, out_C):
         return _failed
     x1 = 2*x0
     x3 = 2*x2
-    x6 = x5**(-1.0)
+    x6 = 1/(x5)
     x7 = 2*q_0
     x8 = q_3*x7
     x9 = 2*q_1

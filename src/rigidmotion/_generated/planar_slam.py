@@ -113,7 +113,7 @@ def range_bearing_jacobians(x, y, out_H_x, out_H_y):
     x3 = 1/numpy.sqrt(x2)
     x4 = x0*x3
     x5 = x1*x3
-    x6 = x2**(-1.0)
+    x6 = 1/(x2)
     x7 = x1*x6
     x8 = x0*x6
     out_H_x[..., 0, 0] = -x4

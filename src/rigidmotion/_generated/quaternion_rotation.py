@@ -46,7 +46,7 @@ def axis_angle_from_quat(q, out_axis, out_angle):
     q_2 = q[..., 2]
     q_3 = q[..., 3]
     x0 = numpy.sqrt(q_1**2 + q_2**2 + q_3**2)
-    x1 = x0**(-1.0)
+    x1 = 1/(x0)
     out_axis[..., 0] = q_1*x1
     out_axis[..., 1] = q_2*x1
     out_axis[..., 2] = q_3*x1
@@ -55,13 +55,13 @@ def axis_angle_from_quat(q, out_axis, out_angle):
 
 
 def quat_rotate(q, v, out_v):
-    """Vector part of q v q^-1 for any quaternion q, as v + (w t + q_v x t)/(q.q), t = 2 q_v x v. Notes eq. (2.78), (2.80).
+    """Vector part of q v q^-1 for any quaternion q, as v + w u + q_v x u, u = 2 (q_v x v)/(q.q). Notes eq. (2.78), (2.80).
 
     q : array, shape (..., 4)
     v : array, shape (..., 3)
     out_v : array, shape (..., 3)
 
-    Guard: v_0 + v_1 + v_2 is finite, and (q_0**2 + q_1**2 + q_2**2 + q_3**2 >= 1.0e-280) & (q_0**2 + q_1**2 + q_2**2 + q_3**2 <= 1.0e+290)
+    Guard: v_0 + v_1 + v_2 is finite, and (n2 >= 1.0e-280) & (n2 <= 1.0e+290)
     Returns the number of items where the guard fails (0: every output
     is written; otherwise the outputs are not valid).
     """
@@ -73,20 +73,21 @@ def quat_rotate(q, v, out_v):
     v_1 = v[..., 1]
     v_2 = v[..., 2]
     with numpy.errstate(over="ignore", invalid="ignore"):
-        x0 = q_0**2 + q_1**2 + q_2**2 + q_3**2
-        _valid = numpy.logical_and(numpy.isfinite(v_0 + v_1 + v_2), numpy.logical_and(numpy.greater_equal(x0, 1.0e-280), numpy.less_equal(x0, 1.0e+290)))
+        n2 = q_0**2 + q_1**2 + q_2**2 + q_3**2
+        _valid = numpy.logical_and(numpy.isfinite(v_0 + v_1 + v_2), numpy.logical_and(numpy.greater_equal(n2, 1.0e-280), numpy.less_equal(n2, 1.0e+290)))
     _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
-    x1 = x0**(-1.0)
-    x2 = 2*q_2
-    x3 = 2*v_1
-    x4 = -q_3*x3 + v_2*x2
-    x5 = q_1*x3 - v_0*x2
-    x6 = -2*q_1*v_2 + 2*q_3*v_0
-    out_v[..., 0] = v_0 + x1*(q_0*x4 + q_2*x5 - q_3*x6)
-    out_v[..., 1] = v_1 + x1*(q_0*x6 - q_1*x5 + q_3*x4)
-    out_v[..., 2] = v_2 + x1*(q_0*x5 + q_1*x6 - q_2*x4)
+    s = 2/n2
+    c_0 = q_2*v_2 - q_3*v_1
+    c_1 = -q_1*v_2 + q_3*v_0
+    c_2 = q_1*v_1 - q_2*v_0
+    u_0 = c_0*s
+    u_1 = c_1*s
+    u_2 = c_2*s
+    out_v[..., 0] = q_0*u_0 + q_2*u_2 - q_3*u_1 + v_0
+    out_v[..., 1] = q_0*u_1 - q_1*u_2 + q_3*u_0 + v_1
+    out_v[..., 2] = q_0*u_2 + q_1*u_1 - q_2*u_0 + v_2
     return 0
 
 
