@@ -62,13 +62,20 @@ and none of them reaches an output before the guard has passed. (The uncompiled 
 variant, run on numpy scalars by the backend with numpy's errors raised, raises there
 instead; the backend then runs the numpy variant.) A guarded kernel therefore never divides
 by zero or produces a warning on the items it refuses, and a result of 0 means every output
-was written. The public function then handles the refused
-batch by a slower path that is valid everywhere (or raises a clear error). Piecewise
-expressions evaluate every branch in the numpy variant:
-they are used only where each branch is a value already computed (a pivot, a sign), never
-where a branch could fail. (They print as nested ``numpy.where``, several times cheaper than
-``numpy.select``.) ``sinc`` prints as ``numpy.sinc`` (which is finite at 0) and as a
-conditional expression in the loop variant.
+was written. The public function then handles the refused batch by a slower path that is
+valid everywhere (or raises a clear error).
+
+Piecewise expressions evaluate every branch in the numpy variant: they are used only where
+each branch is a value already computed (a pivot, a sign, a step), never where a branch
+could fail; a quotient whose divisor may vanish is written as one choice over another (see
+the rotation vector of the Euler-parameters chapter). They print as nested ``numpy.where``,
+several times cheaper than ``numpy.select``. In the loop variant a step or common
+subexpression that is a Piecewise of plain arithmetic is assigned as a chain of two-way
+selects (see :func:`_loop_assignment`), which the compiler makes without branches; any other
+Piecewise is a conditional expression. Conditions print as ``&`` and ``|`` of comparisons,
+so that they, too, take no branch. ``sinc`` prints as ``numpy.sinc`` (which is finite at 0)
+and as a conditional expression in the loop variant; a reciprocal prints as a division
+(sympy's ``x**(-1.0)`` is several times slower in numpy).
 
 This module imports sympy, so ``import rigidmotion`` never imports it: only
 ``import rigidmotion.codegen`` does.
