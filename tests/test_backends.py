@@ -202,18 +202,22 @@ def _kernels():
             yield f"{path.stem}.{name}", getattr(module, name)
 
 
+def _kernel_arguments(kernel, rng, n):
+    """Arrays of n items for every argument a kernel's docstring lists, values in [0.2, 0.9]:
+    inside every guard."""
+    shapes = re.findall(r"^    (\w+) : array, shape \(([^)]*)\)$", kernel.__doc__, re.M)
+    return [rng.uniform(0.2, 0.9, size=(n,) + tuple(int(d) for d in spec.replace("...", "")
+                                                     .split(",") if d.strip()))
+            for _, spec in shapes]
+
+
 @pytest.mark.parametrize("kernel", [k for _, k in _kernels()], ids=[n for n, _ in _kernels()])
 def test_every_loop_kernel_computes_what_its_numpy_kernel_computes(kernel):
     """Kernel level, uncompiled: the two printed forms of one derivation agree item by item."""
     dims, n_in, guarded = _backend._spec(kernel)
     loop = _backend._loop_variant(kernel)
     assert loop is not None, "no loop variant"
-    shapes = re.findall(r"^    (\w+) : array, shape \(([^)]*)\)$", kernel.__doc__, re.M)
-    rng = np.random.default_rng(11)
-    args = []
-    for _, spec in shapes:
-        item = tuple(int(d) for d in spec.replace("...", "").split(",") if d.strip())
-        args.append(rng.uniform(0.2, 0.9, size=(7,) + item))
+    args = _kernel_arguments(kernel, np.random.default_rng(11), 7)
     outs_np = [np.empty_like(a) for a in args[n_in:]]
     with np.errstate(all="ignore"):
         returned = kernel(*args[:n_in], *outs_np)
@@ -415,13 +419,9 @@ def test_the_parallel_loop_computes_and_counts_what_the_serial_loop_does(kernel)
     """The parallel compilation of a guarded loop: the same outputs, the same refused count
     (a sum reduced over the threads), on a batch with refused items spread through it."""
     dims, n_in, _ = _backend._spec(kernel)
-    shapes = re.findall(r"^    (\w+) : array, shape \(([^)]*)\)$", kernel.__doc__, re.M)
     rng = np.random.default_rng(12)
     n = _backend.PARALLEL + 5
-    args = []
-    for _, spec in shapes:
-        item = tuple(int(d) for d in spec.replace("...", "").split(",") if d.strip())
-        args.append(rng.uniform(0.2, 0.9, size=(n,) + item))
+    args = _kernel_arguments(kernel, rng, n)
     bad = rng.choice(n, size=37, replace=False)
     args[0][bad] = np.nan                               # refused by every guard
     serial = [np.zeros_like(a) for a in args[n_in:]]

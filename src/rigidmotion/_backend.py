@@ -166,8 +166,6 @@ def _parallel_variant(kernel):
         copy = types.FunctionType(loop.__code__, scope, loop.__name__, loop.__defaults__,
                                   loop.__closure__)
         copy.__qualname__ = loop.__qualname__ + "_parallel"
-        copy.__doc__ = loop.__doc__
-        copy.__module__ = loop.__module__
         loop = numba.njit(parallel=True, **NJIT_OPTIONS)(copy)
     _parallel[kernel] = loop
     return loop

@@ -93,7 +93,7 @@ import sympy
 from sympy.printing.numpy import NumPyPrinter
 from sympy.printing.pycode import PythonCodePrinter
 
-__all__ = ["GeneratedCodeDrift", "GeneratedModule", "REGENERATE_COMMAND", "generated_dir"]
+__all__ = ["GeneratedCodeDrift", "GeneratedModule", "REGENERATE_COMMAND", "generated_dir", "unfold"]
 
 #: The one command that regenerates every generated module from its notebook.
 REGENERATE_COMMAND = "make export"
@@ -272,6 +272,17 @@ def _loop_assignment(printer, sym, sub) -> list[str]:
     return [f"        {sym} = {printer.doprint(sub)}"]
 
 
+def unfold(expr, steps: dict):
+    """``expr`` with the ``steps`` of a kernel substituted back, the last step first.
+
+    The expression of the inputs alone that a kernel with these steps evaluates: what a
+    notebook compares with its derivation.
+    """
+    for sym, value in reversed(list(steps.items())):
+        expr = expr.subs(sym, value)
+    return expr
+
+
 def _covered_by_guard(k) -> set:
     """Input components whose NaN or infinity the guard itself refuses.
 
@@ -283,7 +294,6 @@ def _covered_by_guard(k) -> set:
     if k.guard is None or k.guard == sympy.true:
         return set()
     rename, _ = _renaming(k)
-    steps = list((k.steps or {}).items())
     covered = set()
     parts = k.guard.args if isinstance(k.guard, sympy.And) else (k.guard,)
     for rel in parts:
@@ -295,9 +305,7 @@ def _covered_by_guard(k) -> set:
             continue
         if not (bound.is_Number and bound.is_finite):
             continue
-        for sym, value in reversed(steps):
-            side = side.subs(sym, value)
-        side = sympy.expand(side.xreplace(rename))
+        side = sympy.expand(unfold(side, k.steps or {}).xreplace(rename))
         terms = side.args if isinstance(side, sympy.Add) else (side,)
         squares = []
         for term in terms:
@@ -311,11 +319,12 @@ def _covered_by_guard(k) -> set:
     return covered
 
 
-def _sum_of(inputs, covered=frozenset()) -> str:
-    """The sum of the input components the guard does not cover: finite exactly when each is
-    finite, or else refused (a sum that overflows refuses finite inputs too, which only costs
-    the slow path). Empty if the guard covers them all."""
-    return " + ".join(local for _, _, local in inputs if local not in covered)
+def _finite_sum(k) -> str:
+    """The sum of the input components that the guard does not cover: finite exactly when
+    each is finite, or else refused (a sum that overflows refuses finite inputs too, which
+    only costs the slow path). Empty if the guard covers them all."""
+    covered = _covered_by_guard(k)
+    return " + ".join(local for _, _, local in _renaming(k)[1] if local not in covered)
 
 
 _CSE_NAME = re.compile(r"^x\d+$")
@@ -488,22 +497,17 @@ class GeneratedModule:
         )
         guard = []
         if k.guard is not None:
-            text = str(k.guard.xreplace(_renaming(k)[0]))
-            condition = ("." if k.guard == sympy.true else f", and {text}" if len(text) <= 120
-                         else ", and the condition ``_valid`` below")
-            inputs = _renaming(k)[1]
-            covered = _covered_by_guard(k)
-            checked = [local for _, _, local in inputs if local not in covered]
-            if not checked:
-                what = "    Guard: "
-                condition = condition[len(", and "):] if condition.startswith(", and ") else \
-                    condition
-                condition = condition.rstrip(".") + " (false for a NaN or an infinity in any input)"
-            elif covered:
-                what = f"    Guard: {' + '.join(checked)} is finite"
-            else:
-                what = "    Guard: the sum of the inputs is finite"
-            guard = ["", f"{what}{condition}",
+            total = _finite_sum(k)
+            everything = " + ".join(local for _, _, local in _renaming(k)[1])
+            parts = ["the sum of the inputs is finite" if total == everything else
+                     f"{total} is finite" if total else ""]
+            if k.guard != sympy.true:
+                text = str(k.guard.xreplace(_renaming(k)[0]))
+                parts.append(text if len(text) <= 120 else "the condition ``_valid`` below")
+            line = ", and ".join(p for p in parts if p)
+            line += "." if k.guard == sympy.true else (
+                "" if total else " (false for a NaN or an infinity in any input)")
+            guard = ["", f"    Guard: {line}",
                      "    Returns the number of items where the guard fails (0: every output",
                      "    is written; otherwise the outputs are not valid)."]
         return [
@@ -529,7 +533,7 @@ class GeneratedModule:
             lines.append('    with numpy.errstate(over="ignore", invalid="ignore"):')
             for sym, sub in first:
                 lines.append(f"        {sym} = {printer.doprint(sub)}")
-            total = _sum_of(inputs, _covered_by_guard(k))
+            total = _finite_sum(k)
             finite = f"numpy.isfinite({total})"
             lines.append(f"        _valid = {finite}" if guard == sympy.true else
                          f"        _valid = {printer.doprint(guard)}" if not total else
@@ -568,7 +572,7 @@ class GeneratedModule:
             first_part, replacements = self._split_for_guard(replacements, guard)
             for sym, sub in first_part:
                 lines.extend(_loop_assignment(printer, sym, sub))
-            total = _sum_of(inputs, _covered_by_guard(k))
+            total = _finite_sum(k)
             finite = f"math.isfinite({total})"
             lines.append(f"        if not {finite}:" if guard == sympy.true else
                          f"        if not {printer.doprint(guard)}:" if not total else
