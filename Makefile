@@ -1,27 +1,34 @@
 # The two commands of the README:
 #   make book   build the book into _build/html (warnings are errors)
-#   make test   run the whole test suite: lint, unit tests, notebooks (nbval), the book build
+#   make test   run the whole test suite: lint, unit tests, notebooks (nbval), the notebooks
+#               again as on another machine, the unit tests without numba and under every
+#               other Python of the machine, the book build and the browser check
 # Both create the environment .venv from the pinned requirements.txt first if needed.
+# The edit-test loop: make quick (lint and the unit tests without the slow ones).
 
 PYTHON ?= $(shell command -v python3.11 || command -v python3)
 VENV   ?= .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
+# sophuspy 1.2.0 has wheels for Python 3.11 at the newest: the side interpreter needs one.
+SOPHUS_PYTHON ?= $(shell command -v python3.11 || echo $(PYTHON))
+PIP_PIN := pip==26.3
 
-.PHONY: all venv book test unit notebooks lint export clean browser-check chromium bench
+.PHONY: all venv book test quick unit notebooks lint export clean browser-check chromium bench \
+        portability unit-without-numba unit-other-pythons
 
 all: book
 
 venv: $(STAMP)
 
 $(STAMP): requirements.txt requirements-sophus.txt pyproject.toml
-	$(PYTHON) -c 'import sys; assert sys.version_info[:2] == (3, 11), "Python 3.11 is required, found " + sys.version'
+	$(PYTHON) -c 'import sys; assert sys.version_info[:2] >= (3, 11), "Python 3.11 or newer is required, found " + sys.version'
 	$(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --upgrade "pip==26.3"
+	$(BIN)/python -m pip install --quiet --upgrade "$(PIP_PIN)"
 	$(BIN)/python -m pip install --quiet -r requirements.txt
 	$(BIN)/python -m pip install --quiet --no-deps --no-build-isolation -e .
 	# Sophus's Python bindings need numpy 1: a side interpreter for the conventions atlas.
-	$(PYTHON) -m venv $(VENV)-sophus
+	$(SOPHUS_PYTHON) -m venv $(VENV)-sophus
 	$(VENV)-sophus/bin/python -m pip install --quiet -r requirements-sophus.txt
 	touch $@
 
@@ -38,11 +45,59 @@ unit: $(STAMP)
 notebooks: $(STAMP)
 	$(BIN)/pytest book
 
+# About a minute: lint and the unit tests that are not marked slow.
+quick: $(STAMP)
+	$(BIN)/ruff check .
+	$(BIN)/pytest tests -m "not slow" -q
+
 test: $(STAMP)
 	$(BIN)/ruff check .
 	$(BIN)/pytest
+	$(MAKE) portability
+	$(MAKE) unit-without-numba
+	$(MAKE) unit-other-pythons
 	$(MAKE) book
 	$(MAKE) browser-check
+
+# Every notebook once more, as another machine would run it: numpy's SIMD dispatch limited to
+# its baseline features, another OpenBLAS kernel, one BLAS thread, the numpy path of the
+# package. A stored output that depends on any of these fails here.
+OPENBLAS_OTHER = $(shell case "$$(uname -m)" in x86_64) echo Nehalem;; aarch64|arm64) echo ARMV8;; esac)
+portability: $(STAMP)
+	NPY_DISABLE_CPU_FEATURES="$$($(BIN)/python -c 'from numpy._core._multiarray_umath import __cpu_dispatch__ as d; print(*d)')" \
+	OPENBLAS_CORETYPE=$(OPENBLAS_OTHER) OPENBLAS_NUM_THREADS=1 RIGIDMOTION_BACKEND=numpy \
+	  $(BIN)/pytest book -q
+
+# The unit tests in an environment without numba: what `pip install rigidmotion` gives.
+NONUMBA := $(VENV)-nonumba
+$(NONUMBA)/.installed: requirements.txt pyproject.toml
+	rm -rf $(NONUMBA)
+	$(PYTHON) -m venv $(NONUMBA)
+	$(NONUMBA)/bin/python -m pip install --quiet --upgrade "$(PIP_PIN)"
+	grep -v -E '^(numba|llvmlite)==' requirements.txt > $(NONUMBA)/requirements.txt
+	$(NONUMBA)/bin/python -m pip install --quiet -r $(NONUMBA)/requirements.txt
+	$(NONUMBA)/bin/python -m pip install --quiet --no-deps --no-build-isolation -e .
+	touch $@
+
+unit-without-numba: $(NONUMBA)/.installed
+	$(NONUMBA)/bin/python -c 'import importlib.util as u; assert u.find_spec("numba") is None'
+	$(NONUMBA)/bin/pytest tests -q
+
+# The unit tests under every other Python 3.11+ of the machine (tools/other_pythons.py finds
+# them), each in its own environment from the same pinned requirements.txt.
+unit-other-pythons: $(STAMP)
+	@set -e; for py in $$($(BIN)/python tools/other_pythons.py); do \
+	  v=$$($$py -c 'import sys; print("%d.%d" % sys.version_info[:2])'); env=$(VENV)-py$$v; \
+	  if [ ! -f $$env/.installed ] || [ requirements.txt -nt $$env/.installed ] \
+	     || [ pyproject.toml -nt $$env/.installed ]; then \
+	    echo "creating $$env with $$py"; rm -rf $$env; $$py -m venv $$env; \
+	    $$env/bin/python -m pip install --quiet --upgrade "$(PIP_PIN)"; \
+	    $$env/bin/python -m pip install --quiet -r requirements.txt; \
+	    $$env/bin/python -m pip install --quiet --no-deps --no-build-isolation -e .; \
+	    touch $$env/.installed; \
+	  fi; \
+	  echo "unit tests under Python $$v ($$py)"; $$env/bin/pytest tests -q; \
+	done
 
 # The rendered book as a reader's browser shows it: math typeset, images and links present.
 # Debian's chromium is installed if missing (as root, with apt-get).

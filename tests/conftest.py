@@ -2,16 +2,29 @@
 
 from __future__ import annotations
 
+import os
+
 import pytest
+from hypothesis import HealthCheck, settings
 
 from rigidmotion import _backend
+
+# One hypothesis profile for the whole suite. No per-example deadline and no health check on
+# speed: a result must not depend on how busy the machine is. Derandomized, so that every
+# machine runs the same examples; a failure prints the example and the blob to reproduce it
+# (``@reproduce_failure``). ``HYPOTHESIS_PROFILE=explore`` searches afresh on each run.
+_COMMON = {"deadline": None, "print_blob": True, "database": None,
+           "suppress_health_check": [HealthCheck.too_slow]}
+settings.register_profile("rigidmotion", derandomize=True, **_COMMON)
+settings.register_profile("explore", derandomize=False, **_COMMON)
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "rigidmotion"))
 
 
 @pytest.fixture(scope="session", autouse=True)
 def _compiled_kernels_ready():
     """Load (or compile) every numba kernel before the first test, if numba is the backend.
 
-    Otherwise the first call of each kernel, inside whichever test happens to make it, pays
-    for importing numba and compiling, and hypothesis's per-example deadline fails that test.
+    No test depends on it (there are no deadlines); it keeps the cost of compiling out of
+    whichever test happens to make the first call of a kernel.
     """
     _backend.warm_up()

@@ -34,6 +34,18 @@ AXES = {
 SPECIAL_ANGLES = [0.0, 1e-12, 1e-8, np.pi / 2, np.pi - 1e-8, np.pi]
 
 
+def _exact_relative_det(M):
+    """det(M) / max|M_ij|**3 in exact rational arithmetic (0 for the zero matrix)."""
+    from fractions import Fraction
+
+    F = [[Fraction(float(x)) for x in row] for row in np.asarray(M, dtype=float)]
+    det = (F[0][0] * (F[1][1] * F[2][2] - F[1][2] * F[2][1])
+           - F[0][1] * (F[1][0] * F[2][2] - F[1][2] * F[2][0])
+           + F[0][2] * (F[1][0] * F[2][1] - F[1][1] * F[2][0]))
+    largest = max(abs(x) for row in F for x in row)
+    return 0.0 if largest == 0 else float(det / largest**3)
+
+
 def _hat(w):
     w = np.asarray(w, dtype=float)
     return np.array([[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]])
@@ -389,18 +401,31 @@ def test_forward_of_inverse_is_the_identity_map():
     np.testing.assert_allclose(dcm_from_axis_angle(*axis_angle_from_dcm(C)), C, atol=1e-15)
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=200)
 @given(arrays(np.float64, (3, 3), elements=st.floats(-10, 10, allow_nan=False)))
 def test_any_finite_matrix_gives_a_finite_unit_axis_and_angle_in_range(M):
-    # Not a rotation in general: the result is meaningless but must never be NaN or warn.
+    # Not a rotation in general. With a positive determinant the result is that of an
+    # approximating rotation; otherwise the matrix is refused. Where the exact determinant
+    # (relative to the largest entry cubed) is within rounding of 0, either may happen. The
+    # result must never be NaN or warn; with assume_valid=True it is finite for every M.
+    det = _exact_relative_det(M)
+    results = []
     with np.errstate(divide="raise", invalid="raise", over="raise"):
-        axis, angle = axis_angle_from_dcm(M)
-    assert np.isfinite(axis).all()
-    np.testing.assert_allclose(np.linalg.norm(axis), 1.0, atol=1e-12)
-    assert 0.0 <= angle <= np.pi
+        try:
+            results.append(axis_angle_from_dcm(M))
+            assert det > -1e-12
+        except ValueError as error:
+            assert det < 1e-12
+            assert str(error).startswith("axis_angle_from_dcm: argument 'C' has 1 item(s) "
+                                         "with determinant <= 0")
+        results.append(axis_angle_from_dcm(M, assume_valid=True))
+    for axis, angle in results:
+        assert np.all(np.isfinite(axis)) and np.isfinite(angle)
+        np.testing.assert_allclose(np.linalg.norm(axis), 1.0, atol=1e-12)
+        assert 0.0 <= angle <= np.pi
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=200)
 @given(st.floats(0.0, np.pi), arrays(np.float64, 3, elements=st.floats(-1, 1)))
 def test_round_trip_property(angle, axis):
     if np.linalg.norm(axis) < 1e-3:
@@ -433,3 +458,129 @@ def test_bad_input_of_the_inverse():
         axis_angle_from_dcm(np.zeros(3))
     with pytest.raises(ValueError, match="argument 'C' contains NaN or infinite values"):
         axis_angle_from_dcm(np.full((3, 3), np.nan))
+
+
+# -- extreme magnitudes, on both backends ---------------------------------------------------
+
+_BACKENDS = ("numpy", "numba")
+
+
+class _On:
+    def __init__(self, name):
+        self.name = name
+
+    def __enter__(self):
+        import importlib.util
+
+        from rigidmotion import _backend
+        if self.name == "numba" and importlib.util.find_spec("numba") is None:
+            pytest.skip("numba is not installed")
+        _backend.set_backend(self.name)
+
+    def __exit__(self, *exc):
+        from rigidmotion import _backend
+        _backend.set_backend(None)
+
+
+@pytest.fixture(params=_BACKENDS)
+def backend(request):
+    with _On(request.param):
+        yield request.param
+
+
+def _reduced(angle_times_two_halves):
+    """An angle given exactly as a sum of floats, reduced mod 2 pi in 400-digit arithmetic."""
+    import mpmath
+
+    with mpmath.workdps(700):
+        total = mpmath.fsum(mpmath.mpf(float(a)) for a in angle_times_two_halves)
+        return float(mpmath.fmod(total, 2 * mpmath.pi))
+
+
+def _unit(axis):
+    """The unit vector of a float vector, in 60-digit arithmetic (no overflow, no underflow)."""
+    import mpmath
+
+    with mpmath.workdps(60):
+        v = [mpmath.mpf(float(a)) for a in axis]
+        n = mpmath.sqrt(mpmath.fsum(x * x for x in v))
+        return np.array([float(x / n) for x in v])
+
+
+def test_rotvec_beyond_the_largest_float_is_a_valid_rotation(backend):
+    # |r| = 1.7e308 sqrt(3) > 1.8e308: the angle is 2 h with h = |r / 2|, reduced mod 2 pi
+    r = np.array([1.7e308, 1.7e308, 1.7e308])
+    got = rotation_matrix_from_rotvec(r)
+    h = np.float64(np.hypot(np.hypot(r[0] / 2, r[1] / 2), r[2] / 2))
+    angle = _reduced([h, h])
+    expected = Rotation.from_rotvec(np.full(3, 3**-0.5) * angle).as_matrix()
+    np.testing.assert_allclose(got, expected, atol=1e-12)
+    np.testing.assert_allclose(got @ got.T, np.eye(3), atol=1e-14)
+    mixed = rotation_matrix_from_rotvec([[-1.7e308, 1.7e308, 5e-324], [1e300, 0.0, -1e300]])
+    assert np.all(np.isfinite(mixed))
+
+
+@settings(max_examples=60)
+@given(st.lists(st.tuples(st.sampled_from([-1.0, 1.0]), st.floats(1.0, 2.0),
+                          st.integers(-1074, 1023)), min_size=3, max_size=3),
+       st.floats(-1.7e308, 1.7e308, allow_nan=False))
+def test_axis_and_angle_of_any_magnitude(components, angle):
+    # axis components from 5e-324 to 1.7e308, any angle: the rotation about the unit axis by
+    # the angle reduced mod 2 pi exactly
+    axis = np.array([sign * np.ldexp(m, k) if k > -1074 else sign * 5e-324
+                     for sign, m, k in components])
+    axis[~np.isfinite(axis)] = np.copysign(1.7e308, axis[~np.isfinite(axis)])
+    expected = Rotation.from_rotvec(_unit(axis) * _reduced([angle])).as_matrix()
+    for name in _BACKENDS:
+        with _On(name):
+            np.testing.assert_allclose(rotation_matrix_from_axis_angle(axis, angle), expected,
+                                       atol=1e-12)
+            np.testing.assert_allclose(dcm_from_axis_angle(axis, angle), expected.T, atol=1e-12)
+
+
+@pytest.mark.parametrize("s", [1.7e308, 1e308, 2.0, 0.5, 1e-300, 2.0**-1000])
+def test_a_positive_multiple_of_a_rotation_gives_its_axis_and_angle(s, backend):
+    R = Rotation.random(50, random_state=61)
+    C = np.swapaxes(R.as_matrix(), -1, -2)
+    axis, angle = axis_angle_from_dcm(s * C)
+    np.testing.assert_allclose(axis * angle[:, None], R.as_rotvec(), atol=1e-13)
+    np.testing.assert_allclose(np.linalg.norm(axis, axis=-1), 1.0, atol=1e-15)
+
+
+@pytest.mark.parametrize("M", [np.diag([1.0, 1.0, -1.0]), np.zeros((3, 3)), -np.eye(3),
+                               np.diag([1.0, 0.0, 1.0])], ids=["reflection", "zero", "-I", "sing"])
+def test_axis_angle_refuses_a_determinant_that_is_not_positive(M, backend):
+    with pytest.raises(ValueError, match=r"^axis_angle_from_dcm: argument 'C' has 1 item\(s\) "
+                                         r"with determinant <= 0"):
+        axis_angle_from_dcm(M)
+    axis, angle = axis_angle_from_dcm(M, assume_valid=True)     # no check: finite
+    assert np.all(np.isfinite(axis)) and np.isfinite(angle)
+    with pytest.raises(TypeError, match=r"^axis_angle_from_dcm: argument 'assume_valid' must"):
+        axis_angle_from_dcm(np.eye(3), assume_valid="no")
+
+
+@settings(max_examples=40)
+@given(st.integers(-1074, 1023), st.integers(0, 2**31 - 1))
+def test_power_of_two_multiples_give_the_axis_and_angle(k, seed):
+    R = Rotation.random(3, random_state=seed)
+    C = np.swapaxes(R.as_matrix(), -1, -2) * 2.0**k
+    e = 2.0 ** (-1075 - k) if k > -1075 else np.inf    # rounding of the entries, relative
+    for name in _BACKENDS:
+        with _On(name):
+            try:
+                axis, angle = axis_angle_from_dcm(C)
+            except ValueError as error:
+                assert e > 1e-3 and str(error).startswith("axis_angle_from_dcm: argument 'C'")
+                continue
+            assert np.all(np.isfinite(axis)) and np.all(np.isfinite(angle))
+            if e <= 1e-6:   # near pi the axis is ill-conditioned: compare rotations
+                back = Rotation.from_rotvec(axis * angle[:, None])
+                assert np.all((back * R.inv()).magnitude() <= 1e-12 + 40 * e)
+
+
+def test_huge_entries_with_assume_valid_stay_finite(backend):
+    C = np.swapaxes(Rotation.random(5, random_state=62).as_matrix(), -1, -2)
+    for M in (1.7e308 * C, np.array([[1.0, 1.7e308, 0.0], [-1.7e308, 1.0, 0.0],
+                                     [0.0, 0.0, 1.0]])[None]):
+        axis, angle = axis_angle_from_dcm(M, assume_valid=True)
+        assert np.all(np.isfinite(axis)) and np.all(np.isfinite(angle))

@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import importlib
 import pathlib
-import re
 import subprocess
 import sys
 import warnings
@@ -203,12 +202,11 @@ def _kernels():
 
 
 def _kernel_arguments(kernel, rng, n):
-    """Arrays of n items for every argument a kernel's docstring lists, values in [0.2, 0.9]:
+    """Arrays of n items for every argument of a kernel's signature, values in [0.2, 0.9]:
     inside every guard."""
-    shapes = re.findall(r"^    (\w+) : array, shape \(([^)]*)\)$", kernel.__doc__, re.M)
-    return [rng.uniform(0.2, 0.9, size=(n,) + tuple(int(d) for d in spec.replace("...", "")
-                                                     .split(",") if d.strip()))
-            for _, spec in shapes]
+    sig = kernel.signature
+    return [rng.uniform(0.2, 0.9, size=(n, *shape))
+            for shape in (*sig["inputs"].values(), *sig["outputs"].values())]
 
 
 @pytest.mark.parametrize("kernel", [k for _, k in _kernels()], ids=[n for n, _ in _kernels()])
@@ -341,6 +339,7 @@ def _python(code, **env):
                           check=True, env=full).stdout.strip()
 
 
+@pytest.mark.slow
 def test_the_environment_variable_selects_the_backend():
     code = ("import sys, rigidmotion as rm; from rigidmotion import _backend; "
             "rm.quat_mul([1.0, 0, 0, 0], [1.0, 0, 0, 0]); "
@@ -361,6 +360,7 @@ def test_a_bad_backend_name_is_refused(use):
     assert "RIGIDMOTION_BACKEND must be 'numpy' or 'numba'" in err.value.stderr
 
 
+@pytest.mark.slow
 def test_numba_is_imported_only_at_the_first_kernel_call():
     code = ("import sys, rigidmotion as rm; a = 'numba' in sys.modules; "
             "rm.skew([1.0, 2.0, 3.0]); print(a, 'numba' in sys.modules)")
@@ -443,3 +443,70 @@ def test_a_large_batch_runs_serially_while_another_thread_runs_a_parallel_loop(u
     finally:
         _backend._parallel_lock.release()
     np.testing.assert_array_equal(got, expected)
+
+
+def _calls_on_valid_input(rng):
+    """(name, call) of every public function on valid input, tiny and huge components too."""
+    q = _quaternions(rng, 40)
+    q[:5] *= 1e-300                    # still inside the range every function accepts
+    q[5:10] *= 1e300
+    v = rng.normal(size=(40, 3))
+    v[:5] *= 1e-310                    # subnormal components
+    C = _rotations(rng, 40)
+    angles = rng.uniform(-3, 3, size=(40, 3))
+    T = np.tile(np.eye(4), (40, 1, 1))
+    T[:, :3, :3], T[:, :3, 3] = C, v
+    return [
+        ("quat_mul", lambda: rm.quat_mul(q, q[::-1])),
+        ("quat_rotate", lambda: rm.quat_rotate(q, v)),
+        ("quat_norm", lambda: rm.quat_norm(q)),
+        ("quat_inv", lambda: rm.quat_inv(q)),
+        ("rotation_matrix_from_quat", lambda: rm.rotation_matrix_from_quat(q)),
+        ("dcm_from_quat", lambda: rm.dcm_from_quat(q)),
+        ("quat_from_dcm", lambda: rm.quat_from_dcm(C)),
+        ("rotvec_from_rotation_matrix", lambda: rm.rotvec_from_rotation_matrix(C)),
+        ("rotation_matrix_from_rotvec", lambda: rm.rotation_matrix_from_rotvec(v)),
+        ("axis_angle_from_quat", lambda: rm.axis_angle_from_quat(q)),
+        ("quat_from_axis_angle", lambda: rm.quat_from_axis_angle(v + 1e-300, angles[:, 0])),
+        ("rotation_matrix_from_axis_angle",
+         lambda: rm.rotation_matrix_from_axis_angle(v, angles[:, 0] * 0)),
+        ("axis_angle_from_dcm", lambda: rm.axis_angle_from_dcm(C)),
+        ("dcm_from_euler", lambda: rm.dcm_from_euler(angles, "zyx")),
+        ("skew", lambda: rm.skew(v)),
+        ("transform_point", lambda: rm.transform_point(T, v)),
+    ]
+
+
+@pytest.mark.parametrize("backend", ["numpy", pytest.param("numba", marks=needs_numba)])
+def test_the_callers_errstate_does_not_reach_the_package(backend, use):
+    """Valid input gives the same result under ``np.errstate(all="raise")`` as without: the
+    caller's floating-point error state is not the package's (the compiled loops never
+    see it, and the numpy path must not either)."""
+    use(backend)
+    for name, call in _calls_on_valid_input(np.random.default_rng(30)):
+        expected = call()
+        with np.errstate(all="raise"):
+            got = call()
+        expected = expected if isinstance(expected, tuple) else (expected,)
+        got = got if isinstance(got, tuple) else (got,)
+        for a, b in zip(expected, got, strict=True):
+            np.testing.assert_array_equal(a, b, err_msg=name)
+
+
+@pytest.mark.parametrize("backend", ["numpy", pytest.param("numba", marks=needs_numba)])
+@pytest.mark.parametrize("n", SIZES)
+def test_views_from_broadcast_arrays_give_no_warning(backend, n, use):
+    """``np.broadcast_arrays`` returns views that warn when written to; the package only
+    reads its inputs (the suite turns every warning into an error)."""
+    use(backend)
+    rng = np.random.default_rng(31)
+    q, v = np.broadcast_arrays(_quaternions(rng, n)[:, None, :], rng.normal(size=(1, 2, 4)))
+    C = np.broadcast_arrays(_rotations(rng, n)[:, None], np.zeros((1, 2, 3, 3)))[0]
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        np.testing.assert_array_equal(rm.quat_mul(q, v), rm.quat_mul(np.array(q), np.array(v)))
+        np.testing.assert_array_equal(rm.rotation_matrix_from_quat(q),
+                                      rm.rotation_matrix_from_quat(np.array(q)))
+        np.testing.assert_array_equal(rm.quat_from_dcm(C), rm.quat_from_dcm(np.array(C)))
+        np.testing.assert_array_equal(rm.quat_rotate(q, v[..., 1:]),
+                                      rm.quat_rotate(np.array(q), np.array(v[..., 1:])))

@@ -18,6 +18,8 @@ import sys
 import numpy as np
 import pytest
 
+pytestmark = pytest.mark.slow   # left out of `make quick`
+
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 SCRIPT = ROOT / "benchmarks" / "run.py"
 TASKS = {"q2m", "m2q", "mul", "rv2m", "m2rv", "rotate"}

@@ -86,6 +86,7 @@ def test_outputs_may_only_use_input_symbols():
         m.add("f", inputs={"x": x}, outputs={"r": x + y}, equations="(0)", doc="Bad.")
 
 
+@pytest.mark.slow
 def test_a_flipped_sign_in_a_committed_file_fails_its_notebook(tmp_path, monkeypatch):
     """End to end: nbval runs the notebook; a hand-edited generated file must fail it."""
     shutil.copytree(ROOT / "src/rigidmotion/_generated", tmp_path / "gen")

@@ -78,7 +78,7 @@ def test_residual_formula_against_gram_matrix():
                                atol=1e-13)
 
 
-@settings(max_examples=200, deadline=None, database=None)
+@settings(max_examples=200)
 @given(arrays(np.float64, (3, 3), elements=st.floats(-10.0, 10.0)))
 def test_residual_formula_property(C):
     np.testing.assert_allclose(dcm_constraints(C), _reference_residuals(C), rtol=1e-12,
@@ -155,7 +155,7 @@ def test_reflections_are_not_rotation_matrices():
               np.array([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])):
         assert not np.any(dcm_constraints(F))          # all six constraints hold exactly
         assert not is_rotation_matrix(F)
-        assert not is_rotation_matrix(F, atol=1.0)     # |det - 1| = 2 > 1
+        assert not is_rotation_matrix(F, atol=0.5)     # det = -1 < 0, whatever atol
     F = np.concatenate([_householder(rng.normal(size=(50, 3))), -_dcms(50)])
     assert not is_rotation_matrix(F).any()
 
@@ -173,14 +173,14 @@ def test_general_matrices_are_not_rotation_matrices():
 
 
 def test_atol_on_a_scaled_rotation():
-    # (1 + d) C: norm residuals (1 + d)^2 - 1 ~ 2.000001e-6, det - 1 = (1 + d)^3 - 1 ~ 3e-6.
+    # (1 + d) C: norm residuals (1 + d)^2 - 1 ~ 2.000001e-6; the determinant only needs to be
+    # positive (it is (1 + d)^3 ~ 1 + 3e-6).
     d = 1e-6
     C = (1.0 + d) * _dcms(10)
     assert is_rotation_matrix(C, atol=1e-5).all()
-    assert is_rotation_matrix(C, atol=3.1e-6).all()
-    assert not is_rotation_matrix(C, atol=2.9e-6).any()   # the determinant fails
-    assert not is_rotation_matrix(C, atol=1.9e-6).any()   # the norms fail as well
-    assert not is_rotation_matrix(C).any()                # default atol 1e-9
+    assert is_rotation_matrix(C, atol=2.1e-6).all()
+    assert not is_rotation_matrix(C, atol=1.9e-6).any()   # the norms fail
+    assert not is_rotation_matrix(C).any()                # default atol 1e-6
 
 
 def test_atol_on_a_skewed_rotation():
@@ -230,7 +230,7 @@ def test_is_rotation_matrix_agrees_with_independent_test():
                         _dcms(100) + 1e-7 * rng.normal(size=(100, 3, 3))])
     tol = 1e-6
     expected = ((np.abs(_reference_residuals(C)) <= tol).all(axis=-1)
-                & (np.abs(np.linalg.det(C) - 1.0) <= tol))
+                & (np.linalg.det(C) > 0.0))
     np.testing.assert_array_equal(is_rotation_matrix(C, atol=tol), expected)
     assert expected[:100].all() and not expected[100:300].any()
 
@@ -283,3 +283,98 @@ def test_bad_atol_type(atol):
 def test_numpy_scalar_atol_is_accepted():
     assert is_rotation_matrix(np.eye(3), atol=np.float32(1e-6))
     assert is_rotation_matrix(np.eye(3), atol=np.int64(0))
+
+
+# -- the one rotation check, scale-safe, on both backends --------------------------------------
+
+BACKENDS = ("numpy", "numba")
+
+
+class _On:
+    """``with _On(name):`` runs the kernels on one backend (reset to the environment after)."""
+
+    def __init__(self, name):
+        self.name = name
+
+    def __enter__(self):
+        import importlib.util
+
+        from rigidmotion import _backend
+        if self.name == "numba" and importlib.util.find_spec("numba") is None:
+            pytest.skip("numba is not installed")
+        _backend.set_backend(self.name)
+
+    def __exit__(self, *exc):
+        from rigidmotion import _backend
+        _backend.set_backend(None)
+
+
+@pytest.fixture(params=BACKENDS)
+def backend(request):
+    with _On(request.param):
+        yield request.param
+
+
+def _verdicts(C):
+    """Whether each of the four rotation checks of the package accepts each matrix."""
+    import warnings
+
+    from rigidmotion import euler_from_dcm, transform, transform_inv
+
+    def accepts(call):
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")     # gimbal lock of a few test matrices
+                call()
+        except ValueError:
+            return False
+        return True
+
+    return [[bool(is_rotation_matrix(M)), accepts(lambda M=M: euler_from_dcm(M, "zyx")),
+             accepts(lambda M=M: transform(M, np.zeros(3))),
+             accepts(lambda M=M: transform_inv(np.block([[M, np.zeros((3, 1))],
+                                                         [np.zeros((1, 3)), np.ones((1, 1))]])))]
+            for M in C]
+
+
+def test_one_tolerance_in_one_place():
+    from rigidmotion import dcm, euler, transforms
+    assert dcm.ROTATION_ATOL == 1e-6
+    assert transforms.ROTATION_ATOL is dcm.ROTATION_ATOL
+    assert not hasattr(euler, "_ORTHONORMAL_TOL")
+
+
+def test_the_four_checks_agree_at_the_tolerance(backend):
+    # (1 + d) C has row residuals 2d + d^2: just inside and just outside 1e-6; a reflection
+    # passes the six constraints but not the sign of the determinant; a shear of 0.9e-6 (the
+    # residual is the product of two rows) passes, 1.1e-6 does not.
+    C = _dcms(4, seed=41)
+    shear = [np.array([[1.0, g, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]) for g in (9e-7, 1.1e-6)]
+    cases = [C[0], (1 + 0.49e-6) * C[1], (1 + 0.51e-6) * C[2], -C[3], np.diag([1.0, 1.0, -1.0]),
+             shear[0] @ C[0], shear[1] @ C[0], 1e308 * np.eye(3), 1e-300 * C[1],
+             np.zeros((3, 3)), 5e-324 * np.eye(3)]
+    expected = [True, True, False, False, False, True, False, False, False, False, False]
+    residual = np.abs(_reference_residuals(np.array(cases[:7]))).max(axis=-1)
+    assert ((residual <= 1e-6) & (np.linalg.det(cases[:7]) > 0)).tolist() == expected[:7]
+    assert _verdicts(cases) == [[e] * 4 for e in expected]
+
+
+@settings(max_examples=60)
+@given(st.integers(-1074, 1023), st.integers(0, 2**31 - 1))
+def test_scaled_rotations_are_refused_without_overflow(k, seed):
+    # C 2^k is a rotation only for k = 0; no warning (the suite turns them into errors) and no
+    # floating-point error for any k, even under np.errstate(all="raise") around the call.
+    C = Rotation.random(3, random_state=seed).as_matrix()
+    M = C * 2.0**k
+    for name in BACKENDS:
+        with _On(name), np.errstate(all="raise"):
+            got = is_rotation_matrix(M)
+        assert got.tolist() == [k == 0] * 3
+
+
+@pytest.mark.parametrize("atol", [1.0, 2.0, 1e300])
+def test_atol_of_one_or_more_is_refused(atol):
+    # it would accept the zero matrix's residuals of -1
+    with pytest.raises(ValueError, match=r"is_rotation_matrix: argument 'atol' must be finite "
+                                         r"and >= 0 \(and < 1\)"):
+        is_rotation_matrix(np.eye(3), atol=atol)

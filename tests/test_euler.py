@@ -327,7 +327,9 @@ def test_not_a_rotation_matrix():
     C = dcm_from_euler(np.random.default_rng(10).uniform(-3, 3, (4, 3)), "xyz")
     C[2] *= 1.01                       # not orthonormal
     C[3] = -C[3]                       # orthogonal, det -1
-    with pytest.raises(ValueError, match=r"'C' has 2 item\(s\) that are not rotation matrices"):
+    with pytest.raises(ValueError, match=r"euler_from_dcm: argument 'C' must be a rotation matrix "
+                                         r"\(orthonormal within atol=1e-06, determinant > 0\); "
+                                         r"2 item\(s\) are not"):
         euler_from_dcm(C, "xyz")
 
 
@@ -376,3 +378,55 @@ def mutation_battery():
 
 def test_mutation_battery_passes():
     mutation_battery()
+
+
+# -- extreme angles and scaled matrices, on both backends -----------------------------------
+
+@pytest.fixture(params=["numpy", "numba"])
+def backend(request):
+    import importlib.util
+
+    from rigidmotion import _backend
+    if request.param == "numba" and importlib.util.find_spec("numba") is None:
+        pytest.skip("numba is not installed")
+    _backend.set_backend(request.param)
+    yield request.param
+    _backend.set_backend(None)
+
+
+def _reduced(angles):
+    """Float angles reduced mod 2 pi in 700-digit arithmetic (exact for any float64)."""
+    import mpmath
+
+    with mpmath.workdps(700):
+        return np.array([float(mpmath.fmod(mpmath.mpf(float(a)), 2 * mpmath.pi))
+                         for a in angles])
+
+
+@pytest.mark.parametrize("seq", SEQUENCES)
+def test_extreme_angles_are_reduced_exactly(seq, backend):
+    angles = np.array([[1.7e308, -1e300, 5e-324], [-1.7976931348623157e308, 2.0**1000, 1e17],
+                       [1e-310, 3e16, -7e22]])
+    got = dcm_from_euler(angles, seq)
+    expected = np.stack([Rotation.from_euler(seq.upper(), _reduced(a)).as_matrix().T
+                         for a in angles])
+    np.testing.assert_allclose(got, expected, atol=1e-13)
+
+
+@pytest.mark.parametrize("s", [1e308, 1.7e308, 2.0, 1.0 + 2e-6, 1e-300, 5e-324])
+def test_a_scaled_matrix_is_refused_without_overflow(s, backend):
+    M = s * dcm_from_euler([0.3, -0.4, 2.0], "zyx")
+    with np.errstate(all="raise"), pytest.raises(
+            ValueError, match=r"^euler_from_dcm: argument 'C' must be a rotation matrix"):
+        euler_from_dcm(M, "zyx")
+
+
+def test_the_tolerance_is_the_packages_one(backend):
+    from rigidmotion import is_rotation_matrix
+    C = dcm_from_euler([[0.3, -0.4, 2.0]] * 2, "zyx")
+    C[0] *= 1.0 + 0.49e-6           # residuals ~0.98e-6: passes is_rotation_matrix
+    C[1] *= 1.0 + 0.51e-6           # ~1.02e-6: does not
+    assert is_rotation_matrix(C).tolist() == [True, False]
+    np.testing.assert_allclose(euler_from_dcm(C[0], "zyx"), [0.3, -0.4, 2.0], atol=1e-12)
+    with pytest.raises(ValueError, match=r"1 item\(s\) are not"):
+        euler_from_dcm(C, "zyx")

@@ -133,18 +133,30 @@ def mutation_battery():
     rotvec = Rotation.from_matrix(R_ref[:24]).as_rotvec()
     np.testing.assert_allclose(rotvec_from_rotation_matrix(R_ref[:24]), rotvec, atol=1e-12, rtol=0)
     np.testing.assert_array_equal(rotvec_from_rotation_matrix(np.eye(3)), np.zeros(3))
+    # assume_valid=True: the kernels without the determinant
+    unsigned = q * np.where(q[:, :1] < 0, -1.0, 1.0)
+    _assert_same_rotation(quat_from_dcm(_T(R_ref), assume_valid=True), unsigned)
+    _assert_same_rotation(quat_from_rotation_matrix(R_ref, assume_valid=True), unsigned)
+    np.testing.assert_allclose(rotvec_from_rotation_matrix(R_ref[:24], assume_valid=True),
+                               rotvec, atol=1e-12, rtol=0)
     # the one-pass kernels take every one of these rotations (a refusal would send them to the
-    # slower branch path, whose right answers would hide a broken guard)
+    # slower branch path, whose right answers would hide a broken guard), and those with the
+    # determinant give it (a wrong one would send them to the careful path)
     n = R_ref.shape[0]
     for name, arg, width in (("quat_from_dcm", _T(R_ref), 4),
                              ("quat_from_rotation_matrix", R_ref, 4),
                              ("rotvec_from_rotation_matrix", R_ref, 3),
+                             ("quat_from_dcm_and_det", _T(R_ref), 4),
+                             ("quat_from_rotation_matrix_and_det", R_ref, 4),
+                             ("rotvec_from_rotation_matrix_and_det", R_ref, 3),
                              ("rotation_matrix_from_quat", q, (3, 3)),
                              ("dcm_from_quat", q, (3, 3))):
         shape = (n,) + (width if isinstance(width, tuple) else (width,))
-        refused = _backend.run_guarded(getattr(ep._gen, name), np.ascontiguousarray(arg),
-                                       np.empty(shape))
+        outs = [np.empty(shape)] + ([np.empty(n)] if name.endswith("_and_det") else [])
+        refused = _backend.run_guarded(getattr(ep._gen, name), np.ascontiguousarray(arg), *outs)
         assert refused == 0, f"{name} refused {refused} rotation(s)"
+        if name.endswith("_and_det"):
+            np.testing.assert_allclose(outs[1], np.linalg.det(arg), atol=1e-13, rtol=0)
 
 
 def test_mutation_battery_passes():
@@ -289,7 +301,7 @@ class _Spy:
         def wrapped(*args):
             self.calls[name] = self.calls.get(name, 0) + args[0].shape[0]
             return kernel(*args)
-        wrapped.__doc__ = kernel.__doc__    # the shapes and the guard, for rigidmotion._backend
+        wrapped.signature = kernel.signature    # what rigidmotion._backend reads
         return wrapped
 
 
@@ -341,12 +353,14 @@ def test_output_is_unit_with_nonnegative_w():
 
 def test_non_orthonormal_input_gives_a_unit_quaternion_without_warnings():
     rng = np.random.default_rng(19)
-    C = np.concatenate([rng.uniform(-3, 3, (200, 3, 3)), np.zeros((1, 3, 3)),
-                        -np.eye(3)[None], 1e-300 * np.eye(3)[None]])
+    C = rng.uniform(-3, 3, (200, 3, 3))
+    C = np.concatenate([C[np.linalg.det(C) > 0], 1e-300 * np.eye(3)[None]])
     with np.errstate(divide="raise", invalid="raise", over="raise"):
         got = quat_from_dcm(C)
-    np.testing.assert_allclose(np.linalg.norm(got, axis=-1), 1.0, atol=2 * EPS)
-    assert np.all(got[:, 0] >= 0)
+        got_any = quat_from_dcm(np.concatenate([C, -C, np.zeros((1, 3, 3))]), assume_valid=True)
+    for g in (got, got_any):
+        np.testing.assert_allclose(np.linalg.norm(g, axis=-1), 1.0, atol=2 * EPS)
+        assert np.all(g[:, 0] >= 0)
     # a slightly perturbed rotation gives nearly its quaternion
     q = _random_unit(rng, 50)
     q *= np.where(q[:, :1] < 0, -1.0, 1.0)
@@ -354,7 +368,7 @@ def test_non_orthonormal_input_gives_a_unit_quaternion_without_warnings():
     _assert_same_rotation(quat_from_dcm(noisy), q, atol=1e-8)
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=200)
 @given(arrays(np.float64, 4, elements=st.floats(-1e3, 1e3, allow_nan=False)))
 def test_round_trip_property(q):
     norm = np.linalg.norm(q)
@@ -371,13 +385,19 @@ def test_fused_kernel_takes_ordinary_matrices_and_huge_ones_fall_back(monkeypatc
     spy = _Spy(ep._gen)
     monkeypatch.setattr(ep, "_gen", spy)
     quat_from_dcm(_T(R))
+    assert set(spy.calls) == {"quat_from_dcm_and_det"}
+    spy.calls.clear()
+    quat_from_dcm(_T(R), assume_valid=True)
     assert set(spy.calls) == {"quat_from_dcm"}
     spy.calls.clear()
     huge = np.concatenate([R, 1e200 * R[:1]])
     got = quat_from_dcm(_T(huge))
-    assert "quat_from_dcm_pivots" in spy.calls
-    np.testing.assert_allclose(np.linalg.norm(got, axis=-1), 1.0, atol=2 * EPS)
-    assert np.all(np.isfinite(rotvec_from_rotation_matrix(huge)))
+    # refused by the window: the careful path rescales, and the kernel without the determinant
+    # converts the whole batch again
+    assert spy.calls == {"quat_from_dcm_and_det": 301, "quat_from_dcm": 301}
+    _assert_same_rotation(got, _scipy_quat(np.concatenate([R, R[:1]])), atol=1e-15)
+    np.testing.assert_allclose(rotvec_from_rotation_matrix(huge)[-1],
+                               Rotation.from_matrix(R[0]).as_rotvec(), atol=1e-15)
 
 
 # -- active matrices: quaternion and rotation vector ---------------------------------------------
@@ -537,3 +557,162 @@ def test_bad_matrices():
 def test_docstring_examples():
     result = doctest.testmod(ep, extraglobs={"np": np}, optionflags=doctest.NORMALIZE_WHITESPACE)
     assert result.attempted >= 4 and result.failed == 0
+
+
+# -- matrices that are not rotations: refused (det <= 0) or rescaled; both backends ----------
+
+_BACKENDS = ("numpy", "numba")
+_MATRIX_TO_X = {
+    "quat_from_dcm": (quat_from_dcm, "C", False),
+    "quat_from_rotation_matrix": (quat_from_rotation_matrix, "R", True),
+    "rotvec_from_rotation_matrix": (rotvec_from_rotation_matrix, "R", True),
+}
+
+
+class _On:
+    def __init__(self, name):
+        self.name = name
+
+    def __enter__(self):
+        import importlib.util
+        if self.name == "numba" and importlib.util.find_spec("numba") is None:
+            pytest.skip("numba is not installed")
+        _backend.set_backend(self.name)
+
+    def __exit__(self, *exc):
+        _backend.set_backend(None)
+
+
+@pytest.fixture(params=_BACKENDS)
+def backend(request):
+    with _On(request.param):
+        yield request.param
+
+
+def _expected(func, C_passive):
+    """scipy's quaternion (w >= 0) or rotation vector of the rotation C (passive)."""
+    R = _T(np.asarray(C_passive))
+    return _scipy_quat(R) if func != "rotvec_from_rotation_matrix" else \
+        Rotation.from_matrix(R.reshape(-1, 3, 3)).as_rotvec().reshape(R.shape[:-2] + (3,))
+
+
+def _call(func, C_passive, **kw):
+    f, _, active = _MATRIX_TO_X[func]
+    return f(_T(C_passive) if active else C_passive, **kw)
+
+
+def _close(func, got, expected, atol):
+    if func == "rotvec_from_rotation_matrix":
+        np.testing.assert_allclose(got, expected, atol=atol, rtol=0)
+    else:
+        _assert_same_rotation(got, expected, atol=atol)
+
+
+@pytest.mark.parametrize("func", sorted(_MATRIX_TO_X))
+@pytest.mark.parametrize("M", [np.diag([1.0, 1.0, -1.0]), -np.eye(3), np.zeros((3, 3)),
+                               np.ones((3, 3)), np.diag([1.0, 1.0, 0.0]),
+                               -Rotation.random(random_state=3).as_matrix(),
+                               np.diag([1.0, 1e-200, -1e-200])],
+                         ids=["diag(1,1,-1)", "-I", "zero", "ones", "singular", "-R", "tiny-det"])
+def test_a_determinant_that_is_not_positive_is_refused(func, M, backend):
+    name = _MATRIX_TO_X[func][1]
+    with pytest.raises(ValueError, match=rf"^{func}: argument '{name}' has 1 item\(s\) with "
+                                         r"determinant <= 0"):
+        _MATRIX_TO_X[func][0](M)
+    # scipy refuses them too
+    with pytest.raises(ValueError):
+        Rotation.from_matrix(M)
+
+
+@pytest.mark.parametrize("func", sorted(_MATRIX_TO_X))
+def test_assume_valid_skips_the_determinant(func, backend):
+    f = _MATRIX_TO_X[func][0]
+    got = f(np.diag([1.0, 1.0, -1.0]), assume_valid=True)       # Shepperd's column: finite
+    assert np.all(np.isfinite(got))
+    R = Rotation.random(50, random_state=4).as_matrix()
+    np.testing.assert_array_equal(f(R, assume_valid=True), f(R))
+    for bad in ("yes", 1, None):
+        with pytest.raises(TypeError, match=rf"^{func}: argument 'assume_valid' must be a bool"):
+            f(R, assume_valid=bad)
+
+
+@pytest.mark.parametrize("func", sorted(_MATRIX_TO_X))
+def test_the_refused_items_of_a_batch_of_several_chunks_are_all_counted(func, backend):
+    R = Rotation.random(2 * _backend.CHUNK + 5, random_state=5).as_matrix()
+    R[[3, _backend.CHUNK + 1, 2 * _backend.CHUNK + 4]] *= -1.0
+    with pytest.raises(ValueError, match=r"has 3 item\(s\) with determinant <= 0"):
+        _MATRIX_TO_X[func][0](R)
+
+
+@pytest.mark.parametrize("func", sorted(_MATRIX_TO_X))
+def test_huge_and_tiny_multiples_of_the_identity(func, backend):
+    zero = [0.0, 0.0, 0.0] if func.startswith("rotvec") else [1.0, 0.0, 0.0, 0.0]
+    for s in (1e308, 1.7976931348623157e308, 2.0, 0.5, 1e-300, 5e-324, 2.0**-1060):
+        np.testing.assert_array_equal(_MATRIX_TO_X[func][0](s * np.eye(3)), zero)
+
+
+@pytest.mark.parametrize("func", sorted(_MATRIX_TO_X))
+@settings(max_examples=40)
+@given(k=st.integers(-1074, 1023), seed=st.integers(0, 2**31 - 1))
+def test_power_of_two_multiples_of_a_rotation_give_its_rotation(func, k, seed):
+    # C 2^k rounds its entries to multiples of 2^-1074: an absolute error e <= 2^(-1075-k)
+    # relative to the scale. The result is that of C to about 10 e, or, once the rounding has
+    # destroyed the matrix (e near 1), a refusal or some finite result.
+    C = Rotation.random(4, random_state=seed).as_matrix().transpose(0, 2, 1)
+    expected = _expected(func, C)
+    e = 2.0 ** (-1075 - k) if k > -1075 else np.inf
+    for name in _BACKENDS:
+        with _On(name):
+            try:
+                got = _call(func, C * 2.0**k)
+            except ValueError as error:
+                assert e > 1e-3, f"refused at k = {k}"
+                assert str(error).startswith(f"{func}: argument")
+                continue
+            assert np.all(np.isfinite(got))
+            if e <= 1e-3:
+                _close(func, got, expected, atol=1e-13 + 40 * e)
+
+
+@pytest.mark.parametrize("func", sorted(_MATRIX_TO_X))
+@settings(max_examples=40)
+@given(log_s=st.floats(-300.0, 300.0), seed=st.integers(0, 2**31 - 1))
+def test_any_positive_multiple_of_a_rotation_gives_its_rotation(func, log_s, seed):
+    # exact to rounding, except within |s - 1| where s^3 lies in the window |det - 1| <= 2^-20
+    C = Rotation.random(4, random_state=seed).as_matrix().transpose(0, 2, 1)
+    s = 10.0**log_s
+    atol = 4e-15 + (abs(s - 1.0) if abs(s - 1.0) <= 2.0**-20 else 0.0)
+    for name in _BACKENDS:
+        with _On(name):
+            _close(func, _call(func, s * C), _expected(func, C), atol=atol)
+
+
+@pytest.mark.parametrize("func", sorted(_MATRIX_TO_X))
+@settings(max_examples=40)
+@given(log_eps=st.floats(-14.0, -3.0), seed=st.integers(0, 2**31 - 1))
+def test_a_nearly_orthogonal_matrix_gives_nearly_its_rotation(func, log_eps, seed):
+    # the documented bound: within about 10 max|E| of the rotation's quaternion
+    rng = np.random.default_rng(seed)
+    C = Rotation.random(20, random_state=seed).as_matrix().transpose(0, 2, 1)
+    eps = 10.0**log_eps
+    E = rng.uniform(-eps, eps, C.shape)
+    expected = _expected(func, C)
+    q_exp = _expected("quat_from_dcm", C)
+    for name in _BACKENDS:
+        with _On(name):
+            got = _call(func, C + E)
+            if func == "rotvec_from_rotation_matrix":   # compare the rotations
+                angle = np.linalg.norm(got, axis=-1)
+                assert np.all(angle <= np.pi + 1e-15)
+                got_q = Rotation.from_rotvec(got).as_quat()[:, [3, 0, 1, 2]]
+                got_q *= np.where(got_q[:, :1] < 0, -1.0, 1.0)
+                _assert_same_rotation(got_q, q_exp, atol=10 * eps + 1e-14)
+            else:
+                _close(func, got, expected, atol=10 * eps + 1e-15)
+
+
+def test_the_window_of_the_package_is_the_notebooks():
+    from rigidmotion.dcm import DET_WINDOW
+    assert DET_WINDOW == 2.0**-20
+    source = (__import__("pathlib").Path(ep._gen.__file__)).read_text()
+    assert "out_d[...] = det_C" in source

@@ -25,6 +25,8 @@ from scipy.spatial.transform import Rotation
 import rigidmotion as rm
 from rigidmotion import _backend
 
+pytestmark = pytest.mark.slow   # left out of `make quick`
+
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 GENERATED = ROOT / "src/rigidmotion/_generated"
 RNG = np.random.default_rng(20261213)
@@ -129,7 +131,6 @@ BATTERIES = {
 # Assignments of the kernels' own values; ``_valid`` and ``_failed`` (the bookkeeping of a
 # guarded kernel, a boolean mask and a count) are not values a sign flip could change.
 _ASSIGN = re.compile(r"^(    (?:    )?[a-zA-Z]\w*(?:\[[^\]]*\])?) = (.+)$")
-_SHAPE = re.compile(r"^    (\w+) : array, shape \(([^)]*)\)$", re.M)
 
 
 def _mutants(source):
@@ -163,18 +164,15 @@ def _kernel_outputs(module, reference):
     results = {}
     for name in reference.__all__:
         kernel = getattr(module, name)
-        shapes = _SHAPE.findall(getattr(reference, name).__doc__)
-        args = []
+        sig = getattr(reference, name).signature
         rng = np.random.default_rng(7)
-        for arg, spec in shapes:
-            dims = tuple(int(d) for d in spec.replace("...", "").split(",") if d.strip())
-            array = rng.uniform(0.2, 1.0, size=(6,) + dims)
-            args.append(np.empty_like(array) if arg.startswith("out_") else array)
+        args = [rng.uniform(0.2, 1.0, size=(6, *dims)) for dims in sig["inputs"].values()]
+        outs = [np.empty((6, *dims)) for dims in sig["outputs"].values()]
+        args += outs
         with np.errstate(all="ignore"):
             out = kernel(*args)
         # The out arrays as written, and what the kernel returned (the outputs themselves, or
         # for a guarded kernel the number of items it refused).
-        outs = [a for a, (arg, _) in zip(args, shapes, strict=True) if arg.startswith("out_")]
         returned = out if isinstance(out, tuple) else (out,)
         results[name] = ([np.array(o, copy=True) for o in outs]
                          + [np.array(o, copy=True, dtype=float) for o in returned])
@@ -189,7 +187,7 @@ def _guards_accept_ordinary_inputs(module, reference):
     answers slowly; this check is what catches it.
     """
     for name, returned in _kernel_outputs(module, reference).items():
-        if "\n    Guard: " in getattr(reference, name).__doc__:
+        if getattr(reference, name).signature["guarded"]:
             assert returned[-1] == 0, f"{name} refused ordinary inputs"
 
 

@@ -10,6 +10,7 @@ import re
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
 import rigidmotion
@@ -56,3 +57,66 @@ def test_generated_modules_say_where_they_come_from():
         notebook = ROOT / head[0].split()[3]
         assert notebook.exists(), f"{path.name} names a notebook that does not exist"
         assert "make export" in head[1]
+
+
+_STRIPPED = """
+import json, sys
+import numpy as np
+import rigidmotion as rm
+from rigidmotion import _backend
+assert rm.quat_mul.__doc__ is None, "docstrings were not stripped"
+big = np.random.default_rng(3).normal(size=(_backend.PARALLEL, 4))   # the parallel loops too
+rm.rotation_matrix_from_quat(big), rm.quat_mul(big, big), rm.quat_rotate(big, big[:, 1:])
+q = np.array([1.0, 2.0, 3.0, 4.0])
+print(json.dumps([rm.rotation_matrix_from_quat(q).tolist(),
+                  rm.quat_mul(q, [1.0, 0.0, 0.0, 0.0]).tolist(),
+                  rm.quat_rotate([1.0, 0.0, 0.0, 0.0], [1.0, 2.0, 3.0]).tolist(),
+                  rm.rotvec_from_rotation_matrix(np.eye(3)).tolist()]))
+"""
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("backend", ["numpy", pytest.param("numba", marks=pytest.mark.skipif(
+    importlib.util.find_spec("numba") is None, reason="numba is not installed"))])
+def test_the_package_works_with_docstrings_stripped(backend):
+    """``python -OO`` strips docstrings: the runtime reads kernel signatures, not prose."""
+    import json
+    import os
+
+    env = dict(os.environ, RIGIDMOTION_BACKEND=backend)
+    done = subprocess.run([sys.executable, "-OO", "-c", _STRIPPED], capture_output=True,
+                          text=True, env=env)
+    assert done.returncode == 0, done.stderr[-3000:]
+    R, pq, v, r = json.loads(done.stdout)
+    # [1, 2, 3, 4] / sqrt(30): the matrix of notes eq. (2.86) written out by hand
+    w, x, y, z = 1 / 30 ** 0.5, 2 / 30 ** 0.5, 3 / 30 ** 0.5, 4 / 30 ** 0.5
+    expected = [[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]]
+    np.testing.assert_allclose(R, expected, rtol=0, atol=1e-15)
+    assert pq == [1.0, 2.0, 3.0, 4.0]
+    assert v == [1.0, 2.0, 3.0]
+    assert r == [0.0, 0.0, 0.0]
+
+
+def test_every_generated_kernel_carries_its_signature_as_data():
+    from rigidmotion import _backend
+
+    files = sorted((ROOT / "src/rigidmotion/_generated").glob("[!_]*.py"))
+    for path in files:
+        module = importlib.import_module(f"rigidmotion._generated.{path.stem}")
+        for name in module.__all__:
+            kernel = getattr(module, name)
+            sig = kernel.signature
+            params = list(inspect.signature(kernel).parameters)
+            assert params == list(sig["inputs"]) + ["out_" + a for a in sig["outputs"]], name
+            assert isinstance(sig["guarded"], bool)
+            assert _backend._spec(kernel)[1] == len(sig["inputs"])
+
+
+def test_the_suite_runs_hypothesis_without_deadlines_and_reproducibly():
+    from hypothesis import settings
+
+    assert settings.default.deadline is None
+    assert settings.default.derandomize or settings._current_profile == "explore"
+    assert settings.default.print_blob

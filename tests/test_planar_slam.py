@@ -28,7 +28,7 @@ from rigidmotion.planar_slam import (
     range_bearing_jacobians,
 )
 
-SETTINGS = settings(deadline=None, max_examples=60)
+SETTINGS = settings(max_examples=60)
 COORD = st.floats(-50.0, 50.0, allow_nan=False, allow_infinity=False, allow_subnormal=False)
 ANGLE = st.floats(-20.0, 20.0, allow_nan=False, allow_infinity=False, allow_subnormal=False)
 
@@ -409,9 +409,8 @@ def test_landmark_at_the_robot_is_rejected(func):
     # also when the zero range appears only after broadcasting
     with pytest.raises(ValueError, match=r"argument 'y' has 1 item\(s\)"):
         func(np.array([[0.0, 0.0, 0.0], [5.0, 5.0, 1.0]]), [5.0, 5.0])
-    # an offset whose square underflows cannot be resolved either
-    with pytest.raises(ValueError, match="argument 'y'"):
-        func([0.0, 0.0, 0.0], [1e-200, 0.0])
+    # an offset whose square underflows is resolved (only an exactly zero one is refused)
+    assert np.isfinite(func([0.0, 0.0, 0.0], [1e-200, 0.0])[0]).all()
 
 
 def test_no_silent_nan_near_the_robot():
@@ -443,3 +442,121 @@ def test_import_needs_numpy_only():
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == ""
+
+
+# -- finite inputs of any magnitude ----------------------------------------------------------
+
+@pytest.fixture(params=["numpy", "numba"])
+def backend(request):
+    """Run a test under each backend; go back to the environment's choice afterwards."""
+    from rigidmotion import _backend
+
+    pytest.importorskip(request.param)
+    _backend.set_backend(request.param)
+    yield request.param
+    _backend.set_backend(None)
+
+
+def _mp_range_bearing(x, y):
+    """Range and bearing with mpmath at 200 bits, from the exact offset."""
+    import mpmath
+
+    d = [mpmath.mpf(float(y[0])) - mpmath.mpf(float(x[0])),
+         mpmath.mpf(float(y[1])) - mpmath.mpf(float(x[1]))]
+    r = mpmath.sqrt(d[0] ** 2 + d[1] ** 2)
+    c, s = mpmath.cos(mpmath.mpf(float(x[2]))), mpmath.sin(mpmath.mpf(float(x[2])))
+    return r, mpmath.atan2(-d[0] * s + d[1] * c, d[0] * c + d[1] * s), d
+
+
+@pytest.mark.parametrize("x, y", [
+    ([0.0, 0.0, 0.0], [1e200, 0.0]),           # the range's square overflows
+    ([0.0, 0.0, 0.0], [1e-170, 0.0]),          # the range's square underflows
+    ([0.0, 0.0, 0.3], [5e-324, -5e-324]),
+    ([-8e307, 1.0, 1e300], [8e307, 8e307]),    # the range 2.3e308 overflows
+    ([1.0, 1.0, -2.0], [1.0 + 2**-52, 1.0]),
+    ([-1e308, -1e308, 0.0], [1e308, 0.0]),     # y - x overflows in the first component
+])
+def test_range_bearing_at_any_magnitude(backend, x, y):
+    import mpmath
+
+    with mpmath.workprec(200):
+        r, phi, d = _mp_range_bearing(x, y)
+        if r > np.finfo(float).max:
+            with pytest.raises(ValueError, match=r"^range_bearing: argument 'y' has 1 item\(s\) "
+                                                 "farther"):
+                range_bearing(x, y)
+        else:
+            z = range_bearing(x, y)
+            assert abs(mpmath.mpf(z[0]) - r) <= (4 * mpmath.mpf(2) ** -52 * r
+                                                 + mpmath.mpf(2) ** -1074)
+            assert abs(mpmath.mpf(z[1]) - phi) <= 8 * mpmath.mpf(2) ** -52 * mpmath.pi
+        if max(abs(d[0]), abs(d[1])) / r**2 > np.finfo(float).max:
+            with pytest.raises(ValueError, match=r"^range_bearing_jacobians: argument 'y'"):
+                range_bearing_jacobians(x, y)
+            return
+        H_x, H_y = range_bearing_jacobians(x, y)
+        expected = [[-d[0] / r, -d[1] / r, 0], [d[1] / r**2, -d[0] / r**2, -1]]
+        for i in range(2):
+            scale = 1 if i == 0 else 1 / r
+            for j in range(3):
+                assert abs(mpmath.mpf(H_x[i, j]) - expected[i][j]) <= (
+                    8 * mpmath.mpf(2) ** -52 * scale + 8 * mpmath.mpf(2) ** -1074)
+        np.testing.assert_array_equal(H_y, -H_x[:, :2])
+
+
+def test_range_bearing_jacobian_overflow_is_an_error(backend):
+    # 1 / r overflows below r = 5.6e-309: the entries d / r^2 are not representable
+    with pytest.raises(ValueError, match=r"^range_bearing_jacobians: argument 'y' has 1 item\(s\) "
+                                         "so close to the robot's position"):
+        range_bearing_jacobians([0.0, 0.0, 0.0], [1e-320, 0.0])
+    # but the range and bearing are
+    np.testing.assert_array_equal(range_bearing([0.0, 0.0, 0.0], [1e-320, 0.0]), [1e-320, 0.0])
+    # and just above the threshold the Jacobian is finite
+    H_x, _ = range_bearing_jacobians([0.0, 0.0, 0.0], [1e-307, 0.0])
+    assert H_x[1, 1] == pytest.approx(-1e307, rel=1e-15)
+
+
+@pytest.mark.parametrize("x, u", [
+    ([1e308, 0.0, 0.0], [1e308, 0.0, 0.0]),                # 2e308: overflows
+    ([-1e308, 0.0, np.pi / 4], [1.5e308, -1.5e308, 0.0]),  # a partial sum overflows, 1.1e308
+    ([0.0, 0.0, 1e308], [0.0, 0.0, 1e308]),                # theta + dtheta overflows
+    ([0.0, 0.0, 1e20], [0.0, 0.0, 1.0]),                   # 1e20 + 1 == 1e20 in floats
+    ([5e-324, 0.0, 3.0], [5e-324, 5e-324, -1e300]),
+    ([1e-300, 2e-300, -7.0], [3e-300, -1e-300, 12.0]),
+])
+def test_planar_motion_at_any_magnitude(backend, x, u):
+    import mpmath
+
+    with mpmath.workprec(200):
+        th, dth = mpmath.mpf(x[2]), mpmath.mpf(u[2])
+        c, s = mpmath.cos(th), mpmath.sin(th)
+        pos = [mpmath.mpf(x[0]) + mpmath.mpf(u[0]) * c - mpmath.mpf(u[1]) * s,
+               mpmath.mpf(x[1]) + mpmath.mpf(u[0]) * s + mpmath.mpf(u[1]) * c]
+        sin_sum = mpmath.sin(th) * mpmath.cos(dth) + mpmath.cos(th) * mpmath.sin(dth)
+        cos_sum = mpmath.cos(th) * mpmath.cos(dth) - mpmath.sin(th) * mpmath.sin(dth)
+        heading = mpmath.atan2(sin_sum, cos_sum)
+        if max(map(abs, pos)) > np.finfo(float).max:
+            with pytest.raises(ValueError, match=r"^planar_motion: the new position overflows"):
+                planar_motion(x, u)
+            return
+        got = planar_motion(x, u)
+        scale = max(abs(mpmath.mpf(v)) for v in (x[0], x[1], u[0], u[1]))
+        for k in range(2):
+            assert abs(mpmath.mpf(got[k]) - pos[k]) <= (8 * mpmath.mpf(2) ** -52 * scale
+                                                        + 8 * mpmath.mpf(2) ** -1074)
+        diff = mpmath.mpf(got[2]) - heading
+        diff = abs(mpmath.atan2(mpmath.sin(diff), mpmath.cos(diff)))
+        assert diff <= 8 * mpmath.mpf(2) ** -52 * mpmath.pi
+
+
+def test_planar_motion_jacobian_overflow_is_an_error(backend):
+    with pytest.raises(ValueError, match=r"^planar_motion_jacobians: the Jacobian F overflows"):
+        planar_motion_jacobians([0.0, 0.0, np.pi / 4], [1.5e308, 1.5e308, 0.0])
+    with pytest.raises(ValueError, match=r"^planar_motion_jacobians: the Jacobian F overflows"):
+        planar_motion_jacobians([0.0, 0.0, np.pi / 4], [1.5e308, -1.5e308, 0.0])
+    F, G = planar_motion_jacobians([0.0, 0.0, np.pi / 4], [1.2e308, -1.2e308, 0.0])
+    assert np.isfinite(F).all()
+    assert F[0, 2] == pytest.approx(0.0, abs=1e294)
+    assert F[1, 2] == pytest.approx(1.2e308 * 2**0.5, rel=1e-15)   # 1.697e308
+    np.testing.assert_allclose(G[:2, :2], [[2**-0.5, -(2**-0.5)], [2**-0.5, 2**-0.5]],
+                               rtol=1e-15)

@@ -288,7 +288,7 @@ def test_wrappers_call_the_generated_kernels(monkeypatch):
         calls.append((p.shape, q.shape, out.shape))
         return real(p, q, out)
 
-    spy.__doc__ = real.__doc__  # the backend reads the shapes and the guard from it
+    spy.signature = real.signature  # what the backend reads
     monkeypatch.setattr(rq._gen, "quat_mul_checked", spy)
     quat_mul(np.ones((2, 1, 4)), np.ones((3, 4)))
     assert calls == [((2, 1, 4), (3, 4), (2, 3, 4))]
@@ -344,3 +344,129 @@ def test_not_real_numbers():
 def test_integer_input_is_converted():
     assert quat_mul([0, 1, 0, 0], [0, 0, 1, 0]).dtype == np.float64
     assert np.array_equal(quat_inv([2, 0, 0, 0]), [0.5, -0.0, -0.0, -0.0])
+
+
+# -- finite inputs of any magnitude, and out= overlapping an input ---------------------------
+
+BACKENDS = ["numpy", "numba"]
+
+
+@pytest.fixture(params=BACKENDS)
+def backend(request):
+    """Run a test under each backend; go back to the environment's choice afterwards."""
+    from rigidmotion import _backend
+
+    pytest.importorskip(request.param)
+    _backend.set_backend(request.param)
+    yield request.param
+    _backend.set_backend(None)
+
+
+def _exact_product(p, q):
+    """The Hamilton product in exact rational arithmetic (a reference independent of floats)."""
+    from fractions import Fraction
+
+    a, b, c, d = map(Fraction, map(float, p))
+    e, f, g, h = map(Fraction, map(float, q))
+    return [a * e - b * f - c * g - d * h, a * f + b * e + c * h - d * g,
+            a * g - b * h + c * e + d * f, a * h + b * g - c * f + d * e]
+
+
+def test_out_is_p_when_an_item_is_refused(backend):
+    # The second item is refused by the one-pass kernel (p.p overflows); the first must still
+    # be computed from the original p, not from what the first pass wrote into out.
+    p = np.array([[1.0, 2.0, 3.0, 4.0], [1e308, 1e308, 0.0, 0.0]])
+    q = np.array([[5.0, 6.0, 7.0, 8.0], [1.0, 0.0, 0.0, 0.0]])
+    got = quat_mul(p, q, out=p)
+    assert got is p
+    np.testing.assert_array_equal(p, [[-60.0, 12.0, 30.0, 24.0], [1e308, 1e308, 0.0, 0.0]])
+
+
+@pytest.mark.parametrize("n", [5, 300, 20000])
+@pytest.mark.parametrize("refused", [False, True])
+def test_out_overlapping_an_input_at_an_offset(backend, n, refused):
+    rng = np.random.default_rng(n)
+    buf = rng.normal(size=(n + 1, 4))
+    q = rng.normal(size=(n, 4))
+    if refused:
+        buf[n // 2] = [1e200, -1e200, 3e199, 0.0]   # refused by the guard: the careful path
+        q[n // 2 - 1] = [1e-200, 0.0, 0.0, 0.0]
+    expected = quat_mul(buf[:-1].copy(), q)
+    got = quat_mul(buf[:-1], q, out=buf[1:])
+    np.testing.assert_array_equal(got, expected)
+    expected = quat_mul(q, buf[1:].copy())
+    got = quat_mul(q, buf[1:], out=buf[:-1])
+    np.testing.assert_array_equal(got, expected)
+
+
+@pytest.mark.parametrize("p, q", [
+    ([1e308] * 4, [1e308] * 4),
+    ([1e200, 1e200, 0.0, 0.0], [1e200, 0.0, 0.0, 0.0]),
+    ([1e160, 1e160, 0.0, 0.0], [1e160, -1e160, 0.0, 0.0]),
+])
+def test_product_that_overflows_raises(backend, p, q):
+    assert max(abs(c) for c in _exact_product(p, q)) > np.finfo(float).max
+    with pytest.raises(ValueError, match=r"^quat_mul: the product of arguments 'p' and 'q' "
+                                         r"overflows in 1 item\(s\)"):
+        quat_mul(p, q)
+    # also within a batch, and when the batch is large enough to be chunked
+    P = np.tile([1.0, 2.0, 3.0, 4.0], (9000, 1))
+    P[8500] = p
+    Q = np.tile([1.0, 0.0, 0.0, 0.0], (9000, 1))
+    Q[8500] = q
+    with pytest.raises(ValueError, match=r"^quat_mul: .* overflows in 1 item\(s\)"):
+        quat_mul(P, Q)
+
+
+@pytest.mark.parametrize("p, q", [
+    ([1e200, 1e200, 0.0, 0.0], [1e-200, 0.0, 0.0, 0.0]),       # p.p overflows, pq does not
+    ([-6e307] * 4, [-1.0] * 4),                 # a partial sum overflows, the result is 1.2e308
+    ([1.2e154] * 4, [1.2e154, 0.0, 0.0, 0.0]),                  # components 1.44e308
+    ([1e-160, 3e-170, 0.0, 5e-324], [1e-160, 0.0, 7e-200, 0.0]),  # subnormal products
+])
+def test_product_of_extreme_magnitudes_is_correct(backend, p, q):
+    import mpmath
+
+    exact = _exact_product(p, q)
+    got = quat_mul(p, q)
+    assert np.isfinite(got).all()
+    with mpmath.workprec(200):
+        def norm(v):
+            return mpmath.sqrt(sum(mpmath.mpf(float(c)) ** 2 for c in v))
+
+        tol = 8 * mpmath.mpf(2) ** -52 * norm(p) * norm(q) + 8 * mpmath.mpf(2) ** -1074
+        for g, e in zip(got, exact, strict=True):
+            err = abs(mpmath.mpf(e.numerator) / e.denominator - mpmath.mpf(float(g)))
+            assert err <= tol, (g, e)
+
+
+def test_norm_overflow_raises_and_subnormal_norm_is_exact(backend):
+    with pytest.raises(ValueError, match=r"^quat_norm: argument 'q' has 1 item\(s\) whose norm "
+                                         "overflows"):
+        quat_norm([1e308] * 4)                        # the norm is 2e308
+    assert quat_norm([1e-320, 0.0, 0.0, 0.0]) == 1e-320
+    assert quat_norm([0.0, 0.0, -5e-324, 0.0]) == 5e-324
+    assert quat_norm([3 * 2.0**-1074, 4 * 2.0**-1074, 0.0, 0.0]) == 5 * 2.0**-1074
+    assert quat_norm([3 * 2.0**1020, 4 * 2.0**1020, 0.0, 0.0]) == 5 * 2.0**1020
+    assert quat_norm([8e307, 8e307, 0.0, 0.0]) == pytest.approx(8e307 * 2**0.5, rel=1e-15)
+
+
+def test_inverse_overflow_raises(backend):
+    with pytest.raises(ValueError, match=r"^quat_inv: argument 'q' has 1 item\(s\) whose "
+                                         "inverse overflows"):
+        quat_inv([5e-324, 0.0, 0.0, 0.0])
+    # representable: 1 / (2 * 1e308) and 1 / 1e-300 components
+    inv = quat_inv([1e308, 1e308, 0.0, 0.0])
+    np.testing.assert_allclose(inv, [0.5e-308, -0.5e-308, 0.0, 0.0], rtol=1e-15)
+    inv = quat_inv([2.0**-1000, 0.0, 0.0, 0.0])
+    assert inv[0] == 2.0**1000
+
+
+def test_conjugate_and_matrices_are_exact_at_the_extremes(backend):
+    q = np.array([5e-324, -1.7e308, 1e-320, 2.0**1023])
+    assert np.array_equal(quat_conj(q), [q[0], -q[1], -q[2], -q[3]])
+    w, x, y, z = q
+    assert np.array_equal(quat_left(q), [[w, -x, -y, -z], [x, w, -z, y], [y, z, w, -x],
+                                         [z, -y, x, w]])
+    assert np.array_equal(quat_right(q), [[w, -x, -y, -z], [x, w, z, -y], [y, -z, w, x],
+                                          [z, y, -x, w]])

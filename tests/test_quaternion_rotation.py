@@ -427,7 +427,7 @@ def test_axis_angle_bad_input(q, error, match):
 unit_floats = st.floats(-1.0, 1.0, allow_nan=False)
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=60)
 @given(axis=st.tuples(unit_floats, unit_floats, unit_floats).filter(
            lambda a: np.linalg.norm(a) > 1e-3),
        angle=st.floats(-10.0, 10.0, allow_nan=False),
@@ -445,3 +445,100 @@ def test_docstring_examples():
     result = doctest.testmod(qr, verbose=False)
     assert result.attempted >= 6
     assert result.failed == 0
+
+
+# -- finite inputs of any magnitude, and out= overlapping an input ---------------------------
+
+@pytest.fixture(params=["numpy", "numba"])
+def backend(request):
+    """Run a test under each backend; go back to the environment's choice afterwards."""
+    from rigidmotion import _backend
+
+    pytest.importorskip(request.param)
+    _backend.set_backend(request.param)
+    yield request.param
+    _backend.set_backend(None)
+
+
+def _exact_rotation(q, v):
+    """q v q^-1 in exact rational arithmetic: ((w^2 - |qv|^2) v + 2 (qv.v) qv + 2 w qv x v)/q.q."""
+    from fractions import Fraction
+
+    w, x, y, z = map(Fraction, map(float, q))
+    v = list(map(Fraction, map(float, v)))
+    qv = [x, y, z]
+    n2 = w * w + x * x + y * y + z * z
+    dot = sum(a * b for a, b in zip(qv, v, strict=True))
+    s = w * w - x * x - y * y - z * z
+    cross = [y * v[2] - z * v[1], z * v[0] - x * v[2], x * v[1] - y * v[0]]
+    return [(s * v[i] + 2 * dot * qv[i] + 2 * w * cross[i]) / n2 for i in range(3)]
+
+
+@pytest.mark.parametrize("n", [5, 300, 20000])
+@pytest.mark.parametrize("refused", [False, True])
+def test_quat_rotate_out_overlapping_an_input_at_an_offset(backend, n, refused):
+    rng = np.random.default_rng(n)
+    buf = rng.normal(size=(n + 1, 3))
+    q = rng.normal(size=(n, 4))
+    if refused:
+        q[n // 2] *= 1e-160         # refused by the guard: the careful path reads v again
+    expected = qr.quat_rotate(q, buf[:-1].copy())
+    got = qr.quat_rotate(q, buf[:-1], out=buf[1:])
+    np.testing.assert_array_equal(got, expected)
+    expected = qr.quat_rotate(q, buf[1:].copy())
+    got = qr.quat_rotate(q, buf[1:], out=buf[:-1])
+    np.testing.assert_array_equal(got, expected)
+
+
+@pytest.mark.parametrize("q, v", [
+    ([1.0, 0.0, 0.0, 2**0.5 - 1], [1.5e308, 1.5e308, 0.0]),  # |v| = 2.1e308 turned onto y
+    ([0.0, 1.0, 1.0, 1.0], [1.7e308, 1.7e308, -1.7e308]),
+])
+def test_quat_rotate_raises_where_a_component_overflows(backend, q, v):
+    assert max(abs(c) for c in _exact_rotation(q, v)) > np.finfo(float).max
+    with pytest.raises(ValueError, match=r"^quat_rotate: the rotated vector overflows in "
+                                         r"1 item\(s\)"):
+        qr.quat_rotate(q, v)
+    Q, V = np.tile([1.0, 0.0, 0.0, 0.0], (9000, 1)), np.ones((9000, 3))
+    Q[8700], V[8700] = q, v
+    with pytest.raises(ValueError, match=r"^quat_rotate: .* overflows in 1 item\(s\)"):
+        qr.quat_rotate(Q, V)
+
+
+@pytest.mark.parametrize("q, v", [
+    ([1.0, 0.0, 0.0, 1.0], [1e308, 0.0, 0.0]),
+    ([1.0, 0.0, 0.0, 0.0], [1.7e308, 1.7e308, 1.7e308]),
+    ([0.3, -0.2, 0.9, 0.1], [1.6e308, -1.0e308, 0.5e308]),
+    ([1e-140, 1e-140, 0.0, 0.0], [0.0, 1e-300, 0.0]),    # q.q and v.v tiny: products underflow
+    ([1e140, 1e140, 0.0, 0.0], [0.0, 1e-300, 0.0]),      # 2 (q_v x v) / q.q underflows
+    ([1.0, 1.0, 0.0, 0.0], [0.0, 5e-324, 0.0]),          # a subnormal vector
+    ([1.0, 2.0, 3.0, 4.0], [5e-324, -1e-320, 3e-310]),
+    ([1e150, 1e150, 0.0, 0.0], [0.0, 1e150, 0.0]),
+    ([5e-324, 5e-324, 0.0, 0.0], [0.0, 1e300, 1.0]),
+])
+def test_quat_rotate_is_correct_at_any_magnitude(backend, q, v):
+    import mpmath
+
+    exact = _exact_rotation(q, v)
+    got = qr.quat_rotate(q, v)
+    assert np.isfinite(got).all()
+    with mpmath.workprec(200):
+        size = mpmath.sqrt(sum(mpmath.mpf(float(c)) ** 2 for c in v))
+        tol = 16 * mpmath.mpf(2) ** -52 * size + 16 * mpmath.mpf(2) ** -1074
+        for g, e in zip(got, exact, strict=True):
+            err = abs(mpmath.mpf(e.numerator) / e.denominator - mpmath.mpf(float(g)))
+            assert err <= tol, (g, float(e))
+
+
+@pytest.mark.parametrize("q, axis, angle", [
+    # the vector part is below 1e-308 |q|: normalising q first would round it to zero
+    ([90.509668, 0.0, 2.2232954e-322, 0.0], [0.0, 1.0, 0.0], 5e-324),
+    ([2.0**1023, 0.25, 0.0, 0.0], [1.0, 0.0, 0.0], 2.0**-1024),      # 2 * 0.25 / 2^1023
+    ([1e308, 0.0, 0.0, -5e-324], [0.0, 0.0, -1.0], 0.0),              # 1e-631 rounds to 0
+    ([5e-324, 1e308, 0.0, 0.0], [1.0, 0.0, 0.0], np.pi),
+    ([-1e-320, 0.0, 0.0, 0.0], [1.0, 0.0, 0.0], 0.0),
+])
+def test_axis_angle_from_quat_at_the_extremes(backend, q, axis, angle):
+    got_axis, got_angle = qr.axis_angle_from_quat(q)
+    np.testing.assert_array_equal(got_axis, axis)
+    assert got_angle == pytest.approx(angle, rel=1e-15, abs=0)

@@ -143,7 +143,7 @@ def test_transform_rejects_a_non_rotation(bad):
     M = {"scaled": 1.1 * R, "reflection": -R, "shear": R @ [[1, 0.2, 0], [0, 1, 0], [0, 0, 1]],
          "random": np.random.default_rng(4).normal(size=(3, 3))}[bad]
     with pytest.raises(ValueError, match=r"transform: argument 'R' must be a rotation matrix "
-                                         r"\(orthonormal, determinant \+1"):
+                                         r"\(orthonormal within atol=1e-06, determinant > 0\)"):
         transform(M, np.zeros(3))
 
 
@@ -333,7 +333,7 @@ def test_complex_input_is_a_type_error():
 _finite = st.floats(-10.0, 10.0, allow_nan=False, allow_infinity=False)
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=60)
 @given(q=st.lists(_finite, min_size=4, max_size=4).filter(lambda q: np.linalg.norm(q) > 1e-3),
        t=st.lists(_finite, min_size=3, max_size=3), p=st.lists(_finite, min_size=3, max_size=3))
 def test_inverse_undoes_the_transform(q, t, p):
@@ -342,3 +342,94 @@ def test_inverse_undoes_the_transform(q, t, p):
     back = transform_point(transform_inv(T), transform_point(T, p))
     np.testing.assert_allclose(back, p, atol=1e-9)
     np.testing.assert_allclose(transform_inv(T) @ T, np.eye(4), atol=1e-12)
+
+
+# -- atol and check validated; overflow is an error; both backends --------------------------
+
+_CALLS = {
+    "transform": lambda **kw: transform(np.eye(3), np.zeros(3), **kw),
+    "transform_inv": lambda **kw: transform_inv(np.eye(4), **kw),
+    "transform_point": lambda **kw: transform_point(np.eye(4), np.zeros(3), **kw),
+}
+
+
+@pytest.fixture(params=["numpy", "numba"])
+def backend(request):
+    import importlib.util
+
+    from rigidmotion import _backend
+    if request.param == "numba" and importlib.util.find_spec("numba") is None:
+        pytest.skip("numba is not installed")
+    _backend.set_backend(request.param)
+    yield request.param
+    _backend.set_backend(None)
+
+
+@pytest.mark.parametrize("func", sorted(_CALLS))
+@pytest.mark.parametrize("atol", [np.nan, np.inf, -np.inf, -1e-3, 1.0, 5.0])
+def test_bad_atol_value_is_named(func, atol):
+    with pytest.raises(ValueError, match=rf"^{func}: argument 'atol' must be finite and >= 0"):
+        _CALLS[func](atol=atol)
+
+
+@pytest.mark.parametrize("func", sorted(_CALLS))
+@pytest.mark.parametrize("atol", [None, "1e-3", [1e-3], np.array([1e-3]), True, 1e-3j])
+def test_bad_atol_type_is_named(func, atol):
+    with pytest.raises(TypeError, match=rf"^{func}: argument 'atol' must be a real number"):
+        _CALLS[func](atol=atol)
+
+
+@pytest.mark.parametrize("func", ["transform", "transform_inv"])
+@pytest.mark.parametrize("check", [None, 0, 1, "yes", np.array([True])])
+def test_check_must_be_a_bool(func, check):
+    with pytest.raises(TypeError, match=rf"^{func}: argument 'check' must be a bool"):
+        _CALLS[func](check=check)
+
+
+@pytest.mark.parametrize("func", sorted(_CALLS))
+def test_numpy_scalar_atol_and_bool_check_are_accepted(func):
+    _CALLS[func](atol=np.float32(1e-3))
+    if func != "transform_point":
+        _CALLS[func](check=np.bool_(True), atol=np.int64(0))
+
+
+def test_nan_or_inf_atol_no_longer_switches_the_checks_off():
+    T = np.eye(4)
+    T[3, 2] = 0.5                           # projective: must never be applied
+    for atol in (np.nan, np.inf):
+        with pytest.raises(ValueError, match=r"transform_point: argument 'atol'"):
+            transform_point(T, [1.0, 2.0, 3.0], atol=atol)
+        with pytest.raises(ValueError, match=r"transform: argument 'atol'"):
+            transform(2.0 * np.eye(3), np.zeros(3), atol=atol)
+
+
+def test_extreme_translations_are_exact_and_overflow_is_an_error(backend):
+    R = _rotations(1, seed=51)[0]
+    big = np.array([1.7e308, -1.7e308, 1e308])
+    T = transform(R, big)
+    np.testing.assert_array_equal(T[:3, 3], big)
+    # R 0 + t = t exactly; tiny and subnormal values stay what they are
+    np.testing.assert_array_equal(transform_point(T, np.zeros(3)), big)
+    tiny = np.array([5e-324, -1e-310, 1e-300])
+    np.testing.assert_array_equal(transform_point(np.eye(4), tiny), tiny)
+    # R p + t beyond the largest float
+    with pytest.raises(ValueError, match=r"^transform_point: R p \+ t overflows float64 "
+                                         r"\(magnitude above ~1.8e308\) in 1 item\(s\)"):
+        transform_point(transform(np.eye(3), [1.7e308, 0.0, 0.0]), [[1.7e308, 0, 0], [1, 2, 3]])
+    # -R^T t of a 45 degree turn about z: components |t| sqrt(2) > 1.8e308
+    c = np.sqrt(0.5)
+    R45 = np.array([[c, -c, 0.0], [c, c, 0.0], [0.0, 0.0, 1.0]])
+    with pytest.raises(ValueError, match=r"^transform_inv: the translation -R\^T t overflows"):
+        transform_inv(transform(R45, [1.7e308, -1.7e308, 0.0]))
+    # a huge but representable inverse translation is right
+    T_inv = transform_inv(transform(R, [1e307, 0.0, 0.0]))
+    np.testing.assert_allclose(T_inv[:3, 3], -R.T @ [1e307, 0.0, 0.0], rtol=1e-15)
+
+
+def test_a_scaled_block_is_refused_without_overflow(backend):
+    with pytest.raises(ValueError, match=r"^transform: argument 'R' must be a rotation matrix"):
+        transform(1e308 * np.eye(3), np.zeros(3))
+    T = np.eye(4)
+    T[:3, :3] *= 1e-300
+    with pytest.raises(ValueError, match=r"^transform_inv: argument 'T' must have as upper-left"):
+        transform_inv(T)

@@ -34,3 +34,17 @@ def test_wrong_trailing_shape_names_the_argument_and_both_shapes():
 def test_complex_input_is_a_type_error():
     with pytest.raises(TypeError, match="argument 'u' must hold real numbers"):
         rm.skew(np.zeros(3, dtype=complex))
+
+
+def test_a_masked_array_is_refused_instead_of_losing_its_mask():
+    q = np.ma.array([[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0]], mask=[[0, 0, 0, 0], [1, 0, 0, 0]])
+    with pytest.raises(TypeError, match=r"quat_rotate: argument 'q' is a masked array"):
+        rm.quat_rotate(q, [1.0, 2.0, 3.0])
+
+
+@pytest.mark.parametrize("ragged", [[[1.0, 0.0, 0.0, 0.0], [1.0, 0.0, 0.0]],
+                                    [1.0, [2.0, 3.0], 4.0, 5.0]])
+def test_a_ragged_list_is_refused_with_the_argument_named(ragged):
+    with pytest.raises(ValueError, match=r"quat_mul: argument 'p' must be an array of shape "
+                                         r"\(\.\.\., 4\); got a ragged nested sequence"):
+        rm.quat_mul(ragged, [1.0, 0.0, 0.0, 0.0])

@@ -23,7 +23,7 @@ from rigidmotion.vectors import skew, vee
 
 FINITE = st.floats(-1e6, 1e6, allow_nan=False, allow_infinity=False, allow_subnormal=False)
 BATCH = hnp.array_shapes(min_dims=0, max_dims=3, min_side=0, max_side=4)
-SETTINGS = settings(deadline=None, max_examples=60)
+SETTINGS = settings(max_examples=60)
 
 
 def batched(trailing):
@@ -221,3 +221,37 @@ def test_import_rigidmotion_does_not_import_sympy():
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "", f"import rigidmotion imported {out.stdout.strip()}"
+
+
+# -- finite inputs of any magnitude ----------------------------------------------------------
+
+@pytest.fixture(params=["numpy", "numba"])
+def backend(request):
+    """Run a test under each backend; go back to the environment's choice afterwards."""
+    from rigidmotion import _backend
+
+    pytest.importorskip(request.param)
+    _backend.set_backend(request.param)
+    yield request.param
+    _backend.set_backend(None)
+
+
+def test_skew_is_exact_at_the_extremes(backend):
+    u = np.array([5e-324, -1.7976931348623157e308, 1e-310])
+    a, b, c = u
+    assert np.array_equal(skew(u), [[0.0, -c, b], [c, 0.0, -a], [-b, a, 0.0]])
+
+
+def test_vee_at_the_extremes(backend):
+    from fractions import Fraction
+
+    top = 1.7976931348623157e308
+    S = np.array([[7.0, -top, top], [top, -3e-310, -5e-324], [-top, 5e-324, 1e300]])
+    got = vee(S)
+    assert np.isfinite(got).all()
+    F = [[Fraction(float(x)) for x in row] for row in S]
+    exact = [(F[2][1] - F[1][2]) / 2, (F[0][2] - F[2][0]) / 2, (F[1][0] - F[0][1]) / 2]
+    for g, e in zip(got, exact, strict=True):
+        # correctly rounded, except for the halving of a subnormal entry (one unit of 5e-324)
+        assert abs(Fraction(float(g)) - e) <= Fraction(5e-324) + abs(e) * Fraction(2) ** -53
+    assert got[1] == top and got[2] == top

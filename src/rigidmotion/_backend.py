@@ -19,7 +19,9 @@ printed by :mod:`rigidmotion.codegen` from the same sympy expressions:
     ``numba.get_num_threads()``: ``NUMBA_NUM_THREADS=1`` or ``numba.set_num_threads(1)``
     turns threads off). One parallel kernel runs at a time: a call from a second Python
     thread meanwhile runs the serial loop, since numba's built-in ``workqueue`` threading
-    layer does not allow concurrent parallel calls. The results do not depend on the
+    layer does not allow concurrent parallel calls. A process forked after its parent ran a
+    parallel loop runs the serial loops only (GNU OpenMP, numba's usual threading layer, is
+    not safe across ``fork``; see :func:`_parallel_allowed`). The results do not depend on the
     number of threads: every item is computed by the same code on its own.
 
 The numba variant is used when numba is installed, unless the environment variable
@@ -35,14 +37,13 @@ import importlib
 import importlib.util
 import math
 import os
-import re
 import threading
 import types
 
 import numpy as np
 
-__all__ = ["CHUNK", "PARALLEL", "backend", "check_out", "chunks", "copy_back", "flat", "flat_out",
-           "run", "run_guarded", "set_backend", "unit_axes", "unit_rows", "warm_up"]
+__all__ = ["CHUNK", "PARALLEL", "apart", "backend", "check_out", "chunks", "copy_back", "flat",
+           "flat_out", "run", "run_guarded", "set_backend", "unit_axes", "unit_rows", "warm_up"]
 
 #: Items per chunk on the numpy path. A chunk of one 3x3 matrix per item is 576 kB; with the
 #: kernel's temporaries it stays within a 1-2 MB L2 cache.
@@ -60,7 +61,6 @@ PARALLEL = 4096
 _ENV = "RIGIDMOTION_BACKEND"
 _CHOICES = ("numpy", "numba")
 _PACKAGE = "rigidmotion._generated."
-_SHAPE = re.compile(r"^    (\w+) : array, shape \(([^)]*)\)$", re.M)
 
 _selected: list[str | None] = [None]   # the resolved backend, or None before the first call
 _forced: list[str | None] = [None]     # set_backend() overrides the environment
@@ -69,6 +69,7 @@ _loops: dict = {}                      # numpy kernel -> its loop variant, or No
 _compiled: dict = {}                   # numpy kernel -> its compiled loop variant, or None
 _parallel: dict = {}                   # numpy kernel -> its compiled parallel loop, or None
 _parallel_lock = threading.Lock()      # held while a parallel loop runs
+_parallel_pid: list[int | None] = [None]   # the process that first ran a parallel loop
 
 
 def _resolve() -> str:
@@ -102,16 +103,19 @@ def set_backend(name: str | None) -> None:
 def _spec(kernel):
     """Trailing (per-item) dimensions of each argument, the number of inputs, and a guard flag.
 
-    Read once per kernel from the shapes its generated docstring lists (``out_`` names the
-    outputs) and from its ``Guard:`` line, if any.
+    Read once per kernel from the ``signature`` that the code generator attaches to it (see
+    :mod:`rigidmotion.codegen`). ``None`` for a function without one.
     """
-    spec = _specs.get(kernel)
-    if spec is None:
-        found = _SHAPE.findall(kernel.__doc__ or "")
-        dims = tuple(len([d for d in shape.split(",") if d.strip() != "..."])
-                     for _, shape in found)
-        spec = _specs[kernel] = (dims, sum(not name.startswith("out_") for name, _ in found),
-                                 "\n    Guard: " in (kernel.__doc__ or ""))
+    try:
+        return _specs[kernel]
+    except KeyError:
+        pass
+    sig = getattr(kernel, "signature", None)
+    spec = None
+    if sig is not None:
+        shapes = (*sig["inputs"].values(), *sig["outputs"].values())
+        spec = (tuple(len(s) for s in shapes), len(sig["inputs"]), bool(sig["guarded"]))
+    _specs[kernel] = spec
     return spec
 
 
@@ -177,10 +181,26 @@ def _threads() -> int:
     return numba.get_num_threads()
 
 
+def _parallel_allowed() -> bool:
+    """Whether this process may run a parallel loop: not in a child forked after its parent
+    ran one.
+
+    numba's threading layer is usually GNU OpenMP, which is not safe across ``fork``: a child
+    that starts a parallel region its parent had started is terminated ("fork() called from
+    a process already using GNU OpenMP"), and a ``multiprocessing.Pool`` then never returns.
+    Such a child runs the serial loops instead. Processes started by ``spawn`` or
+    ``forkserver`` are new interpreters and run parallel loops as usual.
+    """
+    owner = _parallel_pid[0]
+    return owner is None or owner == os.getpid()
+
+
 def _call_compiled(kernel, variant, args, n):
     """Call the compiled loop, or its parallel variant for a large batch when possible."""
-    if n >= PARALLEL and _threads() > 1 and _parallel_lock.acquire(blocking=False):
+    if (n >= PARALLEL and _parallel_allowed() and _threads() > 1
+            and _parallel_lock.acquire(blocking=False)):
         try:
+            _parallel_pid[0] = os.getpid()
             return _parallel_variant(kernel)(*args)
         finally:
             _parallel_lock.release()
@@ -226,9 +246,10 @@ def run(kernel, *args):
     The outputs are preallocated float64 arrays of shape ``batch + item_shape``; the inputs'
     batch dimensions broadcast to ``batch``.
     """
-    dims, n_in, _ = _spec(kernel)
-    if len(dims) != len(args):  # not a generated kernel (a test's stand-in): call it as it is
+    spec = _spec(kernel)
+    if spec is None:  # not a generated kernel (a test's stand-in): call it as it is
         return kernel(*args)
+    dims, n_in, _ = spec
     _evaluate(kernel, args, dims, n_in, False)
     outs = args[n_in:]
     return outs[0] if len(outs) == 1 else tuple(outs)
@@ -241,14 +262,27 @@ def run_guarded(kernel, *args) -> int:
     stop at the first chunk that fails), and the caller takes its path that is valid
     everywhere, or raises.
     """
-    dims, n_in, guarded = _spec(kernel)
+    dims, n_in, guarded = _spec(kernel) or ((), 0, False)
     if not guarded:
         raise TypeError(f"{getattr(kernel, '__name__', kernel)!r} is not a guarded kernel")
     return _evaluate(kernel, args, dims, n_in, True)
 
 
+#: The floating-point error state of the numpy path, whatever the caller's ``np.errstate``:
+#: IEEE results without warnings or exceptions, as the compiled loops give
+#: (``error_model="numpy"``). The guards and the public functions' checks are what refuse
+#: bad items; a caller's ``np.errstate(under="raise")`` must not make valid input fail on one
+#: path only.
+ERRSTATE = {"all": "ignore"}
+
+
 def _evaluate(kernel, args, dims, n_in, guarded) -> int:
     """The work of :func:`run`; the number of items that failed the guard (if ``guarded``)."""
+    with np.errstate(**ERRSTATE):
+        return _evaluate_in_errstate(kernel, args, dims, n_in, guarded)
+
+
+def _evaluate_in_errstate(kernel, args, dims, n_in, guarded) -> int:
     ins, outs = args[:n_in], args[n_in:]
     first = outs[0]
     batch = first.shape[:first.ndim - dims[n_in]]
@@ -364,6 +398,20 @@ def check_out(out, shape: tuple[int, ...], func: str, name: str = "out") -> np.n
     return out
 
 
+def apart(outs, *arrays):
+    """``arrays``, each copied first if it may share memory with ``outs`` (an array or a tuple).
+
+    A public function that takes ``out=`` calls this right after :func:`check_out`: the
+    kernels write outputs while they read inputs, chunk by chunk, and a refused batch is read
+    again after the first pass has written, so an output that overlaps an input (the same
+    array, or a view at an offset) would be read after it is overwritten. As with numpy's
+    ufuncs, the result is then what it would be without the overlap. Returns a tuple.
+    """
+    outs = outs if isinstance(outs, tuple) else (outs,)
+    return tuple(np.array(a) if any(np.may_share_memory(o, a) for o in outs) else a
+                 for a in arrays)
+
+
 def chunks(n: int):
     """Slices that cover ``range(n)`` in pieces of at most :data:`CHUNK` items."""
     return [slice(start, min(start + CHUNK, n)) for start in range(0, n, CHUNK)] or [slice(0, 0)]
@@ -405,14 +453,12 @@ def warm_up() -> int:
         module = importlib.import_module(_PACKAGE + path.stem)
         for name in module.__all__:
             kernel = getattr(module, name)
-            dims, _, guarded = _spec(kernel)
-            shapes = [tuple(int(d) for d in s.replace("...", "").split(",") if d.strip())
-                      for _, s in _SHAPE.findall(kernel.__doc__ or "")]
-            if len(shapes) == len(dims):
-                for n in (1, PARALLEL):
-                    (run_guarded if guarded else run)(kernel, *(np.full((n,) + s, 0.5)
-                                                                for s in shapes))
-                count += 1
+            sig = kernel.signature
+            shapes = (*sig["inputs"].values(), *sig["outputs"].values())
+            for n in (1, PARALLEL):
+                (run_guarded if sig["guarded"] else run)(
+                    kernel, *(np.full((n, *s), 0.5) for s in shapes))
+            count += 1
     return count
 
 
@@ -439,6 +485,11 @@ def unit_rows(x: np.ndarray):
     row takes a plain-Python path with the same operations in the same order (numpy's per-call
     overhead dominates there).
     """
+    with np.errstate(**ERRSTATE):
+        return _unit_rows(x)
+
+
+def _unit_rows(x: np.ndarray):
     if x.shape[0] == 1:
         row = x[0].tolist()
         n2 = 0.0
@@ -453,8 +504,7 @@ def unit_rows(x: np.ndarray):
                 n2 = c * c if k == 0 else n2 + c * c
         norm = math.sqrt(n2)
         return np.array([[c / norm for c in row]]), None
-    with np.errstate(over="ignore", under="ignore"):   # such rows are redone below
-        n2 = _sum_of_squares(x)
+    n2 = _sum_of_squares(x)            # rows whose sum over- or underflows are redone below
     extreme = (n2 < 1e-280) | (n2 > 1e290)
     if not extreme.any():
         return x / np.sqrt(n2)[:, None], None

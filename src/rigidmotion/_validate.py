@@ -7,13 +7,37 @@ what was expected and what came, instead of a silent NaN or a wrong answer.
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
-__all__ = ["as_array", "batch_shape", "require_nonzero"]
+__all__ = ["as_array", "batch_shape", "own_errstate", "require_nonzero"]
+
+#: numpy's default floating-point error state, under which every public function runs.
+_DEFAULT_ERRSTATE = {"divide": "warn", "over": "warn", "under": "ignore", "invalid": "warn"}
+
+
+def own_errstate(func):
+    """Run the public function ``func`` under numpy's default floating-point error state.
+
+    The caller's ``np.errstate`` is the caller's: under ``np.errstate(under="raise")``, say,
+    valid input with tiny components must give the same result as without, on both paths
+    (the compiled loops never see numpy's error state). The package decides itself where an
+    overflow or an invalid operation is an error, and raises a ``ValueError`` that says so.
+    """
+    @functools.wraps(func)
+    def public(*args, **kwargs):
+        with np.errstate(**_DEFAULT_ERRSTATE):
+            return func(*args, **kwargs)
+    return public
 
 
 def _fmt(shape) -> str:
     return "(" + ", ".join(str(n) for n in shape) + ("," if len(shape) == 1 else "") + ")"
+
+
+def _expected(trailing) -> str:
+    return "(..., " + ", ".join(map(str, trailing)) + ")" if trailing else "(...)"
 
 
 def as_array(value, name: str, func: str, trailing: tuple[int, ...],
@@ -36,20 +60,29 @@ def as_array(value, name: str, func: str, trailing: tuple[int, ...],
     Raises
     ------
     TypeError
-        If the values are not real numbers (complex, strings, objects).
+        If the values are not real numbers (complex, strings, objects), or ``value`` is a
+        masked array: its mask would be lost without a word, so the caller decides what the
+        masked items mean (``value.filled(...)``, or ``value.compressed()``).
     ValueError
-        If the trailing dimensions are wrong or a value is NaN or infinite.
+        If the value is not an array (a ragged nested list), the trailing dimensions are
+        wrong or a value is NaN or infinite.
     """
-    arr = np.asarray(value)
+    if isinstance(value, np.ma.MaskedArray):
+        raise TypeError(f"{func}: argument '{name}' is a masked array; pass a plain array, "
+                        "e.g. value.filled(...) or value.compressed()")
+    try:
+        arr = np.asarray(value)
+    except ValueError:   # numpy refuses ragged nested sequences
+        raise ValueError(f"{func}: argument '{name}' must be an array of shape "
+                         f"{_expected(trailing)}; got a ragged nested sequence") from None
     if arr.dtype.kind not in "biuf":
         raise TypeError(
             f"{func}: argument '{name}' must hold real numbers, got dtype {arr.dtype}")
     arr = arr.astype(np.float64, copy=False)
     n = len(trailing)
     if arr.ndim < n or arr.shape[arr.ndim - n:] != tuple(trailing):
-        expected = "(..., " + ", ".join(map(str, trailing)) + ")" if n else "(...)"
-        raise ValueError(
-            f"{func}: argument '{name}' must have shape {expected}, got shape {_fmt(arr.shape)}")
+        raise ValueError(f"{func}: argument '{name}' must have shape {_expected(trailing)}, "
+                         f"got shape {_fmt(arr.shape)}")
     if finite and not _all_finite(arr):
         raise ValueError(f"{func}: argument '{name}' contains NaN or infinite values")
     return arr

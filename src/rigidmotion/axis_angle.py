@@ -13,7 +13,8 @@ import numpy as np
 
 from rigidmotion import _backend
 from rigidmotion._generated import axis_angle as _gen
-from rigidmotion._validate import as_array, batch_shape, require_nonzero
+from rigidmotion._validate import as_array, batch_shape, own_errstate, require_nonzero
+from rigidmotion.dcm import _normalised_for_conversion, _prepared_chunks
 
 __all__ = ["axis_angle_from_dcm", "dcm_from_axis_angle", "rotation_matrix_from_axis_angle",
            "rotation_matrix_from_rotvec"]
@@ -33,7 +34,8 @@ def _norm(v):
     extreme = (n2 < 1e-280) | (n2 > 1e290)
     if extreme.any():
         e = v[extreme]
-        norm[extreme] = np.hypot(np.hypot(e[:, 0], e[:, 1]), e[:, 2])
+        with np.errstate(over="ignore"):   # a norm above ~1.8e308 is inf (see the callers)
+            norm[extreme] = np.hypot(np.hypot(e[:, 0], e[:, 1]), e[:, 2])
     return norm
 
 
@@ -49,6 +51,7 @@ def _matrix_of_axis_angle(kernel, axis, angle, out, func):
     if axis.shape[:-1] != shape:  # (equal batch shapes need no broadcasting)
         shape = batch_shape(func, axis=(axis, 1), angle=(angle, 0))
     out = _backend.check_out(out, shape + (3, 3), func)
+    axis, angle = _backend.apart(out, axis, angle)
     n = math.prod(shape)
     flat_axis, flat_angle = _backend.flat(axis, shape, n, 1), _backend.flat(angle, shape, n, 0)
     flat = _backend.flat_out(out, 2)
@@ -63,6 +66,7 @@ def _matrix_of_axis_angle(kernel, axis, angle, out, func):
     return _backend.copy_back(flat, out)
 
 
+@own_errstate
 def rotation_matrix_from_axis_angle(axis, angle, *, out=None):
     r"""Active vector rotation matrix :math:`R_{ba}` of a rotation by ``angle`` about ``axis``.
 
@@ -125,6 +129,7 @@ def rotation_matrix_from_axis_angle(axis, angle, *, out=None):
 
 
 
+@own_errstate
 def rotation_matrix_from_rotvec(r, *, out=None):
     r"""Active rotation matrix :math:`R_{ba}` of a rotation vector :math:`\mathbf r = \Phi e`.
 
@@ -145,7 +150,13 @@ def rotation_matrix_from_rotvec(r, *, out=None):
     Parameters
     ----------
     r : array-like, shape (..., 3)
-        Rotation vectors: the unit axis times the angle in radians, any length.
+        Rotation vectors: the unit axis times the angle in radians, any finite length. The
+        angle is :math:`|\mathbf r|` computed without overflow or underflow, and the
+        rotation is that by this float64 angle reduced mod :math:`2\pi` exactly (by the
+        sine and cosine, as for any angle): beyond about 1e16 rad the angle of the input is
+        not known to within :math:`2\pi`, and the result is the rotation by the float64
+        number :math:`|\mathbf r|` rounded, exactly. A norm above the largest float
+        (components near 1.7e308) is taken as :math:`2\,|\mathbf r/2|`.
     out : ndarray, shape (..., 3, 3), optional
         Preallocated float64 array of exactly the result's shape to write into (it is
         returned); a wrong shape or dtype raises ValueError.
@@ -181,8 +192,7 @@ def rotation_matrix_from_rotvec(r, *, out=None):
     r = as_array(r, "r", func, (3,), finite=False)   # the guarded kernel checks NaN and inf
     shape = r.shape[:-1]
     out = _backend.check_out(out, shape + (3, 3), func)
-    if np.may_share_memory(out, r):   # the refused case below reads r after out is written
-        r = np.array(r)
+    (r,) = _backend.apart(out, r)
     # One pass: norm, guard and closed form in one kernel. It refuses a batch only if some
     # |r|^2 exceeds 1e290 (it would overflow); then the angle comes from an overflow-free norm
     # and the axis/angle kernel does the work.
@@ -194,11 +204,18 @@ def rotation_matrix_from_rotvec(r, *, out=None):
     for part in _backend.chunks(flat_r.shape[0]):
         rp = flat_r[part]
         angle = _norm(rp)
+        huge = np.flatnonzero(np.isinf(angle))
+        if huge.size:
+            # |r| overflows: the angle 2 h with h = |r / 2| (a float), taken mod 2 pi through
+            # the exactly reduced sine and cosine of h.
+            h = _norm(rp[huge] * 0.5)
+            angle[huge] = 2.0 * np.arctan2(np.sin(h), np.cos(h))
         axis, _ = _backend.unit_axes(rp, angle)  # r = 0 only at angle 0: [1, 0, 0] there
         _backend.run(_gen.rotation_matrix_from_axis_angle, axis, angle, flat[part])
     return _backend.copy_back(flat, out)
 
 
+@own_errstate
 def dcm_from_axis_angle(axis, angle, *, out=None):
     r"""Passive direction cosine matrix :math:`C_{ba}` of an Euler axis and angle.
 
@@ -263,7 +280,8 @@ def dcm_from_axis_angle(axis, angle, *, out=None):
                                  "dcm_from_axis_angle")
 
 
-def axis_angle_from_dcm(C, *, out=None):
+@own_errstate
+def axis_angle_from_dcm(C, *, out=None, assume_valid=False):
     r"""Euler axis and angle of a direction cosine matrix :math:`C_{ba}`, the inverse problem.
 
     The derived quantities (notes eq. (2.36)–(2.38))
@@ -286,13 +304,30 @@ def axis_angle_from_dcm(C, *, out=None):
     Parameters
     ----------
     C : array-like, shape (..., 3, 3)
-        Direction cosine matrices (passive, :math:`u_b = C_{ba} u_a`). They are assumed to be
-        rotation matrices (orthonormal with determinant +1); this is not checked. For a matrix
-        that is only close to one, the result is that of a nearby rotation.
+        Direction cosine matrices (passive, :math:`u_b = C_{ba} u_a`): rotation matrices, or
+        approximations of them with positive determinant. Policy, as for
+        :func:`rigidmotion.euler_parameters.quat_from_dcm` (and scipy's
+        ``Rotation.from_matrix``): a matrix whose determinant is not positive (a reflection,
+        a singular matrix, or one whose determinant is below about 1e-308 times the cube of
+        its largest entry) raises ValueError. Any other matrix :math:`M` is taken as an
+        approximation of a rotation: if :math:`|\det M - 1| > 2^{-20}`
+        (``rigidmotion.dcm.DET_WINDOW``) it is first divided by :math:`(\det M)^{1/3}`
+        (without overflow or underflow, after scaling by a power of two of its largest entry),
+        so that a positive multiple :math:`sR` of a rotation gives the axis and angle of
+        :math:`R`, for any :math:`s` from subnormal to 1e308. For :math:`M = R + E` near a
+        rotation the result is that of a nearby rotation: the rotation vector
+        ``axis * angle`` differs from that of :math:`R` by a few times
+        :math:`\max_{ij}|E_{ij}|`.
     out : tuple of two ndarrays, shapes (..., 3) and (...), optional
         Preallocated float64 arrays for the axes and the angles, of exactly the
         results' shapes, to write into (they are returned); a wrong shape or
         dtype raises ValueError.
+    assume_valid : bool, default False
+        Skip the determinant check (scipy's keyword), which costs one pass over the
+        matrices: they are assumed to be rotations. A matrix with positive determinant far
+        from 1 is then not rescaled, and the result for a non-rotation is a finite unit axis
+        and an angle in :math:`[0, \pi]` without meaning (a matrix whose entries are so large
+        that the formulas overflow is still rescaled, without the check).
 
     Returns
     -------
@@ -307,7 +342,10 @@ def axis_angle_from_dcm(C, *, out=None):
     Raises
     ------
     ValueError
-        If ``C`` is not of shape (..., 3, 3) or holds NaN or infinite values.
+        If ``C`` is not of shape (..., 3, 3), holds NaN or infinite values, or (unless
+        ``assume_valid``) has an item whose determinant is not positive.
+    TypeError
+        If ``C`` does not hold real numbers or ``assume_valid`` is not a bool.
 
     See Also
     --------
@@ -323,8 +361,13 @@ def axis_angle_from_dcm(C, *, out=None):
     (array([0., 0., 1.]), 0.5)
     >>> axis_angle_from_dcm(np.eye(3))
     (array([1., 0., 0.]), array(0.))
+    >>> axis_angle_from_dcm(1e308 * np.eye(3))
+    (array([1., 0., 0.]), array(0.))
     """
     func = "axis_angle_from_dcm"
+    if not isinstance(assume_valid, (bool, np.bool_)):
+        raise TypeError(f"{func}: argument 'assume_valid' must be a bool, got "
+                        f"{type(assume_valid).__name__}")
     C = as_array(C, "C", func, (3, 3))
     shape = C.shape[:-2]
     if out is None:
@@ -334,10 +377,19 @@ def axis_angle_from_dcm(C, *, out=None):
             raise ValueError(f"{func}: argument 'out' must be a tuple of two arrays (axis, angle)")
         out_axis = _backend.check_out(out[0], shape + (3,), func, "out[0]")
         out_angle = _backend.check_out(out[1], shape, func, "out[1]")
+        (C,) = _backend.apart((out_axis, out_angle), C)
     flat_C = C.reshape((-1, 3, 3))
     flat_axis, flat_angle = _backend.flat_out(out_axis, 1), _backend.flat_out(out_angle, 0)
-    for part in _backend.chunks(flat_C.shape[0]):
-        _axis_angle_chunk(flat_C[part], flat_axis[part], flat_angle[part])
+    if assume_valid:
+        chunks = [(part, flat_C[part]) for part in _backend.chunks(flat_C.shape[0])]
+    else:
+        chunks = _prepared_chunks(flat_C, func, "C", True)   # raises for det <= 0
+    for part, P in chunks:
+        axis, angle = flat_axis[part], flat_angle[part]
+        with np.errstate(over="ignore", invalid="ignore"):   # huge entries: redone below
+            _axis_angle_chunk(P, axis, angle)
+        if assume_valid and not (np.isfinite(angle).all() and np.isfinite(axis).all()):
+            _axis_angle_chunk(_normalised_for_conversion(P, False)[0], axis, angle)
     return _backend.copy_back(flat_axis, out_axis), _backend.copy_back(flat_angle, out_angle)
 
 

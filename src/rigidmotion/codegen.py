@@ -18,6 +18,15 @@ the environment variable ``RIGIDMOTION_EXPORT=1``, which makes ``export()`` writ
 ``RIGIDMOTION_GENERATED_DIR`` points the exporter at another directory; the test suite uses
 it to check the drift check itself on a copy of the generated files.
 
+Signature
+---------
+Each kernel of the numpy module carries its signature as data, an attribute assigned beside
+its definition: ``kernel.signature = {"inputs": {"q": (4,)}, "outputs": {"R": (3, 3)},
+"guarded": True}`` gives every argument's trailing (per-item) shape, in the order of the
+function's parameters, and whether a guard makes it return the number of refused items.
+:mod:`rigidmotion._backend` reads only that, never the docstring, which ``python -OO``
+strips and Python 3.13 dedents.
+
 Compiled variant
 ----------------
 From the same common-subexpression-eliminated scalar expressions the exporter also writes a
@@ -104,10 +113,11 @@ _HEADER = '''\
 """{title}
 
 Kernels derived in {notebook}. Each takes float arrays whose trailing
-dimensions are given in its docstring and whose leading dimensions broadcast,
-writes every output component into the preallocated ``out`` arrays, and returns
-them. The public, validated functions that call these kernels live in the
-modules of :mod:`rigidmotion`.
+dimensions are given in its ``signature`` and whose leading dimensions broadcast,
+and writes every output component into the preallocated ``out`` arrays. It returns
+them, or, if its signature says it is guarded, the number of items it refused. The
+public, validated functions that call these kernels live in the modules of
+:mod:`rigidmotion`.
 """
 
 import numpy
@@ -345,6 +355,19 @@ def _renaming(k) -> tuple[dict, list]:
     return rename, inputs
 
 
+def _signature(k) -> str:
+    """The line that attaches a kernel's signature to it, as data.
+
+    ``{"inputs": {name: trailing shape}, "outputs": {name: trailing shape}, "guarded": bool}``:
+    what :mod:`rigidmotion._backend` needs to call the kernel. It is an attribute, not prose
+    in the docstring, so that it survives ``python -OO`` and every Python's docstring layout.
+    """
+    def shapes(arrays):
+        return "{" + ", ".join(f'"{a}": {tuple(arr.shape)!r}' for a, arr in arrays.items()) + "}"
+    return (f'{k.name}.signature = {{"inputs": {shapes(k.inputs)}, '
+            f'"outputs": {shapes(k.outputs)}, "guarded": {k.guard is not None}}}')
+
+
 @dataclass
 class _Kernel:
     name: str
@@ -547,7 +570,8 @@ class GeneratedModule:
         for (arg, idx), expr in zip(slots, reduced, strict=True):
             lines.append(f"    {_subscript('out_' + arg, idx)} = {printer.doprint(expr)}")
         args = list(k.inputs) + ["out_" + a for a in k.outputs]
-        return "\n".join(self._head(k, args) + lines + [f"    return {ret}"]) + "\n"
+        return "\n".join(self._head(k, args) + lines + [f"    return {ret}", "",
+                                                          _signature(k)]) + "\n"
 
     def _loop_kernel_source(self, k: _Kernel) -> str:
         """The scalar code of :meth:`_kernel_source` as a loop over the flattened batch."""

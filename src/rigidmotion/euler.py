@@ -26,7 +26,8 @@ import numpy as np
 
 from rigidmotion import _backend
 from rigidmotion._generated import euler as _gen
-from rigidmotion._validate import as_array
+from rigidmotion._validate import as_array, own_errstate
+from rigidmotion.dcm import ROTATION_ATOL, _require_rotation
 
 __all__ = [
     "EULER_SEQUENCES",
@@ -50,9 +51,6 @@ EULER_SEQUENCES = ("zxz", "xyx", "yzy", "zyz", "xzx", "yxy",
 #: are determined only to about ``eps / GIMBAL_LOCK_TOL`` ~ 1e-9 rad by the regular formulas,
 #: and the split of the free rotation between them means nothing.
 GIMBAL_LOCK_TOL = 1e-7
-
-#: Largest accepted max-abs entry of ``C @ C.T - I`` in :func:`euler_from_dcm`.
-_ORTHONORMAL_TOL = 1e-6
 
 
 class GimbalLockWarning(UserWarning):
@@ -82,6 +80,7 @@ def _elementary(kernel, angle, func: str):
     return _backend.run(kernel, angle, out)
 
 
+@own_errstate
 def dcm_x(angle):
     r"""Elementary direction cosine matrix :math:`C_x(\varphi)`: frame b is frame a turned by
     ``angle`` about their common x axis.
@@ -126,6 +125,7 @@ def dcm_x(angle):
     return _elementary(_gen.dcm_x, angle, "dcm_x")
 
 
+@own_errstate
 def dcm_y(angle):
     r"""Elementary direction cosine matrix :math:`C_y(\theta)`: frame b is frame a turned by
     ``angle`` about their common y axis.
@@ -166,6 +166,7 @@ def dcm_y(angle):
     return _elementary(_gen.dcm_y, angle, "dcm_y")
 
 
+@own_errstate
 def dcm_z(angle):
     r"""Elementary direction cosine matrix :math:`C_z(\psi)`: frame b is frame a turned by
     ``angle`` about their common z axis.
@@ -205,6 +206,7 @@ def dcm_z(angle):
     return _elementary(_gen.dcm_z, angle, "dcm_z")
 
 
+@own_errstate
 def dcm_from_euler(angles, seq):
     r"""Direction cosine matrix :math:`C_{ba}` of three successive elementary rotations.
 
@@ -272,16 +274,7 @@ def dcm_from_euler(angles, seq):
     return _backend.run(getattr(_gen, "dcm_from_euler_" + seq), angles, out)
 
 
-def _require_rotation(C: np.ndarray, func: str) -> None:
-    gram = C @ np.swapaxes(C, -1, -2)
-    error = np.max(np.abs(gram - np.eye(3)), axis=(-2, -1))
-    bad = (error > _ORTHONORMAL_TOL) | (np.linalg.det(C) < 0.0)
-    if bad.any():
-        raise ValueError(
-            f"{func}: argument 'C' has {int(np.count_nonzero(bad))} item(s) that are not "
-            f"rotation matrices (max |C C^T - I| > {_ORTHONORMAL_TOL:g} or det(C) < 0)")
-
-
+@own_errstate
 def euler_from_dcm(C, seq, warn=True):
     r"""Euler angles of a direction cosine matrix for a rotation sequence.
 
@@ -311,8 +304,13 @@ def euler_from_dcm(C, seq, warn=True):
     Parameters
     ----------
     C : array-like, shape (..., 3, 3)
-        Passive direction cosine matrices :math:`C_{ba}`. They must be rotation matrices to
-        within 1e-6 (max-abs of :math:`C C^\mathsf{T} - E_3`) with positive determinant.
+        Passive direction cosine matrices :math:`C_{ba}`. They must pass the package's one
+        rotation test, :func:`rigidmotion.dcm.is_rotation_matrix` with its default tolerance
+        :data:`rigidmotion.dcm.ROTATION_ATOL` (1e-6): every constraint residual, that is every
+        entry of :math:`C C^\mathsf{T} - E_3`, at most 1e-6 in magnitude, and a positive
+        determinant. Any other matrix is refused, a positive multiple of a rotation too (unlike
+        :func:`rigidmotion.euler_parameters.quat_from_dcm`, which takes it as that rotation): a
+        matrix with an entry near 1e308 is refused without overflow.
     seq : str
         One of the twelve lowercase names in :data:`EULER_SEQUENCES`, meaning as in
         :func:`dcm_from_euler`.
@@ -358,7 +356,7 @@ def euler_from_dcm(C, seq, warn=True):
     if not isinstance(warn, (bool, np.bool_)):
         raise TypeError(f"{func}: argument 'warn' must be a bool, got {type(warn).__name__}")
     C = as_array(C, "C", func, (3, 3))
-    _require_rotation(C, func)
+    _require_rotation(C, func, "C", ROTATION_ATOL)
     batch = C.shape[:-2]
     angles = np.empty(batch + (3,))
     first_locked = np.empty(batch)

@@ -12,7 +12,8 @@ import numpy as np
 
 from rigidmotion import _backend
 from rigidmotion._generated import euler_parameters as _gen
-from rigidmotion._validate import as_array, require_nonzero
+from rigidmotion._validate import as_array, own_errstate, require_nonzero
+from rigidmotion.dcm import DET_WINDOW, _prepared_chunks
 
 __all__ = ["dcm_from_quat", "quat_from_dcm", "quat_from_rotation_matrix",
            "rotation_matrix_from_quat", "rotvec_from_rotation_matrix"]
@@ -38,6 +39,7 @@ def _matrix_of_quat(kernel, q, out, func):
     # if it refuses an item is ``q`` checked again here, which raises for them.
     q = as_array(q, "q", func, (4,), finite=False)
     out = _backend.check_out(out, q.shape[:-1] + (3, 3), func)
+    (q,) = _backend.apart(out, q)
     if not _backend.run_guarded(kernel, q, out):
         return out
     as_array(q, "q", func, (4,))
@@ -54,6 +56,7 @@ def _matrix_of_quat(kernel, q, out, func):
     return _backend.copy_back(flat, out)
 
 
+@own_errstate
 def rotation_matrix_from_quat(q, *, out=None):
     r"""Active vector rotation matrix :math:`R_{ba}(q)` of a quaternion.
 
@@ -108,6 +111,7 @@ def rotation_matrix_from_quat(q, *, out=None):
     return _matrix_of_quat(_gen.rotation_matrix_from_quat, q, out, "rotation_matrix_from_quat")
 
 
+@own_errstate
 def dcm_from_quat(q, *, out=None):
     r"""Direction cosine matrix :math:`C_{ba}(q)` of a quaternion (passive).
 
@@ -164,7 +168,8 @@ def dcm_from_quat(q, *, out=None):
     return _matrix_of_quat(_gen.dcm_from_quat, q, out, "dcm_from_quat")
 
 
-def quat_from_dcm(C, *, out=None):
+@own_errstate
+def quat_from_dcm(C, *, out=None, assume_valid=False):
     r"""Unit quaternion (Euler parameters) of a direction cosine matrix, by Shepperd's method.
 
     The entries of :math:`C_{ba}` determine every product :math:`4 q_i q_j` linearly
@@ -181,31 +186,66 @@ def quat_from_dcm(C, *, out=None):
     :math:`b` of :math:`K = 4 q q^T`, so it is computed in one pass as that column divided by
     its norm (see :func:`quat_from_rotation_matrix`). The pivots sum to 4, so the largest is
     at least 1 and the result is accurate to machine precision for every rotation. Of the two
-    quaternions ``q`` and ``-q`` of a rotation, the one with ``w >= 0`` is returned. Matrices
-    with huge entries, where the squared norm of the column could overflow, take the branch
-    path (pivots, then each formula on its items, then a normalisation).
+    quaternions ``q`` and ``-q`` of a rotation, the one with ``w >= 0`` is returned. The
+    one-pass kernel also computes :math:`\det C`; matrices outside the window
+    :math:`|\det C - 1| \le 2^{-20}`, and matrices with huge entries, where the squared
+    norm of the column could overflow (the kernel's guard refuses them), take the careful
+    path (rescaled as described below, then the kernel again, or the branch path: pivots,
+    each formula on its items, and a normalisation).
 
     Parameters
     ----------
     C : array-like, shape (..., 3, 3)
-        Direction cosine matrices :math:`C_{ba}` (passive, ``u_b = C @ u_a``). They are
-        assumed to be rotation matrices (orthonormal, determinant +1). For any other matrix
-        the result is the normalised output of the formula with the largest pivot: a unit
-        quaternion, but not in general that of the nearest rotation.
+        Direction cosine matrices :math:`C_{ba}` (passive, ``u_b = C @ u_a``), rotation
+        matrices or approximations of them with positive determinant (see the policy below).
     out : ndarray, shape (..., 4), optional
         Preallocated float64 array of exactly the result's shape to write into (it is
         returned); a wrong shape or dtype raises ValueError.
+    assume_valid : bool, default False
+        Skip the determinant check (scipy's keyword): see the policy below.
 
     Returns
     -------
     ndarray, shape (..., 4)
         Unit quaternions, Hamilton convention, scalar first ``[w, x, y, z]``, with ``w >= 0``,
-        such that ``dcm_from_quat(quat_from_dcm(C))`` is ``C``.
+        such that ``dcm_from_quat(quat_from_dcm(C))`` is ``C`` for a rotation matrix ``C``.
 
     Raises
     ------
     ValueError
-        If ``C`` does not have shape (..., 3, 3) or holds NaN or infinite values.
+        If ``C`` does not have shape (..., 3, 3), holds NaN or infinite values, or (unless
+        ``assume_valid``) has an item whose determinant is not positive.
+    TypeError
+        If ``C`` does not hold real numbers or ``assume_valid`` is not a bool.
+
+    Notes
+    -----
+    Policy for matrices that are not exactly rotations (the same as scipy's
+    ``Rotation.from_matrix``, which refuses a determinant that is not positive and takes any
+    other matrix as an approximation of a rotation):
+
+    * a matrix whose determinant is not positive (a reflection, a singular matrix, or one whose
+      determinant is below about 1e-308 times the cube of its largest entry) raises
+      ValueError;
+    * any other finite matrix :math:`M` is taken as an approximation of a rotation. If
+      :math:`|\det M - 1| \le 2^{-20}` (``rigidmotion.dcm.DET_WINDOW``) the result is
+      Shepperd's column of :math:`M` itself, normalised; otherwise it is that of
+      :math:`M / (\det M)^{1/3}` (computed without overflow or underflow, after scaling
+      :math:`M` by a power of two of its largest entry). A positive multiple :math:`sR` of a
+      rotation :math:`R` therefore gives the result of :math:`R`, whatever :math:`s` (from
+      subnormal to 1e308; within :math:`|s - 1|` when :math:`s^3` is inside the window).
+      For :math:`M = R + E` near a rotation :math:`R` the result differs from that of
+      :math:`R` by at most about :math:`10 \max_{ij} |E_{ij}|` (distance of the quaternions),
+      not in general the quaternion of the nearest rotation, which scipy computes at several
+      times the cost.
+
+    ``assume_valid=True`` (scipy's keyword) skips the determinant, which the one-pass kernel
+    otherwise computes as a second output (one more number written per matrix, checked
+    against the window in numpy): the matrices are assumed to be rotations. The
+    result is then Shepperd's normalised column of whatever matrix is given (finite, of unit
+    norm, meaningless for a matrix that is not a rotation, and wrong for a reflection); only
+    a batch that the kernel's guard refuses (entries so large that the column's squared norm
+    overflows) is rescaled as above, without raising.
 
     See Also
     --------
@@ -221,20 +261,73 @@ def quat_from_dcm(C, *, out=None):
 
     >>> quat_from_dcm([[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]])
     array([0., 1., 0., 0.])
+
+    A positive multiple of a rotation is that rotation; a reflection is refused:
+
+    >>> quat_from_dcm(1e308 * np.eye(3))
+    array([1., 0., 0., 0.])
+    >>> quat_from_dcm(np.diag([1.0, 1.0, -1.0]))
+    Traceback (most recent call last):
+    ...
+    ValueError: quat_from_dcm: argument 'C' has 1 item(s) with determinant <= 0 (a reflection
+    or a singular matrix is not a rotation; a determinant below ~1e-308 times the cube of the
+    largest entry counts as 0)
     """
-    C = as_array(C, "C", "quat_from_dcm", (3, 3), finite=False)   # the kernel checks NaN, inf
-    out = _backend.check_out(out, C.shape[:-2] + (4,), "quat_from_dcm")
-    if not _backend.run_guarded(_gen.quat_from_dcm, C, out):
+    return _quat_of_matrix(C, out, assume_valid, "quat_from_dcm", "C", False)
+
+
+def _check_bool(value, name: str, func: str) -> bool:
+    if not isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"{func}: argument '{name}' must be a bool, got {type(value).__name__}")
+    return bool(value)
+
+
+def _in_window(d: np.ndarray) -> bool:
+    """Every determinant ``d`` within ``DET_WINDOW`` of 1 (false for a NaN)."""
+    return d.size == 0 or bool(d.min() >= 1.0 - DET_WINDOW and d.max() <= 1.0 + DET_WINDOW)
+
+
+def _fast_path(name, M, out, check) -> bool:
+    """One pass of the kernel ``name`` (its ``_and_det`` variant with ``check``); True if it
+    is done.
+
+    False if the guard refused an item or (with ``check``) a determinant lies outside the
+    window: the caller then takes its careful path.
+    """
+    # looked up at call time through the module object (tests may swap it)
+    if not check:
+        return not _backend.run_guarded(getattr(_gen, name), M, out)
+    d = np.empty(M.shape[:-2])
+    return not _backend.run_guarded(getattr(_gen, name + "_and_det"), M, out, d) and _in_window(d)
+
+
+def _quat_of_matrix(M, out, assume_valid, func, name, active):
+    """The quaternion conversions: one guarded pass, else the careful path chunk by chunk.
+
+    ``active``: ``M`` is an active ``R`` (its transpose is the passive ``C`` of the formulas).
+    """
+    check = not _check_bool(assume_valid, "assume_valid", func)
+    M = as_array(M, name, func, (3, 3), finite=False)   # the kernel checks NaN and inf
+    out = _backend.check_out(out, M.shape[:-2] + (4,), func)
+    (M,) = _backend.apart(out, M)
+    name_of_kernel = "quat_from_rotation_matrix" if active else "quat_from_dcm"
+    if _fast_path(name_of_kernel, M, out, check):
         return out
-    as_array(C, "C", "quat_from_dcm", (3, 3))                        # raises for NaN, inf
-    return _quat_by_branches(C, out)
+    kernel = getattr(_gen, name_of_kernel)
+    as_array(M, name, func, (3, 3))                    # raises for NaN, inf
+    flat = _backend.flat_out(out, 1)
+    for part, P in _prepared_chunks(M.reshape((-1, 3, 3)), func, name, check):
+        if _backend.run_guarded(kernel, P, flat[part]):
+            _quat_from_dcm_chunk(np.swapaxes(P, -1, -2) if active else P, flat[part])
+    return _backend.copy_back(flat, out)
 
 
 def _quat_by_branches(C, out):
     """The branch path of Shepperd's method, for matrices the fused kernel refuses.
 
     Pivots first, then each formula (2.92)-(2.95) on the items whose largest pivot it has, then
-    a normalisation; valid for every finite matrix (huge entries included).
+    a normalisation; valid for every finite matrix whose pivots do not overflow (the public
+    functions call it only on matrices rescaled by ``rigidmotion.dcm``, entries below 1e108).
     """
     flat_C = C.reshape((-1, 3, 3))
     flat = _backend.flat_out(out, 1)
@@ -243,7 +336,8 @@ def _quat_by_branches(C, out):
     return _backend.copy_back(flat, out)
 
 
-def quat_from_rotation_matrix(R, *, out=None):
+@own_errstate
+def quat_from_rotation_matrix(R, *, out=None, assume_valid=False):
     r"""Unit quaternion of an active rotation matrix :math:`R_{ba}`, by Shepperd's method.
 
     The same as :func:`quat_from_dcm` applied to :math:`C_{ba} = R_{ba}^T`, in one pass: the
@@ -260,23 +354,28 @@ def quat_from_rotation_matrix(R, *, out=None):
     Parameters
     ----------
     R : array-like, shape (..., 3, 3)
-        Active rotation matrices (``b = R @ a``), assumed orthonormal with determinant +1. For
-        any other matrix the result is a unit quaternion, the normalised output of the formula
-        with the largest pivot, not in general that of the nearest rotation.
+        Active rotation matrices (``b = R @ a``), or approximations of them with positive
+        determinant, as for :func:`quat_from_dcm` (the same policy, with ``R`` for ``C``).
     out : ndarray, shape (..., 4), optional
         Preallocated float64 array of exactly the result's shape to write into (it is
         returned); a wrong shape or dtype raises ValueError.
+    assume_valid : bool, default False
+        Skip the determinant check (scipy's keyword), as for :func:`quat_from_dcm`.
 
     Returns
     -------
     ndarray, shape (..., 4)
         Unit quaternions, Hamilton convention, scalar first ``[w, x, y, z]``, with ``w >= 0``,
-        such that ``rotation_matrix_from_quat(quat_from_rotation_matrix(R))`` is ``R``.
+        such that ``rotation_matrix_from_quat(quat_from_rotation_matrix(R))`` is ``R`` for a
+        rotation matrix ``R``.
 
     Raises
     ------
     ValueError
-        If ``R`` does not have shape (..., 3, 3) or holds NaN or infinite values.
+        If ``R`` does not have shape (..., 3, 3), holds NaN or infinite values, or (unless
+        ``assume_valid``) has an item whose determinant is not positive.
+    TypeError
+        If ``R`` does not hold real numbers or ``assume_valid`` is not a bool.
 
     See Also
     --------
@@ -291,15 +390,11 @@ def quat_from_rotation_matrix(R, *, out=None):
     >>> quat_from_rotation_matrix([[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
     array([0.5, 0.5, 0.5, 0.5])
     """
-    R = as_array(R, "R", "quat_from_rotation_matrix", (3, 3), finite=False)
-    out = _backend.check_out(out, R.shape[:-2] + (4,), "quat_from_rotation_matrix")
-    if not _backend.run_guarded(_gen.quat_from_rotation_matrix, R, out):
-        return out
-    as_array(R, "R", "quat_from_rotation_matrix", (3, 3))            # raises for NaN, inf
-    return _quat_by_branches(np.swapaxes(R, -1, -2), out)
+    return _quat_of_matrix(R, out, assume_valid, "quat_from_rotation_matrix", "R", True)
 
 
-def rotvec_from_rotation_matrix(R, *, out=None):
+@own_errstate
+def rotvec_from_rotation_matrix(R, *, out=None, assume_valid=False):
     r"""Rotation vector :math:`r = \Phi e` of an active rotation matrix, angle in :math:`[0, \pi]`.
 
     From the column :math:`n = K e_b` of Shepperd's method (see
@@ -323,12 +418,15 @@ def rotvec_from_rotation_matrix(R, *, out=None):
     Parameters
     ----------
     R : array-like, shape (..., 3, 3)
-        Active rotation matrices (``b = R @ a``), assumed orthonormal with determinant +1. For
-        any other matrix the result is the rotation vector of the unit quaternion that
-        :func:`quat_from_rotation_matrix` returns.
+        Active rotation matrices (``b = R @ a``), or approximations of them with positive
+        determinant: the result is the rotation vector of the unit quaternion that
+        :func:`quat_from_rotation_matrix` returns, under the same policy (see
+        :func:`quat_from_dcm`); so ``1e308 * np.eye(3)`` gives ``[0, 0, 0]``.
     out : ndarray, shape (..., 3), optional
         Preallocated float64 array of exactly the result's shape to write into (it is
         returned); a wrong shape or dtype raises ValueError.
+    assume_valid : bool, default False
+        Skip the determinant check (scipy's keyword), as for :func:`quat_from_dcm`.
 
     Returns
     -------
@@ -338,7 +436,10 @@ def rotvec_from_rotation_matrix(R, *, out=None):
     Raises
     ------
     ValueError
-        If ``R`` does not have shape (..., 3, 3) or holds NaN or infinite values.
+        If ``R`` does not have shape (..., 3, 3), holds NaN or infinite values, or (unless
+        ``assume_valid``) has an item whose determinant is not positive.
+    TypeError
+        If ``R`` does not hold real numbers or ``assume_valid`` is not a bool.
 
     See Also
     --------
@@ -352,18 +453,26 @@ def rotvec_from_rotation_matrix(R, *, out=None):
     >>> rotvec_from_rotation_matrix([[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]])
     array([0.        , 0.        , 3.14159265])
     """
-    R = as_array(R, "R", "rotvec_from_rotation_matrix", (3, 3), finite=False)
-    out = _backend.check_out(out, R.shape[:-2] + (3,), "rotvec_from_rotation_matrix")
-    if not _backend.run_guarded(_gen.rotvec_from_rotation_matrix, R, out):
+    func = "rotvec_from_rotation_matrix"
+    check = not _check_bool(assume_valid, "assume_valid", func)
+    R = as_array(R, "R", func, (3, 3), finite=False)
+    out = _backend.check_out(out, R.shape[:-2] + (3,), func)
+    (R,) = _backend.apart(out, R)
+    if _fast_path("rotvec_from_rotation_matrix", R, out, check):
         return out
-    as_array(R, "R", "rotvec_from_rotation_matrix", (3, 3))          # raises for NaN, inf
-    # Refused (huge entries): the unit quaternion by the branch path, then its matrix, which
-    # the kernel accepts; a rotation matrix built from q has the same rotation vector.
-    q = _quat_by_branches(np.swapaxes(R, -1, -2), np.empty(R.shape[:-2] + (4,)))
-    unit = rotation_matrix_from_quat(q)
-    failed = _backend.run_guarded(_gen.rotvec_from_rotation_matrix, unit, out)
-    assert not failed, "a matrix of a unit quaternion is inside the guard"
-    return out
+    kernel = _gen.rotvec_from_rotation_matrix
+    as_array(R, "R", func, (3, 3))                     # raises for NaN, inf
+    # Refused: the matrices rescaled (or refused, for det <= 0), then the kernel again; where
+    # it still refuses (huge entries), the unit quaternion by the branch path and its matrix,
+    # which the kernel accepts: a rotation matrix built from q has the same rotation vector.
+    flat = _backend.flat_out(out, 1)
+    for part, P in _prepared_chunks(R.reshape((-1, 3, 3)), func, "R", check):
+        if _backend.run_guarded(kernel, P, flat[part]):
+            q = np.empty((P.shape[0], 4))
+            _quat_from_dcm_chunk(np.swapaxes(P, -1, -2), q)
+            failed = _backend.run_guarded(kernel, rotation_matrix_from_quat(q), flat[part])
+            assert not failed, "a matrix of a unit quaternion is inside the guard"
+    return _backend.copy_back(flat, out)
 
 
 def _quat_from_dcm_chunk(C, q):
@@ -386,5 +495,5 @@ def _quat_from_dcm_chunk(C, q):
             sub = C[items]
             q[items] = _backend.run(getattr(_gen, name), sub, np.empty((sub.shape[0], 4)))
     # For a rotation matrix the norm is already 1 to rounding; for any other matrix this makes
-    # the result a unit quaternion.
-    q /= np.sqrt(np.einsum("...i,...i->...", q, q))[..., None]
+    # the result a unit quaternion (without overflow or underflow of the sum of squares).
+    q[...] = _backend.unit_rows(q)[0]

@@ -28,6 +28,17 @@ which loses the quadrant. This module returns the range and the bearing *relativ
 heading*, computed with ``atan2``, as a sensor carried by the robot measures it.
 
 All angles are wrapped to the half-open interval ``(-pi, pi]``.
+
+Finite inputs of any magnitude
+------------------------------
+Every finite input gives a finite result, correct to a few units in the last place, or a
+ValueError whose message starts with the function's name: where the true result is not
+representable in float64 (a coordinate, a range or a Jacobian entry beyond about 1.8e308), and
+for a landmark at the robot's position. Sums and squares that could overflow or underflow on
+the way to a representable result are evaluated on inputs scaled by a power of two (exact),
+headings of any size are wrapped before they are added, and a result that underflows rounds
+to the nearest subnormal number or zero. "Correct" is relative to the size of what is added:
+``x1 + dx1 cos(theta) - ...`` can cancel, and then its error is a few ulps of the largest term.
 """
 
 from __future__ import annotations
@@ -36,7 +47,7 @@ import numpy as np
 
 from rigidmotion import _backend
 from rigidmotion._generated import planar_slam as _gen
-from rigidmotion._validate import as_array, batch_shape, require_nonzero
+from rigidmotion._validate import as_array, batch_shape, own_errstate, require_nonzero
 
 __all__ = [
     "planar_motion",
@@ -58,6 +69,45 @@ def _close_interval(angle: np.ndarray) -> np.ndarray:
     return angle
 
 
+def _exponent(*components: np.ndarray) -> np.ndarray:
+    """The binary exponent ``e`` with the largest magnitude among ``components`` in
+    [2^(e-1), 2^e), per item (0 where all are zero).
+
+    The positions and offsets are scaled by ``2^-e`` (exact) before a kernel squares or adds
+    them, and its results scaled back with ``ldexp`` (one rounding, and an infinity exactly
+    where the true result exceeds the float64 range): the squares and sums can then neither
+    overflow nor underflow on the way to a result that is representable.
+    """
+    largest = np.abs(components[0])
+    for c in components[1:]:
+        largest = np.maximum(largest, np.abs(c))
+    return np.frexp(largest)[1]
+
+
+def _reduced_angle(angle: np.ndarray) -> np.ndarray:
+    """``angle`` where it lies in [-pi, pi], else ``atan2(sin, cos)`` of it (a copy).
+
+    The sum of two headings in floating point loses the digits of the smaller one when the
+    other is large (``1e20 + 1.0 == 1e20``) and overflows for two near 1e308; wrapping each
+    into [-pi, pi] first keeps the sum exact to an ulp of pi. ``sin`` and ``cos`` of a large
+    argument are accurate (full argument reduction), so the wrapped angle is too.
+    """
+    angle = np.array(angle)
+    far = np.abs(angle) > np.pi
+    if far.any():
+        angle[far] = np.arctan2(np.sin(angle[far]), np.cos(angle[far]))
+    return angle
+
+
+def _overflow_count(values: np.ndarray, item_ndim: int) -> int:
+    """How many items of ``values`` (trailing ``item_ndim`` dimensions each) are not finite."""
+    bad = ~np.isfinite(values)
+    if item_ndim:
+        bad = bad.any(axis=tuple(range(bad.ndim - item_ndim, bad.ndim)))
+    return int(np.count_nonzero(bad))
+
+
+@own_errstate
 def planar_motion(x, u):
     r"""Pose after one odometry step given in the robot's frame.
 
@@ -93,8 +143,12 @@ def planar_motion(x, u):
     TypeError
         If an argument does not hold real numbers.
     ValueError
-        If ``x`` or ``u`` does not have shape (..., 3), the batch shapes do not broadcast, or a
-        value is NaN or infinite.
+        If ``x`` or ``u`` does not have shape (..., 3), the batch shapes do not broadcast, a
+        value is NaN or infinite, or a coordinate of the new position exceeds the float64
+        range (the message starts with ``planar_motion:``). Any other finite input gives a
+        finite result: the new position to a few ulps of the largest of ``|x[:2]|`` and
+        ``|u[:2]|``, and the heading ``wrap(theta + dtheta)`` to a few ulps of pi for headings
+        of any magnitude (each is wrapped before they are added).
 
     See Also
     --------
@@ -112,15 +166,38 @@ def planar_motion(x, u):
     >>> planar_motion([0.0, 0.0, 3.0], [0.0, 0.0, 1.0]).round(6)
     array([ 0.      ,  0.      , -2.283185])
     """
-    x = as_array(x, "x", "planar_motion", (3,))
-    u = as_array(u, "u", "planar_motion", (3,))
-    shape = batch_shape("planar_motion", x=(x, 1), u=(u, 1))
+    func = "planar_motion"
+    x = as_array(x, "x", func, (3,))
+    u = as_array(u, "u", func, (3,))
+    shape = batch_shape(func, x=(x, 1), u=(u, 1))
+    # Headings outside [-pi, pi] are wrapped first, so that theta + dtheta neither overflows
+    # nor loses the turn to rounding; the position uses sin and cos of the wrapped heading.
+    x = np.array(np.broadcast_to(x, shape + (3,)))
+    u = np.array(np.broadcast_to(u, shape + (3,)))
+    x[..., 2] = _reduced_angle(x[..., 2])
+    u[..., 2] = _reduced_angle(u[..., 2])
     out = np.empty(shape + (3,))
-    out = _backend.run(_gen.planar_motion, x, u, out)
+    with np.errstate(all="ignore"):  # items that overflow are redone below
+        _backend.run(_gen.planar_motion, x, u, out)
+    if _overflow_count(out[..., :2], 1):
+        # A sum overflowed on the way: evaluate the positions and steps scaled by a power of
+        # two (the heading is unchanged), and scale the positions back.
+        exponent = _exponent(x[..., 0], x[..., 1], u[..., 0], u[..., 1])[..., None]
+        with np.errstate(all="ignore"):   # scaling may under- or overflow: checked below
+            x[..., :2] = np.ldexp(x[..., :2], -exponent)
+            u[..., :2] = np.ldexp(u[..., :2], -exponent)
+            _backend.run(_gen.planar_motion, x, u, out)
+            out[..., :2] = np.ldexp(out[..., :2], exponent)
+        bad = _overflow_count(out[..., :2], 1)
+        if bad:
+            raise ValueError(f"{func}: the new position overflows in {bad} item(s): a "
+                             "coordinate of x[:2] + R(theta) u[:2] (arguments 'x' and 'u') "
+                             "exceeds the float64 range (about 1.8e308)")
     _close_interval(out[..., 2])
     return out
 
 
+@own_errstate
 def planar_motion_jacobians(x, u):
     r"""Jacobians of :func:`planar_motion` with respect to the pose and the odometry.
 
@@ -156,8 +233,10 @@ def planar_motion_jacobians(x, u):
     TypeError
         If an argument does not hold real numbers.
     ValueError
-        If ``x`` or ``u`` does not have shape (..., 3), the batch shapes do not broadcast, or a
-        value is NaN or infinite.
+        If ``x`` or ``u`` does not have shape (..., 3), the batch shapes do not broadcast, a
+        value is NaN or infinite, or an entry of the last column of ``F`` (the step rotated by
+        the heading, up to ``sqrt(2)`` times the largest of ``|dx1|, |dx2|``) exceeds the
+        float64 range. Any other finite input gives finite Jacobians, to a few ulps.
 
     See Also
     --------
@@ -175,28 +254,66 @@ def planar_motion_jacobians(x, u):
            [ 0.,  1.,  0.],
            [ 0.,  0.,  1.]])
     """
-    x = as_array(x, "x", "planar_motion_jacobians", (3,))
-    u = as_array(u, "u", "planar_motion_jacobians", (3,))
-    shape = batch_shape("planar_motion_jacobians", x=(x, 1), u=(u, 1))
+    func = "planar_motion_jacobians"
+    x = as_array(x, "x", func, (3,))
+    u = as_array(u, "u", func, (3,))
+    shape = batch_shape(func, x=(x, 1), u=(u, 1))
     out_F = np.empty(shape + (3, 3))
     out_G = np.empty(shape + (3, 3))
-    return _backend.run(_gen.planar_motion_jacobians, x, u, out_F, out_G)
+    with np.errstate(all="ignore"):  # items that overflow are redone below
+        _backend.run(_gen.planar_motion_jacobians, x, u, out_F, out_G)
+    if _overflow_count(out_F[..., :2, 2], 1):
+        # dF/dtheta is the step rotated by the heading; a sum overflowed on the way: evaluate it
+        # on the step scaled by a power of two and scale back.
+        exponent = _exponent(u[..., 0], u[..., 1])[..., None]
+        us = np.array(u)
+        with np.errstate(all="ignore"):   # scaling may under- or overflow: checked below
+            us[..., :2] = np.ldexp(u[..., :2], -exponent)
+            _backend.run(_gen.planar_motion_jacobians, x, us, out_F, out_G)
+            out_F[..., :2, 2] = np.ldexp(out_F[..., :2, 2], exponent)
+        bad = _overflow_count(out_F[..., :2, 2], 1)
+        if bad:
+            raise ValueError(f"{func}: the Jacobian F overflows in {bad} item(s): an entry of "
+                             "its last column, the step u[:2] (argument 'u') rotated by the "
+                             "heading, exceeds the float64 range (about 1.8e308)")
+    return out_F, out_G
 
 
 def _landmark_offset(x, y, func):
-    """Validate, broadcast and reject landmarks at the robot's position (range 0)."""
+    """Validate and broadcast; the offset ``d = y - x[:2]`` scaled by a power of two.
+
+    Returns ``(pose, landmark, exponent)`` to call a kernel with: the offset ``s`` with
+    ``ldexp(s, exponent) == d`` and its larger component in [0.5, 1), split as the pose
+    ``[-s/2, theta]`` and the landmark ``s/2`` (exact halves; the kernel subtracts them back
+    to ``s``), so that the kernels, which square the offset and divide by its squared length,
+    see an offset of order one whatever its size. An offset whose components exceed the
+    float64 range is formed as ``y / 2 - x / 2`` (exact at that size). Raises for a landmark
+    at the robot's position (range 0).
+    """
     x = as_array(x, "x", func, (3,))
     y = as_array(y, "y", func, (2,))
     shape = batch_shape(func, x=(x, 1), y=(y, 1))
-    d = y - x[..., :2]
-    # The range is sqrt(d1^2 + d2^2) and the Jacobians divide by it and by its square. Where
-    # the squared range is zero (the landmark at the robot, or an offset so small that its
-    # square underflows) the bearing is undefined and the Jacobians would be inf or NaN.
-    require_nonzero(np.broadcast_to(d[..., 0] ** 2 + d[..., 1] ** 2, shape), "y", func,
+    with np.errstate(all="ignore"):   # an offset that overflows is formed again below
+        d = np.broadcast_to(y - x[..., :2], shape + (2,))
+    extra = np.zeros(shape, dtype=int)
+    huge = ~np.isfinite(d).all(axis=-1)
+    if huge.any():
+        with np.errstate(all="ignore"):
+            d = np.where(huge[..., None], 0.5 * y - 0.5 * x[..., :2], d)
+        extra[huge] = 1
+    # Where the offset is exactly zero (and only there: y - x is zero only for y == x, with
+    # gradual underflow) the bearing is undefined and the Jacobians divide by zero.
+    require_nonzero(np.max(np.abs(d), axis=-1), "y", func,
                     "the landmark at the robot's position (range 0)")
-    return x, y, shape
+    exponent = _exponent(d[..., 0], d[..., 1])
+    with np.errstate(all="ignore"):   # a component far below the other may underflow
+        half = np.ldexp(d, -1 - exponent[..., None])
+    pose = np.empty(shape + (3,))
+    pose[..., :2] = -half
+    pose[..., 2] = x[..., 2]
+    return pose, half, exponent + extra
 
-
+@own_errstate
 def range_bearing(x, y):
     r"""Range and bearing, relative to the heading, of a landmark seen from a planar pose.
 
@@ -234,8 +351,11 @@ def range_bearing(x, y):
         If an argument does not hold real numbers.
     ValueError
         If ``x`` is not of shape (..., 3), ``y`` not of shape (..., 2), the batch shapes do not
-        broadcast, a value is NaN or infinite, or a landmark lies at the robot's position
-        (range 0, bearing undefined; the message names ``'y'``).
+        broadcast, a value is NaN or infinite, a landmark lies at the robot's position
+        (range 0, bearing undefined; the message names ``'y'``), or the range exceeds the
+        float64 range (about 1.8e308). Any other finite input, however far or near (an offset
+        of 5e-324 included), gives a finite range to a few ulps and the bearing to a few ulps
+        of pi: the offset is scaled by a power of two before it is squared.
 
     See Also
     --------
@@ -253,13 +373,22 @@ def range_bearing(x, y):
     >>> range_bearing([0.0, 0.0, np.pi / 2], [-3.0, 4.0]).round(6)
     array([5.      , 0.643501])
     """
-    x, y, shape = _landmark_offset(x, y, "range_bearing")
-    out = np.empty(shape + (2,))
-    out = _backend.run(_gen.range_bearing, x, y, out)
+    pose, landmark, exponent = _landmark_offset(x, y, "range_bearing")
+    out = np.empty(pose.shape[:-1] + (2,))
+    with np.errstate(all="ignore"):   # a tiny component's products may underflow
+        _backend.run(_gen.range_bearing, pose, landmark, out)
+    with np.errstate(all="ignore"):   # an overflow is checked below
+        out[..., 0] = np.ldexp(out[..., 0], exponent)
+    bad = _overflow_count(out[..., 0], 0)
+    if bad:
+        raise ValueError(f"range_bearing: argument 'y' has {bad} item(s) farther from the "
+                         "robot's position than the float64 range: the range exceeds about "
+                         "1.8e308")
     _close_interval(out[..., 1])
     return out
 
 
+@own_errstate
 def range_bearing_jacobians(x, y):
     r"""Jacobians of :func:`range_bearing` with respect to the pose and the landmark.
 
@@ -294,8 +423,11 @@ def range_bearing_jacobians(x, y):
     TypeError
         If an argument does not hold real numbers.
     ValueError
-        If the shapes are wrong or do not broadcast, a value is NaN or infinite, or a landmark
-        lies at the robot's position (range 0; the message names ``'y'``).
+        If the shapes are wrong or do not broadcast, a value is NaN or infinite, a landmark
+        lies at the robot's position (range 0; the message names ``'y'``), or so close to it
+        that an entry ``d / r^2`` exceeds the float64 range (range below about 5.6e-309,
+        where ``1 / r`` overflows). Any other finite input gives finite Jacobians, each entry
+        to a few ulps (entries ``d / r^2`` of a far landmark round to subnormals or zero).
 
     See Also
     --------
@@ -315,7 +447,22 @@ def range_bearing_jacobians(x, y):
     ...
     ValueError: range_bearing_jacobians: argument 'y' has 1 item(s) with the landmark at the ...
     """
-    x, y, shape = _landmark_offset(x, y, "range_bearing_jacobians")
+    func = "range_bearing_jacobians"
+    pose, landmark, exponent = _landmark_offset(x, y, func)
+    shape = pose.shape[:-1]
     out_H_x = np.empty(shape + (2, 3))
     out_H_y = np.empty(shape + (2, 2))
-    return _backend.run(_gen.range_bearing_jacobians, x, y, out_H_x, out_H_y)
+    with np.errstate(all="ignore"):   # a tiny component's products may underflow
+        _backend.run(_gen.range_bearing_jacobians, pose, landmark, out_H_x, out_H_y)
+    # Row 0 (d / r) does not depend on the scale; row 1 (d / r^2, and the -1) scales by 2^-e.
+    exponent = -exponent[..., None]
+    with np.errstate(all="ignore"):   # an overflow is checked below; underflow rounds
+        out_H_x[..., 1, :2] = np.ldexp(out_H_x[..., 1, :2], exponent)
+        out_H_y[..., 1, :] = np.ldexp(out_H_y[..., 1, :], exponent)
+    bad = _overflow_count(out_H_y[..., 1, :], 1)
+    if bad:
+        raise ValueError(f"{func}: argument 'y' has {bad} item(s) so close to the robot's "
+                         "position that the bearing's derivative overflows: an entry d / r^2 "
+                         "of the Jacobian exceeds the float64 range (the range r is below "
+                         "about 5.6e-309)")
+    return out_H_x, out_H_y

@@ -4,6 +4,13 @@ Derived in ``book/quaternions.ipynb`` from notes §2.5.1–2.5.2, eq. (2.42)–(
 
 Every quaternion is an array of shape ``(..., 4)`` holding ``[w, x, y, z]``, scalar first, for
 :math:`q = w + x i + y j + z k` with Hamilton's rules :math:`i^2 = j^2 = k^2 = ijk = -1`.
+
+Finite inputs of any magnitude: every finite input, from the smallest subnormal number to the
+largest float, gives a finite result correct to a few units in the last place relative to the
+norm of the result (a result that underflows rounds to the nearest subnormal number or zero),
+or a ValueError whose message starts with the function's name where the true result is not
+representable in float64: a product, a norm or an inverse beyond about 1.8e308. The
+conjugate and the multiplication matrices only move and negate components: they are exact.
 """
 
 from __future__ import annotations
@@ -12,27 +19,36 @@ import numpy as np
 
 from rigidmotion import _backend
 from rigidmotion._generated import quaternion as _gen
-from rigidmotion._validate import as_array, batch_shape, require_nonzero
+from rigidmotion._validate import as_array, batch_shape, own_errstate, require_nonzero
 
 __all__ = ["quat_conj", "quat_inv", "quat_left", "quat_mul", "quat_norm", "quat_right"]
 
 
-def _power_of_two_scale(q: np.ndarray) -> np.ndarray:
-    """A power of two per quaternion that brings its largest component into [0.5, 1).
+def _exponents(q: np.ndarray) -> np.ndarray:
+    """The binary exponent ``e`` per quaternion with its largest component in [2^(e-1), 2^e).
 
-    The norm and the inverse square the components: for a quaternion with components near
-    1e-160 or 1e+160 the squared norm under- or overflows although the norm and the inverse
-    are perfectly representable. Both are homogeneous (``||c q|| = c ||q||`` and
-    ``(c q)^-1 = q^-1 / c`` for c > 0), so the kernels run on ``q * scale`` and the result is
-    scaled back. A power of two makes both multiplications exact. The exponent is clamped so
-    that the scale itself stays a finite normal number (this only matters for subnormal
-    input); a zero quaternion gets scale 1.
+    The norm, the inverse and the product square or multiply components: for components near
+    1e-160 or 1e+160 a square under- or overflows although the result is perfectly
+    representable. All three are homogeneous (``||c q|| = c ||q||``, ``(c q)^-1 = q^-1 / c``,
+    ``(a p)(b q) = ab pq`` for c, a, b > 0), so the kernels run on ``ldexp(q, -e)``, whose
+    largest component lies in [0.5, 1), and the result is scaled back with ``ldexp``. Scaling
+    by a power of two is exact (a component far below the largest may lose digits that lie
+    below the rounding of the result); scaling back rounds once, and gives an infinity exactly
+    where the true result exceeds the float64 range. A zero quaternion gets ``e = 0``.
     """
-    largest = np.max(np.abs(q), axis=-1)
-    _, exponent = np.frexp(largest)
-    return np.ldexp(1.0, -np.clip(exponent, -1020, 1020))
+    _, exponent = np.frexp(np.max(np.abs(q), axis=-1))
+    return exponent
 
 
+def _overflowed(result: np.ndarray, item_ndim: int) -> int:
+    """How many items of ``result`` (trailing ``item_ndim`` dimensions per item) are not finite."""
+    bad = ~np.isfinite(result)
+    if item_ndim:
+        bad = bad.any(axis=tuple(range(bad.ndim - item_ndim, bad.ndim)))
+    return int(np.count_nonzero(bad))
+
+
+@own_errstate
 def quat_mul(p, q, *, out=None):
     r"""Hamilton product :math:`pq` of two quaternions.
 
@@ -61,8 +77,12 @@ def quat_mul(p, q, *, out=None):
     Raises
     ------
     ValueError
-        If an argument does not have shape (..., 4), holds NaN or infinite values, or the
-        batch shapes do not broadcast.
+        If an argument does not have shape (..., 4), holds NaN or infinite values, the
+        batch shapes do not broadcast, or a component of the true product exceeds the float64
+        range (the message starts with ``quat_mul:``; ``out`` is then left unspecified). Any
+        other finite input gives the product to a few ulps of ``|p| |q|``: quaternions whose
+        ``p.p`` or ``q.q`` exceeds 1e300 are multiplied scaled by powers of two, so that no
+        partial sum overflows.
 
     See Also
     --------
@@ -87,13 +107,26 @@ def quat_mul(p, q, *, out=None):
     if p.shape[:-1] != shape:  # (equal batch shapes need no broadcasting)
         shape = batch_shape("quat_mul", p=(p, 1), q=(q, 1))
     out = _backend.check_out(out, shape + (4,), "quat_mul")
+    p, q = _backend.apart(out, p, q)
+    # The guard refuses an item whose p.p or q.q exceeds 1e300 (so that no partial sum of the
+    # products can overflow), or is NaN or infinite (a NaN or an infinity in the item).
     if _backend.run_guarded(_gen.quat_mul_checked, p, q, out):
-        as_array(p, "p", "quat_mul", (4,))
+        as_array(p, "p", "quat_mul", (4,))   # raises for a NaN or an infinity
         as_array(q, "q", "quat_mul", (4,))
-        _backend.run(_gen.quat_mul, p, q, out)  # finite, but the guard's sum overflowed
+        e_p, e_q = _exponents(p), _exponents(q)
+        with np.errstate(all="ignore"):   # scaled inputs may underflow; the result is checked
+            _backend.run(_gen.quat_mul, np.ldexp(p, -e_p[..., None]),
+                         np.ldexp(q, -e_q[..., None]), out)
+            np.ldexp(out, (e_p + e_q)[..., None], out=out)
+        bad = _overflowed(out, 1)
+        if bad:
+            raise ValueError(f"quat_mul: the product of arguments 'p' and 'q' overflows in {bad} "
+                             "item(s): a component of p q exceeds the float64 range (about "
+                             "1.8e308)")
     return out
 
 
+@own_errstate
 def quat_conj(q):
     r"""Conjugate :math:`q^* = [s, -\mathbf{v}]` of a quaternion.
 
@@ -114,7 +147,8 @@ def quat_conj(q):
     Raises
     ------
     ValueError
-        If ``q`` does not have shape (..., 4) or holds NaN or infinite values.
+        If ``q`` does not have shape (..., 4) or holds NaN or infinite values. The conjugate
+        of any finite quaternion is exact.
 
     See Also
     --------
@@ -130,6 +164,7 @@ def quat_conj(q):
     return _backend.run(_gen.quat_conj, q, out)
 
 
+@own_errstate
 def quat_norm(q):
     r"""Norm :math:`\lVert q \rVert = \sqrt{w^2 + x^2 + y^2 + z^2} = \sqrt{q q^*}`.
 
@@ -151,7 +186,10 @@ def quat_norm(q):
     Raises
     ------
     ValueError
-        If ``q`` does not have shape (..., 4) or holds NaN or infinite values.
+        If ``q`` does not have shape (..., 4), holds NaN or infinite values, or a norm exceeds
+        the float64 range (about 1.8e308, for example ``[1e308] * 4``, whose norm is 2e308).
+        Any other finite input gives the norm to an ulp or two, subnormal quaternions
+        included (``quat_norm([1e-320, 0, 0, 0])`` is exactly 1e-320).
 
     See Also
     --------
@@ -165,12 +203,19 @@ def quat_norm(q):
     array([1., 5.])
     """
     q = as_array(q, "q", "quat_norm", (4,))
-    scale = _power_of_two_scale(q)
+    exponent = _exponents(q)
     out = np.empty(q.shape[:-1])
-    _backend.run(_gen.quat_norm, q * scale[..., None], out)
-    return (out / scale)[()]
+    with np.errstate(all="ignore"):   # scaled inputs may underflow; the result is checked
+        _backend.run(_gen.quat_norm, np.ldexp(q, -exponent[..., None]), out)
+        np.ldexp(out, exponent, out=out)
+    bad = _overflowed(out, 0)
+    if bad:
+        raise ValueError(f"quat_norm: argument 'q' has {bad} item(s) whose norm overflows: it "
+                         "exceeds the float64 range (about 1.8e308)")
+    return out[()]
 
 
+@own_errstate
 def quat_inv(q):
     r"""Inverse :math:`q^{-1} = q^* / \lVert q \rVert^2` of a non-zero quaternion.
 
@@ -193,8 +238,11 @@ def quat_inv(q):
     Raises
     ------
     ValueError
-        If ``q`` does not have shape (..., 4), holds NaN or infinite values, or any item is
-        the zero quaternion, which has no inverse.
+        If ``q`` does not have shape (..., 4), holds NaN or infinite values, any item is
+        the zero quaternion, which has no inverse, or a component of the inverse exceeds the
+        float64 range (a norm below about 5.6e-309). Any other finite input gives the inverse
+        to a few ulps of its norm; components of the inverse of a quaternion near 1e308 round
+        to subnormal numbers.
 
     See Also
     --------
@@ -209,15 +257,22 @@ def quat_inv(q):
     True
     """
     q = as_array(q, "q", "quat_inv", (4,))
-    scale = _power_of_two_scale(q)
     require_nonzero(np.max(np.abs(q), axis=-1), "q", "quat_inv",
                     "zero norm (the zero quaternion has no inverse)")
+    exponent = _exponents(q)[..., None]
     out = np.empty(q.shape)
-    _backend.run(_gen.quat_inv, q * scale[..., None], out)
-    out *= scale[..., None]
+    with np.errstate(all="ignore"):   # scaled inputs may underflow; the result is checked
+        _backend.run(_gen.quat_inv, np.ldexp(q, -exponent), out)
+        np.ldexp(out, -exponent, out=out)
+    bad = _overflowed(out, 1)
+    if bad:
+        raise ValueError(f"quat_inv: argument 'q' has {bad} item(s) whose inverse overflows: "
+                         "its norm is below about 5.6e-309, and a component of q* / ||q||^2 "
+                         "exceeds the float64 range")
     return out
 
 
+@own_errstate
 def quat_left(q):
     r"""Left multiplication matrix :math:`L(q)`, with :math:`q p = L(q)\, p`.
 
@@ -245,7 +300,8 @@ def quat_left(q):
     Raises
     ------
     ValueError
-        If ``q`` does not have shape (..., 4) or holds NaN or infinite values.
+        If ``q`` does not have shape (..., 4) or holds NaN or infinite values. The matrix of
+        any finite quaternion is exact (its entries are the components, some negated).
 
     See Also
     --------
@@ -264,6 +320,7 @@ def quat_left(q):
     return _backend.run(_gen.quat_left, q, out)
 
 
+@own_errstate
 def quat_right(q):
     r"""Right multiplication matrix :math:`R(q)`, with :math:`p q = R(q)\, p`.
 
@@ -291,7 +348,8 @@ def quat_right(q):
     Raises
     ------
     ValueError
-        If ``q`` does not have shape (..., 4) or holds NaN or infinite values.
+        If ``q`` does not have shape (..., 4) or holds NaN or infinite values. The matrix of
+        any finite quaternion is exact (its entries are the components, some negated).
 
     See Also
     --------

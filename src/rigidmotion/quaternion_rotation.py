@@ -6,6 +6,14 @@ theorem 2.7, with the proofs of chapter 3, §3.1–3.2.
 Quaternions are Hamilton quaternions stored scalar first, ``[w, x, y, z]``. The rotations are
 *active*: ``quat_rotate(q, v)`` turns the vector ``v`` within one frame, right-handed about the
 axis of ``q``, exactly as the rotation matrix ``rotation_matrix_from_axis_angle`` does.
+
+Finite inputs of any magnitude: every finite input, from the smallest subnormal number to the
+largest float, gives a finite result correct to a few units in the last place relative to the
+norm of the result (a result that underflows rounds to the nearest subnormal number or zero),
+or a ValueError whose message starts with the function's name: for a zero quaternion or a
+zero axis with a non-zero angle, and where a component of a rotated vector exceeds the float64
+range. Quaternions, axes and vectors of extreme magnitude are scaled by powers of two (exact)
+before anything is squared.
 """
 
 from __future__ import annotations
@@ -16,22 +24,14 @@ import numpy as np
 
 from rigidmotion import _backend
 from rigidmotion._generated import quaternion_rotation as _gen
-from rigidmotion._validate import as_array, batch_shape, require_nonzero
+from rigidmotion._validate import as_array, batch_shape, own_errstate, require_nonzero
 
 __all__ = ["axis_angle_from_quat", "quat_from_axis_angle", "quat_rotate"]
 
 _X_AXIS = np.array([1.0, 0.0, 0.0])
 
 
-def _unit_quaternion(q, func: str) -> np.ndarray:
-    """Validate ``q`` (shape (..., 4)) and return ``q / |q|``; a zero quaternion raises."""
-    q = as_array(q, "q", func, (4,))
-    unit, zero = _backend.unit_rows(q.reshape((-1, 4)))
-    if zero is not None:
-        require_nonzero(np.where(zero, 0.0, 1.0), "q", func, "zero norm (it defines no rotation)")
-    return unit.reshape(q.shape)
-
-
+@own_errstate
 def quat_from_axis_angle(axis, angle):
     r"""Unit quaternion of the rotation by ``angle`` about ``axis`` (theorem 2.7).
 
@@ -64,7 +64,8 @@ def quat_from_axis_angle(axis, angle):
     ------
     ValueError
         If ``axis`` is not of shape (..., 3), the batch shapes do not broadcast, a value is
-        NaN or infinite, or an axis is zero while its angle is not.
+        NaN or infinite, or an axis is zero while its angle is not. Any other finite input
+        (an axis of any length, an angle of any size) gives a unit quaternion, to a few ulps.
 
     See Also
     --------
@@ -95,6 +96,7 @@ def quat_from_axis_angle(axis, angle):
                         np.broadcast_to(angle, shape), out)
 
 
+@own_errstate
 def axis_angle_from_quat(q):
     r"""Euler axis and angle of the rotation described by a quaternion, angle in :math:`[0, \pi]`.
 
@@ -133,7 +135,8 @@ def axis_angle_from_quat(q):
     Raises
     ------
     ValueError
-        If ``q`` is not of shape (..., 4), holds NaN or infinite values, or is zero.
+        If ``q`` is not of shape (..., 4), holds NaN or infinite values, or is zero. Any other
+        finite quaternion, of any length, gives a unit axis and the angle to a few ulps.
 
     See Also
     --------
@@ -154,22 +157,34 @@ def axis_angle_from_quat(q):
     (array([1., 0., 0.]), array(0.))
     """
     func = "axis_angle_from_quat"
-    q = _unit_quaternion(q, func)
+    q = as_array(q, "q", func, (4,))
+    require_nonzero(np.max(np.abs(q), axis=-1), "q", func, "zero norm (it defines no rotation)")
     q = np.where(q[..., :1] < 0.0, -q, q)  # q and -q are one rotation: choose w >= 0
-    # Both outputs are invariant under q -> lambda q (lambda > 0). Dividing by the largest
-    # component of the vector part (but by no less than 1e-300, so that w / scale <= 1e300
-    # cannot overflow) makes |q_v| of order one, so the norm in the kernel neither underflows
-    # for tiny angles (|q_v| ~ 1e-200) nor loses the direction of the axis.
-    scale = np.maximum(np.max(np.abs(q[..., 1:]), axis=-1), 1e-300)
-    q = q / scale[..., None]
     identity = np.all(q[..., 1:] == 0.0, axis=-1)
-    axis = np.empty(q.shape[:-1] + (3,))
-    angle = np.empty(q.shape[:-1])
-    with np.errstate(divide="ignore", invalid="ignore"):  # the axis is 0/0 at the identity
-        _backend.run(_gen.axis_angle_from_quat, q, axis, angle)
+    # Both outputs are invariant under q -> lambda q (lambda > 0). q is not normalised first
+    # (that would round a vector part below 1e-308 |q| to zero and lose the axis): it is
+    # scaled by the power of two that brings the largest component of its vector part into
+    # [0.5, 1) (of w at the identity), exactly, so that the norm in the kernel neither
+    # underflows nor overflows. Where w / |q_v| exceeds the float range, the scaled w is
+    # +inf: the angle is then below 2^-1022, where atan2(|q_v|, w) = |q_v| / w, computed
+    # below with both scaled.
+    largest = np.max(np.abs(q[..., 1:]), axis=-1)
+    _, exponent = np.frexp(np.where(identity, q[..., 0], largest))
+    w = q[..., 0]
+    with np.errstate(all="ignore"):  # a scaled w may overflow (see above) or underflow
+        q = np.ldexp(q, -exponent[..., None])
+        axis = np.empty(q.shape[:-1] + (3,))
+        angle = np.empty(q.shape[:-1])
+        _backend.run(_gen.axis_angle_from_quat, q, axis, angle)  # 0/0 at the identity
+        tiny = np.isinf(q[..., 0])
+        if tiny.any():
+            _, e_w = np.frexp(w[tiny])
+            size = np.sqrt(np.sum(q[tiny][..., 1:] ** 2, axis=-1))  # in [0.5, 2)
+            angle[tiny] = np.ldexp(2.0 * size / np.ldexp(w[tiny], -e_w), exponent[tiny] - e_w)
     return np.where(identity[..., None], _X_AXIS, axis), angle
 
 
+@own_errstate
 def quat_rotate(q, v, *, out=None):
     r"""Rotate vectors by a quaternion: :math:`b = q\,v\,q^*` (theorem 2.7).
 
@@ -208,7 +223,10 @@ def quat_rotate(q, v, *, out=None):
     ------
     ValueError
         If ``q`` is not of shape (..., 4) or ``v`` not of shape (..., 3), the batch shapes do
-        not broadcast, a value is NaN or infinite, or ``q`` is zero.
+        not broadcast, a value is NaN or infinite, ``q`` is zero, or a component of the rotated
+        vector exceeds the float64 range (``|v|`` can exceed it by up to ``sqrt(3)`` while its
+        components do not; the message starts with ``quat_rotate:``; ``out`` is then left
+        unspecified). Any other finite input gives the rotated vector to a few ulps of ``|v|``.
 
     See Also
     --------
@@ -237,11 +255,12 @@ def quat_rotate(q, v, *, out=None):
     if q.shape[:-1] != shape:  # (equal batch shapes need no broadcasting)
         shape = batch_shape(func, q=(q, 1), v=(v, 1))
     out = _backend.check_out(out, shape + (3,), func)
-    if np.may_share_memory(out, v) or np.may_share_memory(out, q):
-        # the careful path below reads the inputs after the guarded kernel has written out
-        q, v = np.array(q), np.array(v)
-    # One pass: q.q, the guard and the normalised closed form in one kernel. It refuses the
-    # batch only if some q.q lies outside [1e-280, 1e290] (zero, or extreme magnitudes).
+    q, v = _backend.apart(out, q, v)
+    # One pass: q.q, v.v, the guard and the normalised closed form in one kernel. It refuses
+    # the batch only if some q.q lies outside [1e-280, 1e290] (zero, or extreme magnitudes),
+    # some v.v exceeds 1e290 (a partial result could overflow), or some v.v is below 1e-280
+    # while q.q is not within [1/4, 4] (the products could underflow by more than the
+    # rounding of the result), or an input is NaN or infinite.
     if not _backend.run_guarded(_gen.quat_rotate, q, v, out):
         return out
     q = as_array(q, "q", func, (4,))   # refused: raises for a NaN or an infinity
@@ -250,13 +269,26 @@ def quat_rotate(q, v, *, out=None):
     flat_q = _backend.flat(q, shape, n, 1)
     flat_v = _backend.flat(v, shape, n, 1)
     flat = _backend.flat_out(out, 1)
-    zeros = 0
+    zeros = overflows = 0
     for part in _backend.chunks(n):
-        # Normalise one chunk of quaternions (rescaling extreme ones), then rotate.
+        # Normalise one chunk of quaternions (rescaling extreme ones), scale each vector by a
+        # power of two that brings its largest component into [0.5, 1) (exact), rotate, and
+        # scale back (one rounding; an infinity exactly where the true component overflows).
         unit, zero = _backend.unit_rows(flat_q[part])
         zeros += 0 if zero is None else int(np.count_nonzero(zero))
-        if not zeros:
-            _backend.run(_gen.quat_rotate_unit, unit, flat_v[part], flat[part])
+        if zeros:
+            continue
+        _, exponent = np.frexp(np.max(np.abs(flat_v[part]), axis=-1))
+        exponent = exponent[:, None]
+        chunk = flat[part]
+        with np.errstate(all="ignore"):   # scaling may under- or overflow: checked below
+            _backend.run(_gen.quat_rotate_unit, unit, np.ldexp(flat_v[part], -exponent), chunk)
+            np.ldexp(chunk, exponent, out=chunk)
+        overflows += int(np.count_nonzero(~np.isfinite(chunk).all(axis=-1)))
     if zeros:
         require_nonzero(np.zeros(zeros), "q", func, "zero norm (it defines no rotation)")
+    if overflows:
+        raise ValueError(f"{func}: the rotated vector overflows in {overflows} item(s): a "
+                         "component of the rotation of argument 'v' exceeds the float64 range "
+                         "(about 1.8e308)")
     return _backend.copy_back(flat, out)

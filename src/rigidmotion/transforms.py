@@ -25,35 +25,29 @@ import numpy as np
 
 from rigidmotion import _backend
 from rigidmotion._generated import transforms as _gen
-from rigidmotion._validate import as_array, batch_shape
+from rigidmotion._validate import as_array, batch_shape, own_errstate
+from rigidmotion.dcm import ROTATION_ATOL, _check_atol, _require_rotation
 
 __all__ = ["ROTATION_ATOL", "transform", "transform_inv", "transform_point"]
-
-#: Default absolute tolerance of the rotation and last-row checks. A rotation matrix that went
-#: through thousands of float64 products drifts from orthonormality by about 1e-13, and one
-#: stored with six or seven significant digits by about 1e-7; both pass. A matrix that visibly
-#: scales, shears or reflects (entries off by 1e-5 or more, or a determinant of -1) does not.
-ROTATION_ATOL = 1e-6
 
 _LAST_ROW = np.array([0.0, 0.0, 0.0, 1.0])
 
 
-def _require_rotation(R: np.ndarray, name: str, func: str, atol: float, what: str) -> None:
-    """Raise ValueError unless every item of ``R`` (..., 3, 3) is a rotation within ``atol``.
+def _check_options(func: str, atol, check=True) -> float:
+    """Validate the keywords ``check`` (a bool) and ``atol``; return ``atol`` as a float."""
+    if not isinstance(check, (bool, np.bool_)):
+        raise TypeError(f"{func}: argument 'check' must be a bool, got {type(check).__name__}")
+    return _check_atol(atol, func)
 
-    The test is ``max |R R^T - I| <= atol`` (orthonormal rows) and ``|det R - 1| <= atol``
-    (right-handed: a reflection has determinant -1 and orthonormal rows).
-    """
-    gram = R @ np.swapaxes(R, -1, -2)
-    orth_err = np.max(np.abs(gram - np.eye(3)), axis=(-2, -1))
-    det_err = np.abs(np.linalg.det(R) - 1.0)
-    bad = (orth_err > atol) | (det_err > atol)
-    if bad.any():
-        count = int(np.count_nonzero(bad))
-        raise ValueError(
-            f"{func}: argument '{name}' must {what} a rotation matrix (orthonormal, determinant +1,"
-            f" within atol={atol:g}); {count} item(s) are not: largest |R R^T - I| = "
-            f"{float(np.max(orth_err)):.3g}, largest |det R - 1| = {float(np.max(det_err)):.3g}")
+
+def _require_finite_result(out: np.ndarray, func: str, what: str) -> np.ndarray:
+    """Raise ValueError naming ``func`` if the computed ``out`` overflowed; else return it."""
+    if not np.isfinite(out).all():
+        count = int(np.count_nonzero(~np.isfinite(out).reshape(out.shape[:-1] + (-1,))
+                                     .all(axis=-1)))
+        raise ValueError(f"{func}: {what} overflows float64 (magnitude above ~1.8e308) in "
+                         f"{count} item(s)")
+    return out
 
 
 def _require_last_row(T: np.ndarray, name: str, func: str, atol: float) -> None:
@@ -67,6 +61,7 @@ def _require_last_row(T: np.ndarray, name: str, func: str, atol: float) -> None:
             f"transform (within atol={atol:g}); {count} item(s) do not")
 
 
+@own_errstate
 def transform(R, t, *, check=True, atol=ROTATION_ATOL):
     r"""Homogeneous 4x4 matrix of the Euclidean transform :math:`a' = R a + t`.
 
@@ -88,12 +83,14 @@ def transform(R, t, *, check=True, atol=ROTATION_ATOL):
     t : array-like, shape (..., 3)
         Translation vector.
     check : bool, default True
-        Check that every ``R`` is a rotation: ``max |R R^T - I| <= atol`` and
-        ``|det R - 1| <= atol``. A Euclidean transform needs a rotation; pass ``check=False``
-        only to skip the cost for matrices known to be rotations (the block is then copied
-        as given, whatever it is).
+        Check that every ``R`` is a rotation by the package's one rotation test,
+        :func:`rigidmotion.dcm.is_rotation_matrix`: ``max |R R^T - I| <= atol`` (the six
+        constraint residuals) and ``det R > 0``. A Euclidean transform needs a rotation; pass
+        ``check=False`` only to skip the cost for matrices known to be rotations (the block is
+        then copied as given, whatever it is).
     atol : float, default ROTATION_ATOL (1e-6)
-        Absolute tolerance of the check.
+        Absolute tolerance of the check, a real number with ``0 <= atol < 1``
+        (:data:`rigidmotion.dcm.ROTATION_ATOL`).
 
     Returns
     -------
@@ -104,8 +101,11 @@ def transform(R, t, *, check=True, atol=ROTATION_ATOL):
     ------
     ValueError
         If ``R`` is not of shape (..., 3, 3) or ``t`` not of shape (..., 3), the batch shapes
-        do not broadcast, a value is NaN or infinite, or (with ``check``) an ``R`` is not a
-        rotation within ``atol`` (the message names ``'R'``).
+        do not broadcast, a value is NaN or infinite, (with ``check``) an ``R`` is not a
+        rotation within ``atol`` (the message names ``'R'``), or ``atol`` is negative, NaN,
+        infinite or at least 1.
+    TypeError
+        If ``atol`` is not a real number or ``check`` not a bool.
 
     See Also
     --------
@@ -128,17 +128,19 @@ def transform(R, t, *, check=True, atol=ROTATION_ATOL):
     >>> transform(2.0 * np.eye(3), [0.0, 0.0, 0.0])  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    ValueError: transform: argument 'R' must be a rotation matrix (orthonormal, determinant +1, ...
+    ValueError: transform: argument 'R' must be a rotation matrix (orthonormal within ...
     """
+    atol = _check_options("transform", atol, check)
     R = as_array(R, "R", "transform", (3, 3))
     t = as_array(t, "t", "transform", (3,))
     shape = batch_shape("transform", R=(R, 2), t=(t, 1))
     if check:
-        _require_rotation(R, "R", "transform", atol, "be")
+        _require_rotation(R, "transform", "R", atol, "be")
     out = np.empty(shape + (4, 4))
     return _backend.run(_gen.transform, R, t, out)
 
 
+@own_errstate
 def transform_inv(T, *, check=True, atol=ROTATION_ATOL):
     r"""Inverse of a Euclidean transform in homogeneous form.
 
@@ -157,11 +159,11 @@ def transform_inv(T, *, check=True, atol=ROTATION_ATOL):
     T : array-like, shape (..., 4, 4)
         Euclidean transform: last row [0, 0, 0, 1] and a rotation as upper-left 3x3 block.
     check : bool, default True
-        Check that every upper-left block is a rotation (``max |R R^T - I| <= atol`` and
-        ``|det R - 1| <= atol``); the result is the inverse only then. The last row is always
-        checked.
+        Check that every upper-left block is a rotation by the package's one rotation test,
+        :func:`rigidmotion.dcm.is_rotation_matrix` (``max |R R^T - I| <= atol`` and
+        ``det R > 0``); the result is the inverse only then. The last row is always checked.
     atol : float, default ROTATION_ATOL (1e-6)
-        Absolute tolerance of both checks.
+        Absolute tolerance of both checks, a real number with ``0 <= atol < 1``.
 
     Returns
     -------
@@ -172,8 +174,12 @@ def transform_inv(T, *, check=True, atol=ROTATION_ATOL):
     ------
     ValueError
         If ``T`` is not of shape (..., 4, 4), holds NaN or infinite values, its last row is not
-        [0, 0, 0, 1] within ``atol``, or (with ``check``) its upper-left block is not a
-        rotation within ``atol``. The messages name ``'T'``.
+        [0, 0, 0, 1] within ``atol``, (with ``check``) its upper-left block is not a
+        rotation within ``atol`` (the messages name ``'T'``), ``atol`` is negative, NaN,
+        infinite or at least 1, or (with ``check=False`` and a huge translation) an entry of
+        :math:`-R^\mathsf{T} t` overflows.
+    TypeError
+        If ``atol`` is not a real number or ``check`` not a bool.
 
     See Also
     --------
@@ -193,15 +199,19 @@ def transform_inv(T, *, check=True, atol=ROTATION_ATOL):
            [0., 0., 1., 0.],
            [0., 0., 0., 1.]])
     """
+    atol = _check_options("transform_inv", atol, check)
     T = as_array(T, "T", "transform_inv", (4, 4))
     _require_last_row(T, "T", "transform_inv", atol)
     R, t = T[..., :3, :3], T[..., :3, 3]
     if check:
-        _require_rotation(R, "T", "transform_inv", atol, "have as upper-left 3x3 block")
+        _require_rotation(R, "transform_inv", "T", atol, "have as upper-left 3x3 block")
     out = np.empty(T.shape)
-    return _backend.run(_gen.transform_inv, R, t, out)
+    with np.errstate(over="ignore", invalid="ignore"):   # checked just below
+        _backend.run(_gen.transform_inv, R, t, out)
+    return _require_finite_result(out, "transform_inv", "the translation -R^T t")
 
 
+@own_errstate
 def transform_point(T, p, *, atol=ROTATION_ATOL):
     r"""Apply a transform to points: :math:`R p + t`.
 
@@ -226,7 +236,7 @@ def transform_point(T, p, *, atol=ROTATION_ATOL):
     p : array-like, shape (..., 3)
         Points (coordinates in the source frame).
     atol : float, default ROTATION_ATOL (1e-6)
-        Absolute tolerance of the last-row check.
+        Absolute tolerance of the last-row check, a real number with ``0 <= atol < 1``.
 
     Returns
     -------
@@ -238,8 +248,11 @@ def transform_point(T, p, *, atol=ROTATION_ATOL):
     ------
     ValueError
         If ``T`` is not of shape (..., 4, 4) or ``p`` not of shape (..., 3), the batch shapes
-        do not broadcast, a value is NaN or infinite, or the last row of ``T`` is not
-        [0, 0, 0, 1] within ``atol``.
+        do not broadcast, a value is NaN or infinite, the last row of ``T`` is not
+        [0, 0, 0, 1] within ``atol``, ``atol`` is negative, NaN, infinite or at least 1, or an
+        entry of :math:`R p + t` overflows float64 (the result would be infinite).
+    TypeError
+        If ``atol`` is not a real number.
 
     See Also
     --------
@@ -252,9 +265,12 @@ def transform_point(T, p, *, atol=ROTATION_ATOL):
     array([[1., 1., 0.],
            [1., 0., 2.]])
     """
+    atol = _check_options("transform_point", atol)
     T = as_array(T, "T", "transform_point", (4, 4))
     p = as_array(p, "p", "transform_point", (3,))
     shape = batch_shape("transform_point", T=(T, 2), p=(p, 1))
     _require_last_row(T, "T", "transform_point", atol)
     out = np.empty(shape + (3,))
-    return _backend.run(_gen.transform_point, T[..., :3, :3], T[..., :3, 3], p, out)
+    with np.errstate(over="ignore", invalid="ignore"):   # checked just below
+        _backend.run(_gen.transform_point, T[..., :3, :3], T[..., :3, 3], p, out)
+    return _require_finite_result(out, "transform_point", "R p + t")

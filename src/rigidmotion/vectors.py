@@ -3,6 +3,12 @@
 Derived in ``book/vectors.ipynb`` from notes §2.1, eq. (2.5)–(2.6): the cross product
 ``u x v`` of two vectors resolved in one frame is the matrix product ``skew(u) @ v``, and
 ``vee`` undoes ``skew``.
+
+Finite inputs of any magnitude: both functions give a finite result for every finite input,
+from the smallest subnormal number to the largest float. ``skew`` only moves and negates
+components (exact); ``vee`` halves before it subtracts, so ``(S_32 - S_23) / 2`` cannot
+overflow, and is correctly rounded except where an entry is subnormal (halving it may round:
+an error of at most one unit in the last place, 5e-324).
 """
 
 from __future__ import annotations
@@ -11,11 +17,12 @@ import numpy as np
 
 from rigidmotion import _backend
 from rigidmotion._generated import vectors as _gen
-from rigidmotion._validate import as_array
+from rigidmotion._validate import as_array, own_errstate
 
 __all__ = ["skew", "vee"]
 
 
+@own_errstate
 def skew(u):
     r"""Cross-product (skew-symmetric) matrix :math:`u^\times` of a vector.
 
@@ -43,7 +50,8 @@ def skew(u):
     TypeError
         If ``u`` does not hold real numbers (for example complex values).
     ValueError
-        If ``u`` does not have shape (..., 3) or holds NaN or infinite values.
+        If ``u`` does not have shape (..., 3) or holds NaN or infinite values. Any other
+        finite input gives the exact matrix.
 
     See Also
     --------
@@ -61,6 +69,7 @@ def skew(u):
     return _backend.run(_gen.skew, u, out)
 
 
+@own_errstate
 def vee(S):
     r"""Vector :math:`u` of a cross-product matrix, the inverse of :func:`skew`.
 
@@ -89,7 +98,9 @@ def vee(S):
     TypeError
         If ``S`` does not hold real numbers (for example complex values).
     ValueError
-        If ``S`` does not have shape (..., 3, 3) or holds NaN or infinite values.
+        If ``S`` does not have shape (..., 3, 3) or holds NaN or infinite values. Any other
+        finite input gives a finite result, correctly rounded (within one unit of 5e-324 for
+        subnormal entries).
 
     See Also
     --------

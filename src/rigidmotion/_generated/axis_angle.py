@@ -3,10 +3,11 @@
 """Euler axis/angle and the Rodrigues formula (notes §2.4).
 
 Kernels derived in book/axis_angle.ipynb. Each takes float arrays whose trailing
-dimensions are given in its docstring and whose leading dimensions broadcast,
-writes every output component into the preallocated ``out`` arrays, and returns
-them. The public, validated functions that call these kernels live in the
-modules of :mod:`rigidmotion`.
+dimensions are given in its ``signature`` and whose leading dimensions broadcast,
+and writes every output component into the preallocated ``out`` arrays. It returns
+them, or, if its signature says it is guarded, the number of items it refused. The
+public, validated functions that call these kernels live in the modules of
+:mod:`rigidmotion`.
 """
 
 import numpy
@@ -45,6 +46,8 @@ def rotation_matrix_from_axis_angle(e, phi, out_R):
     out_R[..., 2, 2] = e_2**2*x1 + x0
     return out_R
 
+rotation_matrix_from_axis_angle.signature = {"inputs": {"e": (3,), "phi": ()}, "outputs": {"R": (3, 3)}, "guarded": False}
+
 
 def dcm_from_axis_angle(e, phi, out_C):
     """Passive direction cosine matrix C_ba = R_ba^T for the unit axis e and angle phi. Notes eq. (2.34)-(2.35).
@@ -76,6 +79,8 @@ def dcm_from_axis_angle(e, phi, out_C):
     out_C[..., 2, 1] = e_1*e_2*x1 - x8
     out_C[..., 2, 2] = e_2**2*x1 + x0
     return out_C
+
+dcm_from_axis_angle.signature = {"inputs": {"e": (3,), "phi": ()}, "outputs": {"C": (3, 3)}, "guarded": False}
 
 
 def axis_angle_terms(C, out_sin_axis, out_cos_angle, out_sym):
@@ -123,6 +128,8 @@ def axis_angle_terms(C, out_sin_axis, out_cos_angle, out_sym):
     out_sym[..., 2, 1] = x13
     out_sym[..., 2, 2] = -x10 - x5 + 1/2
     return out_sin_axis, out_cos_angle, out_sym
+
+axis_angle_terms.signature = {"inputs": {"C": (3, 3)}, "outputs": {"sin_axis": (3,), "cos_angle": (), "sym": (3, 3)}, "guarded": False}
 
 
 def rotation_matrix_from_rotvec(r, out_R):
@@ -177,3 +184,5 @@ def rotation_matrix_from_rotvec(r, out_R):
     out_R[..., 2, 1] = sigma_1*sigma_2*x6 + x14
     out_R[..., 2, 2] = x6*(-x13 - x3) + 1
     return 0
+
+rotation_matrix_from_rotvec.signature = {"inputs": {"r": (3,)}, "outputs": {"R": (3, 3)}, "guarded": True}

@@ -3,10 +3,11 @@
 """Direction cosine matrices (notes §2.2).
 
 Kernels derived in book/dcm.ipynb. Each takes float arrays whose trailing
-dimensions are given in its docstring and whose leading dimensions broadcast,
-writes every output component into the preallocated ``out`` arrays, and returns
-them. The public, validated functions that call these kernels live in the
-modules of :mod:`rigidmotion`.
+dimensions are given in its ``signature`` and whose leading dimensions broadcast,
+and writes every output component into the preallocated ``out`` arrays. It returns
+them, or, if its signature says it is guarded, the number of items it refused. The
+public, validated functions that call these kernels live in the modules of
+:mod:`rigidmotion`.
 """
 
 import numpy
@@ -37,6 +38,8 @@ def dcm_constraints(C, out_r):
     out_r[..., 5] = C_10*C_20 + C_11*C_21 + C_12*C_22
     return out_r
 
+dcm_constraints.signature = {"inputs": {"C": (3, 3)}, "outputs": {"r": (6,)}, "guarded": False}
+
 
 def dcm_det(C, out_d):
     """The determinant of a direction cosine matrix, the triple product of its rows. Notes eq. (2.18)-(2.19).
@@ -55,3 +58,5 @@ def dcm_det(C, out_d):
     C_22 = C[..., 2, 2]
     out_d[...] = C_20*(C_01*C_12 - C_02*C_11) + C_21*(-C_00*C_12 + C_02*C_10) + C_22*(C_00*C_11 - C_01*C_10)
     return out_d
+
+dcm_det.signature = {"inputs": {"C": (3, 3)}, "outputs": {"d": ()}, "guarded": False}

@@ -3,10 +3,11 @@
 """Euler angles: elementary rotations and the twelve sequences (notes §2.3).
 
 Kernels derived in book/euler_angles.ipynb. Each takes float arrays whose trailing
-dimensions are given in its docstring and whose leading dimensions broadcast,
-writes every output component into the preallocated ``out`` arrays, and returns
-them. The public, validated functions that call these kernels live in the
-modules of :mod:`rigidmotion`.
+dimensions are given in its ``signature`` and whose leading dimensions broadcast,
+and writes every output component into the preallocated ``out`` arrays. It returns
+them, or, if its signature says it is guarded, the number of items it refused. The
+public, validated functions that call these kernels live in the modules of
+:mod:`rigidmotion`.
 """
 
 import numpy
@@ -34,6 +35,8 @@ def dcm_x(angle, out_C):
     out_C[..., 2, 2] = x0
     return out_C
 
+dcm_x.signature = {"inputs": {"angle": ()}, "outputs": {"C": (3, 3)}, "guarded": False}
+
 
 def dcm_y(angle, out_C):
     """Elementary direction cosine matrix C_y(angle): frame turned about its y axis (passive). Notes eq. (2.21).
@@ -55,6 +58,8 @@ def dcm_y(angle, out_C):
     out_C[..., 2, 2] = x0
     return out_C
 
+dcm_y.signature = {"inputs": {"angle": ()}, "outputs": {"C": (3, 3)}, "guarded": False}
+
 
 def dcm_z(angle, out_C):
     """Elementary direction cosine matrix C_z(angle): frame turned about its z axis (passive). Notes eq. (2.21).
@@ -75,6 +80,8 @@ def dcm_z(angle, out_C):
     out_C[..., 2, 1] = 0
     out_C[..., 2, 2] = 1
     return out_C
+
+dcm_z.signature = {"inputs": {"angle": ()}, "outputs": {"C": (3, 3)}, "guarded": False}
 
 
 def dcm_from_euler_zxz(angles, out_C):
@@ -106,6 +113,8 @@ def dcm_from_euler_zxz(angles, out_C):
     out_C[..., 2, 2] = x2
     return out_C
 
+dcm_from_euler_zxz.signature = {"inputs": {"angles": (3,)}, "outputs": {"C": (3, 3)}, "guarded": False}
+
 
 def dcm_from_euler_xyx(angles, out_C):
     """C_ba = C_x(a3) C_y(a2) C_x(a1), angles in the order applied (moving axes). Notes eq. (2.20)-(2.24).
@@ -135,6 +144,8 @@ def dcm_from_euler_xyx(angles, out_C):
     out_C[..., 2, 1] = -x0*x7 - x8
     out_C[..., 2, 2] = x0*x3*x5 - x6
     return out_C
+
+dcm_from_euler_xyx.signature = {"inputs": {"angles": (3,)}, "outputs": {"C": (3, 3)}, "guarded": False}
 
 
 def dcm_from_euler_yzy(angles, out_C):
@@ -166,6 +177,8 @@ def dcm_from_euler_yzy(angles, out_C):
     out_C[..., 2, 2] = -x2*x4 + x3*x5
     return out_C
 
+dcm_from_euler_yzy.signature = {"inputs": {"angles": (3,)}, "outputs": {"C": (3, 3)}, "guarded": False}
+
 
 def dcm_from_euler_zyz(angles, out_C):
     """C_ba = C_z(a3) C_y(a2) C_z(a1), angles in the order applied (moving axes). Notes eq. (2.20)-(2.24).
@@ -195,6 +208,8 @@ def dcm_from_euler_zyz(angles, out_C):
     out_C[..., 2, 1] = x0*x8
     out_C[..., 2, 2] = x4
     return out_C
+
+dcm_from_euler_zyz.signature = {"inputs": {"angles": (3,)}, "outputs": {"C": (3, 3)}, "guarded": False}
 
 
 def dcm_from_euler_xzx(angles, out_C):
@@ -226,6 +241,8 @@ def dcm_from_euler_xzx(angles, out_C):
     out_C[..., 2, 2] = -x0*x6 + x2*x4
     return out_C
 
+dcm_from_euler_xzx.signature = {"inputs": {"angles": (3,)}, "outputs": {"C": (3, 3)}, "guarded": False}
+
 
 def dcm_from_euler_yxy(angles, out_C):
     """C_ba = C_y(a3) C_x(a2) C_y(a1), angles in the order applied (moving axes). Notes eq. (2.20)-(2.24).
@@ -255,6 +272,8 @@ def dcm_from_euler_yxy(angles, out_C):
     out_C[..., 2, 1] = -x1*x6
     out_C[..., 2, 2] = x0*x1*x2 - x5
     return out_C
+
+dcm_from_euler_yxy.signature = {"inputs": {"angles": (3,)}, "outputs": {"C": (3, 3)}, "guarded": False}
 
 
 def dcm_from_euler_xyz(angles, out_C):
@@ -286,6 +305,8 @@ def dcm_from_euler_xyz(angles, out_C):
     out_C[..., 2, 2] = x0*x3
     return out_C
 
+dcm_from_euler_xyz.signature = {"inputs": {"angles": (3,)}, "outputs": {"C": (3, 3)}, "guarded": False}
+
 
 def dcm_from_euler_yzx(angles, out_C):
     """C_ba = C_x(a3) C_z(a2) C_y(a1), angles in the order applied (moving axes). Notes eq. (2.20)-(2.24).
@@ -315,6 +336,8 @@ def dcm_from_euler_yzx(angles, out_C):
     out_C[..., 2, 1] = -x1*x4
     out_C[..., 2, 2] = x0*x6 - x2*x5
     return out_C
+
+dcm_from_euler_yzx.signature = {"inputs": {"angles": (3,)}, "outputs": {"C": (3, 3)}, "guarded": False}
 
 
 def dcm_from_euler_zxy(angles, out_C):
@@ -346,6 +369,8 @@ def dcm_from_euler_zxy(angles, out_C):
     out_C[..., 2, 2] = x1*x8
     return out_C
 
+dcm_from_euler_zxy.signature = {"inputs": {"angles": (3,)}, "outputs": {"C": (3, 3)}, "guarded": False}
+
 
 def dcm_from_euler_xzy(angles, out_C):
     """C_ba = C_y(a3) C_z(a2) C_x(a1), angles in the order applied (moving axes). Notes eq. (2.20)-(2.24).
@@ -375,6 +400,8 @@ def dcm_from_euler_xzy(angles, out_C):
     out_C[..., 2, 1] = x3*x5*x6 - x8
     out_C[..., 2, 2] = x4*x5 + x7
     return out_C
+
+dcm_from_euler_xzy.signature = {"inputs": {"angles": (3,)}, "outputs": {"C": (3, 3)}, "guarded": False}
 
 
 def dcm_from_euler_zyx(angles, out_C):
@@ -406,6 +433,8 @@ def dcm_from_euler_zyx(angles, out_C):
     out_C[..., 2, 2] = x1*x4
     return out_C
 
+dcm_from_euler_zyx.signature = {"inputs": {"angles": (3,)}, "outputs": {"C": (3, 3)}, "guarded": False}
+
 
 def dcm_from_euler_yxz(angles, out_C):
     """C_ba = C_z(a3) C_x(a2) C_y(a1), angles in the order applied (moving axes). Notes eq. (2.20)-(2.24).
@@ -436,6 +465,8 @@ def dcm_from_euler_yxz(angles, out_C):
     out_C[..., 2, 2] = x0*x7
     return out_C
 
+dcm_from_euler_yxz.signature = {"inputs": {"angles": (3,)}, "outputs": {"C": (3, 3)}, "guarded": False}
+
 
 def euler_from_dcm_zxz(C, out_angles, out_first_locked):
     """Regular zxz angles by atan2, and the first angle at gimbal lock with the third set to 0. Notes eq. (2.23), (2.25).
@@ -458,6 +489,8 @@ def euler_from_dcm_zxz(C, out_angles, out_first_locked):
     out_angles[..., 2] = numpy.arctan2(C_02, C_12)
     out_first_locked[...] = numpy.arctan2(C_01, C_00)
     return out_angles, out_first_locked
+
+euler_from_dcm_zxz.signature = {"inputs": {"C": (3, 3)}, "outputs": {"angles": (3,), "first_locked": ()}, "guarded": False}
 
 
 def euler_from_dcm_xyx(C, out_angles, out_first_locked):
@@ -482,6 +515,8 @@ def euler_from_dcm_xyx(C, out_angles, out_first_locked):
     out_first_locked[...] = numpy.arctan2(C_12, C_11)
     return out_angles, out_first_locked
 
+euler_from_dcm_xyx.signature = {"inputs": {"C": (3, 3)}, "outputs": {"angles": (3,), "first_locked": ()}, "guarded": False}
+
 
 def euler_from_dcm_yzy(C, out_angles, out_first_locked):
     """Regular yzy angles by atan2, and the first angle at gimbal lock with the third set to 0. Notes eq. (2.23), (2.25).
@@ -504,6 +539,8 @@ def euler_from_dcm_yzy(C, out_angles, out_first_locked):
     out_angles[..., 2] = numpy.arctan2(C_21, C_01)
     out_first_locked[...] = numpy.arctan2(C_20, C_22)
     return out_angles, out_first_locked
+
+euler_from_dcm_yzy.signature = {"inputs": {"C": (3, 3)}, "outputs": {"angles": (3,), "first_locked": ()}, "guarded": False}
 
 
 def euler_from_dcm_zyz(C, out_angles, out_first_locked):
@@ -528,6 +565,8 @@ def euler_from_dcm_zyz(C, out_angles, out_first_locked):
     out_first_locked[...] = numpy.arctan2(-C_10, C_11)
     return out_angles, out_first_locked
 
+euler_from_dcm_zyz.signature = {"inputs": {"C": (3, 3)}, "outputs": {"angles": (3,), "first_locked": ()}, "guarded": False}
+
 
 def euler_from_dcm_xzx(C, out_angles, out_first_locked):
     """Regular xzx angles by atan2, and the first angle at gimbal lock with the third set to 0. Notes eq. (2.23), (2.25).
@@ -550,6 +589,8 @@ def euler_from_dcm_xzx(C, out_angles, out_first_locked):
     out_angles[..., 2] = numpy.arctan2(C_20, -C_10)
     out_first_locked[...] = numpy.arctan2(-C_21, C_22)
     return out_angles, out_first_locked
+
+euler_from_dcm_xzx.signature = {"inputs": {"C": (3, 3)}, "outputs": {"angles": (3,), "first_locked": ()}, "guarded": False}
 
 
 def euler_from_dcm_yxy(C, out_angles, out_first_locked):
@@ -574,6 +615,8 @@ def euler_from_dcm_yxy(C, out_angles, out_first_locked):
     out_first_locked[...] = numpy.arctan2(-C_02, C_00)
     return out_angles, out_first_locked
 
+euler_from_dcm_yxy.signature = {"inputs": {"C": (3, 3)}, "outputs": {"angles": (3,), "first_locked": ()}, "guarded": False}
+
 
 def euler_from_dcm_xyz(C, out_angles, out_first_locked):
     """Regular xyz angles by atan2, and the first angle at gimbal lock with the third set to 0. Notes eq. (2.23), (2.25).
@@ -596,6 +639,8 @@ def euler_from_dcm_xyz(C, out_angles, out_first_locked):
     out_angles[..., 2] = numpy.arctan2(-C_10, C_00)
     out_first_locked[...] = numpy.arctan2(C_12, C_11)
     return out_angles, out_first_locked
+
+euler_from_dcm_xyz.signature = {"inputs": {"C": (3, 3)}, "outputs": {"angles": (3,), "first_locked": ()}, "guarded": False}
 
 
 def euler_from_dcm_yzx(C, out_angles, out_first_locked):
@@ -620,6 +665,8 @@ def euler_from_dcm_yzx(C, out_angles, out_first_locked):
     out_first_locked[...] = numpy.arctan2(C_20, C_22)
     return out_angles, out_first_locked
 
+euler_from_dcm_yzx.signature = {"inputs": {"C": (3, 3)}, "outputs": {"angles": (3,), "first_locked": ()}, "guarded": False}
+
 
 def euler_from_dcm_zxy(C, out_angles, out_first_locked):
     """Regular zxy angles by atan2, and the first angle at gimbal lock with the third set to 0. Notes eq. (2.23), (2.25).
@@ -642,6 +689,8 @@ def euler_from_dcm_zxy(C, out_angles, out_first_locked):
     out_angles[..., 2] = numpy.arctan2(-C_02, C_22)
     out_first_locked[...] = numpy.arctan2(C_01, C_00)
     return out_angles, out_first_locked
+
+euler_from_dcm_zxy.signature = {"inputs": {"C": (3, 3)}, "outputs": {"angles": (3,), "first_locked": ()}, "guarded": False}
 
 
 def euler_from_dcm_xzy(C, out_angles, out_first_locked):
@@ -666,6 +715,8 @@ def euler_from_dcm_xzy(C, out_angles, out_first_locked):
     out_first_locked[...] = numpy.arctan2(-C_21, C_22)
     return out_angles, out_first_locked
 
+euler_from_dcm_xzy.signature = {"inputs": {"C": (3, 3)}, "outputs": {"angles": (3,), "first_locked": ()}, "guarded": False}
+
 
 def euler_from_dcm_zyx(C, out_angles, out_first_locked):
     """Regular zyx angles by atan2, and the first angle at gimbal lock with the third set to 0. Notes eq. (2.23), (2.25).
@@ -689,6 +740,8 @@ def euler_from_dcm_zyx(C, out_angles, out_first_locked):
     out_first_locked[...] = numpy.arctan2(-C_10, C_11)
     return out_angles, out_first_locked
 
+euler_from_dcm_zyx.signature = {"inputs": {"C": (3, 3)}, "outputs": {"angles": (3,), "first_locked": ()}, "guarded": False}
+
 
 def euler_from_dcm_yxz(C, out_angles, out_first_locked):
     """Regular yxz angles by atan2, and the first angle at gimbal lock with the third set to 0. Notes eq. (2.23), (2.25).
@@ -711,3 +764,5 @@ def euler_from_dcm_yxz(C, out_angles, out_first_locked):
     out_angles[..., 2] = numpy.arctan2(C_01, C_11)
     out_first_locked[...] = numpy.arctan2(-C_02, C_00)
     return out_angles, out_first_locked
+
+euler_from_dcm_yxz.signature = {"inputs": {"C": (3, 3)}, "outputs": {"angles": (3,), "first_locked": ()}, "guarded": False}

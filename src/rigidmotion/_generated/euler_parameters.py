@@ -3,15 +3,16 @@
 """Euler parameters and the direction cosine matrix (notes §2.5.4).
 
 Kernels derived in book/euler_parameters.ipynb. Each takes float arrays whose trailing
-dimensions are given in its docstring and whose leading dimensions broadcast,
-writes every output component into the preallocated ``out`` arrays, and returns
-them. The public, validated functions that call these kernels live in the
-modules of :mod:`rigidmotion`.
+dimensions are given in its ``signature`` and whose leading dimensions broadcast,
+and writes every output component into the preallocated ``out`` arrays. It returns
+them, or, if its signature says it is guarded, the number of items it refused. The
+public, validated functions that call these kernels live in the modules of
+:mod:`rigidmotion`.
 """
 
 import numpy
 
-__all__ = ["rotation_matrix_from_quat", "dcm_from_quat", "quat_from_dcm", "quat_from_rotation_matrix", "rotvec_from_rotation_matrix", "quat_from_dcm_pivots", "quat_from_dcm_branch0", "quat_from_dcm_branch1", "quat_from_dcm_branch2", "quat_from_dcm_branch3"]
+__all__ = ["rotation_matrix_from_quat", "dcm_from_quat", "quat_from_dcm", "quat_from_rotation_matrix", "rotvec_from_rotation_matrix", "quat_from_dcm_and_det", "quat_from_rotation_matrix_and_det", "rotvec_from_rotation_matrix_and_det", "quat_from_dcm_pivots", "quat_from_dcm_branch0", "quat_from_dcm_branch1", "quat_from_dcm_branch2", "quat_from_dcm_branch3"]
 
 
 def rotation_matrix_from_quat(q, out_R):
@@ -57,6 +58,8 @@ def rotation_matrix_from_quat(q, out_R):
     out_R[..., 2, 2] = x6*(-x1 - x11) + 1
     return 0
 
+rotation_matrix_from_quat.signature = {"inputs": {"q": (4,)}, "outputs": {"R": (3, 3)}, "guarded": True}
+
 
 def dcm_from_quat(q, out_C):
     """Direction cosine matrix C_ba(q/|q|) = R_ba(q/|q|)^T of a non-zero quaternion. Notes eq. (2.87).
@@ -100,6 +103,8 @@ def dcm_from_quat(q, out_C):
     out_C[..., 2, 1] = x6*(2*q_2*q_3 - x12)
     out_C[..., 2, 2] = x6*(-x1 - x11) + 1
     return 0
+
+dcm_from_quat.signature = {"inputs": {"q": (4,)}, "outputs": {"C": (3, 3)}, "guarded": True}
 
 
 def quat_from_dcm(C, out_q):
@@ -155,6 +160,8 @@ def quat_from_dcm(C, out_q):
     out_q[..., 3] = n_3*x16
     return 0
 
+quat_from_dcm.signature = {"inputs": {"C": (3, 3)}, "outputs": {"q": (4,)}, "guarded": True}
+
 
 def quat_from_rotation_matrix(R, out_q):
     """Unit quaternion (w >= 0) of an active R = C^T by the column of K of the largest pivot. Notes eq. (2.91)-(2.96).
@@ -208,6 +215,8 @@ def quat_from_rotation_matrix(R, out_q):
     out_q[..., 2] = n_2*x16
     out_q[..., 3] = n_3*x16
     return 0
+
+quat_from_rotation_matrix.signature = {"inputs": {"R": (3, 3)}, "outputs": {"q": (4,)}, "guarded": True}
 
 
 def rotvec_from_rotation_matrix(R, out_r):
@@ -268,6 +277,190 @@ def rotvec_from_rotation_matrix(R, out_r):
     out_r[..., 2] = n_3*x18
     return 0
 
+rotvec_from_rotation_matrix.signature = {"inputs": {"R": (3, 3)}, "outputs": {"r": (3,)}, "guarded": True}
+
+
+def quat_from_dcm_and_det(C, out_q, out_d):
+    """quat_from_dcm, and det C for the window (ep-det-window). Notes eq. (2.18), (2.91)-(2.96).
+
+    C : array, shape (..., 3, 3)
+    out_q : array, shape (..., 4)
+    out_d : array, shape (...)
+
+    Guard: the sum of the inputs is finite, and (n_sq >= 1.0e-280) & (n_sq <= 1.0e+290)
+    Returns the number of items where the guard fails (0: every output
+    is written; otherwise the outputs are not valid).
+    """
+    C_00 = C[..., 0, 0]
+    C_01 = C[..., 0, 1]
+    C_02 = C[..., 0, 2]
+    C_10 = C[..., 1, 0]
+    C_11 = C[..., 1, 1]
+    C_12 = C[..., 1, 2]
+    C_20 = C[..., 2, 0]
+    C_21 = C[..., 2, 1]
+    C_22 = C[..., 2, 2]
+    with numpy.errstate(over="ignore", invalid="ignore"):
+        x0 = C_00 + C_11
+        x1 = C_22 + x0
+        x2 = -C_22
+        x3 = x0 + x2
+        x4 = C_00 - C_11
+        x5 = C_22 + x4
+        x6 = -C_00 + C_11 + C_22
+        x7 = numpy.logical_and(numpy.logical_and(numpy.greater_equal(x1, -x3), numpy.greater_equal(x1, -x5)), numpy.greater_equal(x1, -x6))
+        x8 = C_12 - C_21
+        x9 = numpy.logical_and(numpy.less_equal(x6, x3), numpy.less_equal(x6, x5))
+        x10 = -C_02 + C_20
+        x11 = numpy.less_equal(x5, x3)
+        x12 = C_01 - C_10
+        x13 = C_01 + C_10
+        x14 = C_02 + C_20
+        x15 = C_12 + C_21
+        n_0 = numpy.where(x7, x1 + 1, numpy.where(x9, x8, numpy.where(x11, x10, x12)))
+        n_1 = numpy.where(x7, x8, numpy.where(x9, x2 + x4 + 1, numpy.where(x11, x13, x14)))
+        n_2 = numpy.where(x7, x10, numpy.where(x9, x13, numpy.where(x11, 1 - x5, x15)))
+        n_3 = numpy.where(x7, x12, numpy.where(x9, x14, numpy.where(x11, x15, 1 - x3)))
+        nv_sq = n_1**2 + n_2**2 + n_3**2
+        n_sq = n_0**2 + nv_sq
+        _valid = numpy.logical_and(numpy.isfinite(C_00 + C_01 + C_02 + C_10 + C_11 + C_12 + C_20 + C_21 + C_22), numpy.logical_and(numpy.greater_equal(n_sq, 1.0e-280), numpy.less_equal(n_sq, 1.0e+290)))
+    _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
+    if _failed:
+        return _failed
+    x16 = numpy.where(numpy.less(n_0, 0), -1, 1)/numpy.sqrt(n_sq)
+    det_C = C_20*(C_01*C_12 - C_02*C_11) + C_21*(-C_00*C_12 + C_02*C_10) + C_22*(C_00*C_11 - C_01*C_10)
+    out_q[..., 0] = n_0*x16
+    out_q[..., 1] = n_1*x16
+    out_q[..., 2] = n_2*x16
+    out_q[..., 3] = n_3*x16
+    out_d[...] = det_C
+    return 0
+
+quat_from_dcm_and_det.signature = {"inputs": {"C": (3, 3)}, "outputs": {"q": (4,), "d": ()}, "guarded": True}
+
+
+def quat_from_rotation_matrix_and_det(R, out_q, out_d):
+    """quat_from_rotation_matrix, and det R for the window (ep-det-window). Notes eq. (2.18), (2.91)-(2.96).
+
+    R : array, shape (..., 3, 3)
+    out_q : array, shape (..., 4)
+    out_d : array, shape (...)
+
+    Guard: the sum of the inputs is finite, and (n_sq >= 1.0e-280) & (n_sq <= 1.0e+290)
+    Returns the number of items where the guard fails (0: every output
+    is written; otherwise the outputs are not valid).
+    """
+    R_00 = R[..., 0, 0]
+    R_01 = R[..., 0, 1]
+    R_02 = R[..., 0, 2]
+    R_10 = R[..., 1, 0]
+    R_11 = R[..., 1, 1]
+    R_12 = R[..., 1, 2]
+    R_20 = R[..., 2, 0]
+    R_21 = R[..., 2, 1]
+    R_22 = R[..., 2, 2]
+    with numpy.errstate(over="ignore", invalid="ignore"):
+        x0 = R_00 + R_11
+        x1 = R_22 + x0
+        x2 = -R_22
+        x3 = x0 + x2
+        x4 = R_00 - R_11
+        x5 = R_22 + x4
+        x6 = -R_00 + R_11 + R_22
+        x7 = numpy.logical_and(numpy.logical_and(numpy.greater_equal(x1, -x3), numpy.greater_equal(x1, -x5)), numpy.greater_equal(x1, -x6))
+        x8 = -R_12 + R_21
+        x9 = numpy.logical_and(numpy.less_equal(x6, x3), numpy.less_equal(x6, x5))
+        x10 = R_02 - R_20
+        x11 = numpy.less_equal(x5, x3)
+        x12 = -R_01 + R_10
+        x13 = R_01 + R_10
+        x14 = R_02 + R_20
+        x15 = R_12 + R_21
+        n_0 = numpy.where(x7, x1 + 1, numpy.where(x9, x8, numpy.where(x11, x10, x12)))
+        n_1 = numpy.where(x7, x8, numpy.where(x9, x2 + x4 + 1, numpy.where(x11, x13, x14)))
+        n_2 = numpy.where(x7, x10, numpy.where(x9, x13, numpy.where(x11, 1 - x5, x15)))
+        n_3 = numpy.where(x7, x12, numpy.where(x9, x14, numpy.where(x11, x15, 1 - x3)))
+        nv_sq = n_1**2 + n_2**2 + n_3**2
+        n_sq = n_0**2 + nv_sq
+        _valid = numpy.logical_and(numpy.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22), numpy.logical_and(numpy.greater_equal(n_sq, 1.0e-280), numpy.less_equal(n_sq, 1.0e+290)))
+    _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
+    if _failed:
+        return _failed
+    x16 = numpy.where(numpy.less(n_0, 0), -1, 1)/numpy.sqrt(n_sq)
+    det_C = R_20*(R_01*R_12 - R_02*R_11) + R_21*(-R_00*R_12 + R_02*R_10) + R_22*(R_00*R_11 - R_01*R_10)
+    out_q[..., 0] = n_0*x16
+    out_q[..., 1] = n_1*x16
+    out_q[..., 2] = n_2*x16
+    out_q[..., 3] = n_3*x16
+    out_d[...] = det_C
+    return 0
+
+quat_from_rotation_matrix_and_det.signature = {"inputs": {"R": (3, 3)}, "outputs": {"q": (4,), "d": ()}, "guarded": True}
+
+
+def rotvec_from_rotation_matrix_and_det(R, out_r, out_d):
+    """rotvec_from_rotation_matrix, and det R for the window (ep-det-window). Notes eq. (2.18), (2.91)-(2.96).
+
+    R : array, shape (..., 3, 3)
+    out_r : array, shape (..., 3)
+    out_d : array, shape (...)
+
+    Guard: the sum of the inputs is finite, and (n_sq >= 1.0e-280) & (n_sq <= 1.0e+290)
+    Returns the number of items where the guard fails (0: every output
+    is written; otherwise the outputs are not valid).
+    """
+    R_00 = R[..., 0, 0]
+    R_01 = R[..., 0, 1]
+    R_02 = R[..., 0, 2]
+    R_10 = R[..., 1, 0]
+    R_11 = R[..., 1, 1]
+    R_12 = R[..., 1, 2]
+    R_20 = R[..., 2, 0]
+    R_21 = R[..., 2, 1]
+    R_22 = R[..., 2, 2]
+    with numpy.errstate(over="ignore", invalid="ignore"):
+        x0 = R_00 + R_11
+        x1 = R_22 + x0
+        x2 = -R_22
+        x3 = x0 + x2
+        x4 = R_00 - R_11
+        x5 = R_22 + x4
+        x6 = -R_00 + R_11 + R_22
+        x7 = numpy.logical_and(numpy.logical_and(numpy.greater_equal(x1, -x3), numpy.greater_equal(x1, -x5)), numpy.greater_equal(x1, -x6))
+        x8 = -R_12 + R_21
+        x9 = numpy.logical_and(numpy.less_equal(x6, x3), numpy.less_equal(x6, x5))
+        x10 = R_02 - R_20
+        x11 = numpy.less_equal(x5, x3)
+        x12 = -R_01 + R_10
+        x13 = R_01 + R_10
+        x14 = R_02 + R_20
+        x15 = R_12 + R_21
+        n_0 = numpy.where(x7, x1 + 1, numpy.where(x9, x8, numpy.where(x11, x10, x12)))
+        n_1 = numpy.where(x7, x8, numpy.where(x9, x2 + x4 + 1, numpy.where(x11, x13, x14)))
+        n_2 = numpy.where(x7, x10, numpy.where(x9, x13, numpy.where(x11, 1 - x5, x15)))
+        n_3 = numpy.where(x7, x12, numpy.where(x9, x14, numpy.where(x11, x15, 1 - x3)))
+        nv_sq = n_1**2 + n_2**2 + n_3**2
+        n_sq = n_0**2 + nv_sq
+        _valid = numpy.logical_and(numpy.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22), numpy.logical_and(numpy.greater_equal(n_sq, 1.0e-280), numpy.less_equal(n_sq, 1.0e+290)))
+    _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
+    if _failed:
+        return _failed
+    x16 = abs(n_0)
+    x17 = numpy.greater(nv_sq, 0)
+    nv = numpy.sqrt(nv_sq)
+    h = numpy.arctan2(nv, x16)
+    f_num = numpy.where(x17, h, 1)
+    f_den = numpy.where(x17, nv, x16)
+    x18 = 2*f_num*numpy.where(numpy.less(n_0, 0), -1, 1)/f_den
+    det_C = R_20*(R_01*R_12 - R_02*R_11) + R_21*(-R_00*R_12 + R_02*R_10) + R_22*(R_00*R_11 - R_01*R_10)
+    out_r[..., 0] = n_1*x18
+    out_r[..., 1] = n_2*x18
+    out_r[..., 2] = n_3*x18
+    out_d[...] = det_C
+    return 0
+
+rotvec_from_rotation_matrix_and_det.signature = {"inputs": {"R": (3, 3)}, "outputs": {"r": (3,), "d": ()}, "guarded": True}
+
 
 def quat_from_dcm_pivots(C, out_t):
     """The four pivots 4 q_i^2 of a direction cosine matrix (diagonal of K(C)). Notes eq. (2.96).
@@ -294,6 +487,8 @@ def quat_from_dcm_pivots(C, out_t):
     out_t[..., 3] = -C_11 - x2 - x3
     return out_t
 
+quat_from_dcm_pivots.signature = {"inputs": {"C": (3, 3)}, "outputs": {"t": (4,)}, "guarded": False}
+
 
 def quat_from_dcm_branch0(C, out_q):
     """Quaternion of C by the formula with pivot q_0, with q_0 >= 0. Notes eq. (2.92).
@@ -317,6 +512,8 @@ def quat_from_dcm_branch0(C, out_q):
     out_q[..., 2] = x1*(-C_02 + C_20)
     out_q[..., 3] = x1*(C_01 - C_10)
     return out_q
+
+quat_from_dcm_branch0.signature = {"inputs": {"C": (3, 3)}, "outputs": {"q": (4,)}, "guarded": False}
 
 
 def quat_from_dcm_branch1(C, out_q):
@@ -344,6 +541,8 @@ def quat_from_dcm_branch1(C, out_q):
     out_q[..., 3] = x3*(C_02 + C_20)
     return out_q
 
+quat_from_dcm_branch1.signature = {"inputs": {"C": (3, 3)}, "outputs": {"q": (4,)}, "guarded": False}
+
 
 def quat_from_dcm_branch2(C, out_q):
     """Quaternion of C by the formula with pivot q_2, with q_0 >= 0. Notes eq. (2.94).
@@ -370,6 +569,8 @@ def quat_from_dcm_branch2(C, out_q):
     out_q[..., 3] = x3*(C_12 + C_21)
     return out_q
 
+quat_from_dcm_branch2.signature = {"inputs": {"C": (3, 3)}, "outputs": {"q": (4,)}, "guarded": False}
+
 
 def quat_from_dcm_branch3(C, out_q):
     """Quaternion of C by the formula with pivot q_3, with q_0 >= 0. Notes eq. (2.95).
@@ -395,3 +596,5 @@ def quat_from_dcm_branch3(C, out_q):
     out_q[..., 2] = x3*(C_12 + C_21)
     out_q[..., 3] = x1*x2
     return out_q
+
+quat_from_dcm_branch3.signature = {"inputs": {"C": (3, 3)}, "outputs": {"q": (4,)}, "guarded": False}

@@ -3,10 +3,11 @@
 """Planar SLAM: body-frame odometry and range-bearing observation (notes §1.4).
 
 Kernels derived in book/slam_problem.ipynb. Each takes float arrays whose trailing
-dimensions are given in its docstring and whose leading dimensions broadcast,
-writes every output component into the preallocated ``out`` arrays, and returns
-them. The public, validated functions that call these kernels live in the
-modules of :mod:`rigidmotion`.
+dimensions are given in its ``signature`` and whose leading dimensions broadcast,
+and writes every output component into the preallocated ``out`` arrays. It returns
+them, or, if its signature says it is guarded, the number of items it refused. The
+public, validated functions that call these kernels live in the modules of
+:mod:`rigidmotion`.
 """
 
 import numpy
@@ -34,6 +35,8 @@ def planar_motion(x, u, out_x_next):
     out_x_next[..., 1] = u_0*x1 + u_1*x0 + x_1
     out_x_next[..., 2] = numpy.arctan2(numpy.sin(x2), numpy.cos(x2))
     return out_x_next
+
+planar_motion.signature = {"inputs": {"x": (3,), "u": (3,)}, "outputs": {"x_next": (3,)}, "guarded": False}
 
 
 def planar_motion_jacobians(x, u, out_F, out_G):
@@ -72,6 +75,8 @@ def planar_motion_jacobians(x, u, out_F, out_G):
     out_G[..., 2, 2] = 1
     return out_F, out_G
 
+planar_motion_jacobians.signature = {"inputs": {"x": (3,), "u": (3,)}, "outputs": {"F": (3, 3), "G": (3, 3)}, "guarded": False}
+
 
 def range_bearing(x, y, out_z):
     """Range and heading-relative bearing (atan2) of landmark y seen from pose x. Notes eq. (1.2), (1.6)-(1.7).
@@ -92,6 +97,8 @@ def range_bearing(x, y, out_z):
     out_z[..., 0] = numpy.sqrt(x0**2 + x1**2)
     out_z[..., 1] = numpy.arctan2(-x0*x2 + x1*x3, x0*x3 + x1*x2)
     return out_z
+
+range_bearing.signature = {"inputs": {"x": (3,), "y": (2,)}, "outputs": {"z": (2,)}, "guarded": False}
 
 
 def range_bearing_jacobians(x, y, out_H_x, out_H_y):
@@ -127,3 +134,5 @@ def range_bearing_jacobians(x, y, out_H_x, out_H_y):
     out_H_y[..., 1, 0] = -x7
     out_H_y[..., 1, 1] = x8
     return out_H_x, out_H_y
+
+range_bearing_jacobians.signature = {"inputs": {"x": (3,), "y": (2,)}, "outputs": {"H_x": (2, 3), "H_y": (2, 2)}, "guarded": False}

@@ -3,10 +3,11 @@
 """Quaternions and their product (notes §2.5.1-2.5.2).
 
 Kernels derived in book/quaternions.ipynb. Each takes float arrays whose trailing
-dimensions are given in its docstring and whose leading dimensions broadcast,
-writes every output component into the preallocated ``out`` arrays, and returns
-them. The public, validated functions that call these kernels live in the
-modules of :mod:`rigidmotion`.
+dimensions are given in its ``signature`` and whose leading dimensions broadcast,
+and writes every output component into the preallocated ``out`` arrays. It returns
+them, or, if its signature says it is guarded, the number of items it refused. The
+public, validated functions that call these kernels live in the modules of
+:mod:`rigidmotion`.
 """
 
 import numpy
@@ -35,15 +36,17 @@ def quat_mul(p, q, out_pq):
     out_pq[..., 3] = p_0*q_3 + p_1*q_2 - p_2*q_1 + p_3*q_0
     return out_pq
 
+quat_mul.signature = {"inputs": {"p": (4,), "q": (4,)}, "outputs": {"pq": (4,)}, "guarded": False}
+
 
 def quat_mul_checked(p, q, out_pq):
-    """Hamilton product pq of two quaternions, refusing items with a NaN or an infinity. Notes eq. (2.58), (2.62).
+    """Hamilton product pq of two quaternions, refusing items whose product could overflow (or with a NaN or an infinity). Notes eq. (2.58), (2.62).
 
     p : array, shape (..., 4)
     q : array, shape (..., 4)
     out_pq : array, shape (..., 4)
 
-    Guard: the sum of the inputs is finite.
+    Guard: (p_0**2 + p_1**2 + p_2**2 + p_3**2 <= 1.0e+300) & (q_0**2 + q_1**2 + q_2**2 + q_3**2 <= 1.0e+300) (false for a NaN or an infinity in any input)
     Returns the number of items where the guard fails (0: every output
     is written; otherwise the outputs are not valid).
     """
@@ -56,7 +59,7 @@ def quat_mul_checked(p, q, out_pq):
     q_2 = q[..., 2]
     q_3 = q[..., 3]
     with numpy.errstate(over="ignore", invalid="ignore"):
-        _valid = numpy.isfinite(p_0 + p_1 + p_2 + p_3 + q_0 + q_1 + q_2 + q_3)
+        _valid = numpy.logical_and(numpy.less_equal(p_0**2 + p_1**2 + p_2**2 + p_3**2, 1.0e+300), numpy.less_equal(q_0**2 + q_1**2 + q_2**2 + q_3**2, 1.0e+300))
     _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
@@ -65,6 +68,8 @@ def quat_mul_checked(p, q, out_pq):
     out_pq[..., 2] = p_0*q_2 - p_1*q_3 + p_2*q_0 + p_3*q_1
     out_pq[..., 3] = p_0*q_3 + p_1*q_2 - p_2*q_1 + p_3*q_0
     return 0
+
+quat_mul_checked.signature = {"inputs": {"p": (4,), "q": (4,)}, "outputs": {"pq": (4,)}, "guarded": True}
 
 
 def quat_conj(q, out_q_conj):
@@ -83,6 +88,8 @@ def quat_conj(q, out_q_conj):
     out_q_conj[..., 3] = -q_3
     return out_q_conj
 
+quat_conj.signature = {"inputs": {"q": (4,)}, "outputs": {"q_conj": (4,)}, "guarded": False}
+
 
 def quat_norm(q, out_norm):
     """Norm ||q|| = sqrt(q q*) of a quaternion. Notes eq. (2.46), (2.66).
@@ -96,6 +103,8 @@ def quat_norm(q, out_norm):
     q_3 = q[..., 3]
     out_norm[...] = numpy.sqrt(q_0**2 + q_1**2 + q_2**2 + q_3**2)
     return out_norm
+
+quat_norm.signature = {"inputs": {"q": (4,)}, "outputs": {"norm": ()}, "guarded": False}
 
 
 def quat_inv(q, out_q_inv):
@@ -114,6 +123,8 @@ def quat_inv(q, out_q_inv):
     out_q_inv[..., 2] = -q_2*x0
     out_q_inv[..., 3] = -q_3*x0
     return out_q_inv
+
+quat_inv.signature = {"inputs": {"q": (4,)}, "outputs": {"q_inv": (4,)}, "guarded": False}
 
 
 def quat_left(q, out_L):
@@ -147,6 +158,8 @@ def quat_left(q, out_L):
     out_L[..., 3, 3] = q_0
     return out_L
 
+quat_left.signature = {"inputs": {"q": (4,)}, "outputs": {"L": (4, 4)}, "guarded": False}
+
 
 def quat_right(q, out_R):
     """Right multiplication matrix R(q), with p q = R(q) p. Notes eq. (2.60), corrected.
@@ -178,3 +191,5 @@ def quat_right(q, out_R):
     out_R[..., 3, 2] = x0
     out_R[..., 3, 3] = q_0
     return out_R
+
+quat_right.signature = {"inputs": {"q": (4,)}, "outputs": {"R": (4, 4)}, "guarded": False}

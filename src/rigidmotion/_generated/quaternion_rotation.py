@@ -3,10 +3,11 @@
 """Rotation by quaternions (notes §2.5.3).
 
 Kernels derived in book/quaternion_rotation.ipynb. Each takes float arrays whose trailing
-dimensions are given in its docstring and whose leading dimensions broadcast,
-writes every output component into the preallocated ``out`` arrays, and returns
-them. The public, validated functions that call these kernels live in the
-modules of :mod:`rigidmotion`.
+dimensions are given in its ``signature`` and whose leading dimensions broadcast,
+and writes every output component into the preallocated ``out`` arrays. It returns
+them, or, if its signature says it is guarded, the number of items it refused. The
+public, validated functions that call these kernels live in the modules of
+:mod:`rigidmotion`.
 """
 
 import numpy
@@ -33,6 +34,8 @@ def quat_from_axis_angle(axis, angle, out_q):
     out_q[..., 3] = axis_2*x1
     return out_q
 
+quat_from_axis_angle.signature = {"inputs": {"axis": (3,), "angle": ()}, "outputs": {"q": (4,)}, "guarded": False}
+
 
 def axis_angle_from_quat(q, out_axis, out_angle):
     """Axis q_v/|q_v| and angle 2 atan2(|q_v|, q_0) of a quaternion with q_0 >= 0. Notes eq. (2.81)-(2.82).
@@ -53,6 +56,8 @@ def axis_angle_from_quat(q, out_axis, out_angle):
     out_angle[...] = 2*numpy.arctan2(x0, q_0)
     return out_axis, out_angle
 
+axis_angle_from_quat.signature = {"inputs": {"q": (4,)}, "outputs": {"axis": (3,), "angle": ()}, "guarded": False}
+
 
 def quat_rotate(q, v, out_v):
     """Vector part of q v q^-1 for any quaternion q, as v + w u + q_v x u, u = 2 (q_v x v)/(q.q). Notes eq. (2.78), (2.80).
@@ -61,7 +66,7 @@ def quat_rotate(q, v, out_v):
     v : array, shape (..., 3)
     out_v : array, shape (..., 3)
 
-    Guard: v_0 + v_1 + v_2 is finite, and (n2 >= 1.0e-280) & (n2 <= 1.0e+290)
+    Guard: the condition ``_valid`` below (false for a NaN or an infinity in any input)
     Returns the number of items where the guard fails (0: every output
     is written; otherwise the outputs are not valid).
     """
@@ -73,8 +78,9 @@ def quat_rotate(q, v, out_v):
     v_1 = v[..., 1]
     v_2 = v[..., 2]
     with numpy.errstate(over="ignore", invalid="ignore"):
+        x0 = v_0**2 + v_1**2 + v_2**2
         n2 = q_0**2 + q_1**2 + q_2**2 + q_3**2
-        _valid = numpy.logical_and(numpy.isfinite(v_0 + v_1 + v_2), numpy.logical_and(numpy.greater_equal(n2, 1.0e-280), numpy.less_equal(n2, 1.0e+290)))
+        _valid = numpy.logical_and(numpy.logical_and(numpy.logical_and(numpy.greater_equal(n2, 1.0e-280), numpy.less_equal(n2, 1.0e+290)), numpy.less_equal(x0, 1.0e+290)), numpy.logical_or(numpy.greater_equal(x0, 1.0e-280), numpy.logical_and(numpy.greater_equal(n2, 0.25), numpy.less_equal(n2, 4))))
     _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
@@ -89,6 +95,8 @@ def quat_rotate(q, v, out_v):
     out_v[..., 1] = q_0*u_1 - q_1*u_2 + q_3*u_0 + v_1
     out_v[..., 2] = q_0*u_2 + q_1*u_1 - q_2*u_0 + v_2
     return 0
+
+quat_rotate.signature = {"inputs": {"q": (4,), "v": (3,)}, "outputs": {"v": (3,)}, "guarded": True}
 
 
 def quat_rotate_unit(q, v, out_v):
@@ -114,3 +122,5 @@ def quat_rotate_unit(q, v, out_v):
     out_v[..., 1] = q_0*x4 - q_1*x3 + q_3*x2 + v_1
     out_v[..., 2] = q_0*x3 + q_1*x4 - q_2*x2 + v_2
     return out_v
+
+quat_rotate_unit.signature = {"inputs": {"q": (4,), "v": (3,)}, "outputs": {"v": (3,)}, "guarded": False}

@@ -3,10 +3,11 @@
 """Euclidean transforms in homogeneous coordinates (notes §2.6).
 
 Kernels derived in book/transforms.ipynb. Each takes float arrays whose trailing
-dimensions are given in its docstring and whose leading dimensions broadcast,
-writes every output component into the preallocated ``out`` arrays, and returns
-them. The public, validated functions that call these kernels live in the
-modules of :mod:`rigidmotion`.
+dimensions are given in its ``signature`` and whose leading dimensions broadcast,
+and writes every output component into the preallocated ``out`` arrays. It returns
+them, or, if its signature says it is guarded, the number of items it refused. The
+public, validated functions that call these kernels live in the modules of
+:mod:`rigidmotion`.
 """
 
 import numpy
@@ -51,6 +52,8 @@ def transform(R, t, out_T):
     out_T[..., 3, 3] = 1
     return out_T
 
+transform.signature = {"inputs": {"R": (3, 3), "t": (3,)}, "outputs": {"T": (4, 4)}, "guarded": False}
+
 
 def transform_inv(R, t, out_T_inv):
     """Inverse [[R^T, -R^T t], [0^T, 1]] of the transform with rotation R and translation t. Notes eq. (2.104).
@@ -89,6 +92,8 @@ def transform_inv(R, t, out_T_inv):
     out_T_inv[..., 3, 3] = 1
     return out_T_inv
 
+transform_inv.signature = {"inputs": {"R": (3, 3), "t": (3,)}, "outputs": {"T_inv": (4, 4)}, "guarded": False}
+
 
 def transform_point(R, t, p, out_q):
     """The point R p + t, the first three rows of T [p; 1]. Notes eq. (2.100), (2.102).
@@ -117,3 +122,5 @@ def transform_point(R, t, p, out_q):
     out_q[..., 1] = R_10*p_0 + R_11*p_1 + R_12*p_2 + t_1
     out_q[..., 2] = R_20*p_0 + R_21*p_1 + R_22*p_2 + t_2
     return out_q
+
+transform_point.signature = {"inputs": {"R": (3, 3), "t": (3,), "p": (3,)}, "outputs": {"q": (3,)}, "guarded": False}

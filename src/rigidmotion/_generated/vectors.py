@@ -3,10 +3,11 @@
 """Vectors and the cross-product matrix (notes §2.1).
 
 Kernels derived in book/vectors.ipynb. Each takes float arrays whose trailing
-dimensions are given in its docstring and whose leading dimensions broadcast,
-writes every output component into the preallocated ``out`` arrays, and returns
-them. The public, validated functions that call these kernels live in the
-modules of :mod:`rigidmotion`.
+dimensions are given in its ``signature`` and whose leading dimensions broadcast,
+and writes every output component into the preallocated ``out`` arrays. It returns
+them, or, if its signature says it is guarded, the number of items it refused. The
+public, validated functions that call these kernels live in the modules of
+:mod:`rigidmotion`.
 """
 
 import numpy
@@ -34,6 +35,8 @@ def skew(u, out_S):
     out_S[..., 2, 2] = 0
     return out_S
 
+skew.signature = {"inputs": {"u": (3,)}, "outputs": {"S": (3, 3)}, "guarded": False}
+
 
 def vee(S, out_u):
     """Vector of the skew-symmetric part (S - S^T)/2 of S; the inverse of skew. Notes eq. (2.5)-(2.6).
@@ -54,3 +57,5 @@ def vee(S, out_u):
     out_u[..., 1] = (1/2)*S_02 - 1/2*S_20
     out_u[..., 2] = -1/2*S_01 + (1/2)*S_10
     return out_u
+
+vee.signature = {"inputs": {"S": (3, 3)}, "outputs": {"u": (3,)}, "guarded": False}

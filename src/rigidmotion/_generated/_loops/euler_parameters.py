@@ -16,7 +16,7 @@ import math
 
 prange = range
 
-__all__ = ["rotation_matrix_from_quat", "dcm_from_quat", "quat_from_dcm", "quat_from_rotation_matrix", "rotvec_from_rotation_matrix", "quat_from_dcm_pivots", "quat_from_dcm_branch0", "quat_from_dcm_branch1", "quat_from_dcm_branch2", "quat_from_dcm_branch3"]
+__all__ = ["rotation_matrix_from_quat", "dcm_from_quat", "quat_from_dcm", "quat_from_rotation_matrix", "rotvec_from_rotation_matrix", "quat_from_dcm_and_det", "quat_from_rotation_matrix_and_det", "rotvec_from_rotation_matrix_and_det", "quat_from_dcm_pivots", "quat_from_dcm_branch0", "quat_from_dcm_branch1", "quat_from_dcm_branch2", "quat_from_dcm_branch3"]
 
 
 def rotation_matrix_from_quat(q, out_R):
@@ -309,6 +309,220 @@ def rotvec_from_rotation_matrix(R, out_r):
         out_r[_i, 0] = n_1*x18
         out_r[_i, 1] = n_2*x18
         out_r[_i, 2] = n_3*x18
+    return _failed
+
+
+def quat_from_dcm_and_det(C, out_q, out_d):
+    """quat_from_dcm, and det C for the window (ep-det-window). Notes eq. (2.18), (2.91)-(2.96).
+
+    C : array, shape (..., 3, 3)
+    out_q : array, shape (..., 4)
+    out_d : array, shape (...)
+
+    Guard: the sum of the inputs is finite, and (n_sq >= 1.0e-280) & (n_sq <= 1.0e+290)
+    Returns the number of items where the guard fails (0: every output
+    is written; otherwise the outputs are not valid).
+    """
+    _failed = 0
+    for _i in prange(out_q.shape[0]):
+        C_00 = C[_i, 0, 0]
+        C_01 = C[_i, 0, 1]
+        C_02 = C[_i, 0, 2]
+        C_10 = C[_i, 1, 0]
+        C_11 = C[_i, 1, 1]
+        C_12 = C[_i, 1, 2]
+        C_20 = C[_i, 2, 0]
+        C_21 = C[_i, 2, 1]
+        C_22 = C[_i, 2, 2]
+        x0 = C_00 + C_11
+        x1 = C_22 + x0
+        x2 = -C_22
+        x3 = x0 + x2
+        x4 = C_00 - C_11
+        x5 = C_22 + x4
+        x6 = -C_00 + C_11 + C_22
+        x7 = (((x1 >= -x3)) & ((x1 >= -x5)) & ((x1 >= -x6)))
+        x8 = C_12 - C_21
+        x9 = (((x6 <= x3)) & ((x6 <= x5)))
+        x10 = -C_02 + C_20
+        x11 = (x5 <= x3)
+        x12 = C_01 - C_10
+        x13 = C_01 + C_10
+        x14 = C_02 + C_20
+        x15 = C_12 + C_21
+        n_0 = x12
+        n_0 = (x10) if x11 else n_0
+        n_0 = (x8) if x9 else n_0
+        n_0 = (x1 + 1) if x7 else n_0
+        n_1 = x14
+        n_1 = (x13) if x11 else n_1
+        n_1 = (x2 + x4 + 1) if x9 else n_1
+        n_1 = (x8) if x7 else n_1
+        n_2 = x15
+        n_2 = (1 - x5) if x11 else n_2
+        n_2 = (x13) if x9 else n_2
+        n_2 = (x10) if x7 else n_2
+        n_3 = 1 - x3
+        n_3 = (x15) if x11 else n_3
+        n_3 = (x14) if x9 else n_3
+        n_3 = (x12) if x7 else n_3
+        nv_sq = n_1**2 + n_2**2 + n_3**2
+        n_sq = n_0**2 + nv_sq
+        if not (math.isfinite(C_00 + C_01 + C_02 + C_10 + C_11 + C_12 + C_20 + C_21 + C_22) and (((n_sq >= 1.0e-280)) & ((n_sq <= 1.0e+290)))):
+            _failed += 1
+            continue
+        x16 = ((-1) if (n_0 < 0) else (1))/math.sqrt(n_sq)
+        det_C = C_20*(C_01*C_12 - C_02*C_11) + C_21*(-C_00*C_12 + C_02*C_10) + C_22*(C_00*C_11 - C_01*C_10)
+        out_q[_i, 0] = n_0*x16
+        out_q[_i, 1] = n_1*x16
+        out_q[_i, 2] = n_2*x16
+        out_q[_i, 3] = n_3*x16
+        out_d[_i] = det_C
+    return _failed
+
+
+def quat_from_rotation_matrix_and_det(R, out_q, out_d):
+    """quat_from_rotation_matrix, and det R for the window (ep-det-window). Notes eq. (2.18), (2.91)-(2.96).
+
+    R : array, shape (..., 3, 3)
+    out_q : array, shape (..., 4)
+    out_d : array, shape (...)
+
+    Guard: the sum of the inputs is finite, and (n_sq >= 1.0e-280) & (n_sq <= 1.0e+290)
+    Returns the number of items where the guard fails (0: every output
+    is written; otherwise the outputs are not valid).
+    """
+    _failed = 0
+    for _i in prange(out_q.shape[0]):
+        R_00 = R[_i, 0, 0]
+        R_01 = R[_i, 0, 1]
+        R_02 = R[_i, 0, 2]
+        R_10 = R[_i, 1, 0]
+        R_11 = R[_i, 1, 1]
+        R_12 = R[_i, 1, 2]
+        R_20 = R[_i, 2, 0]
+        R_21 = R[_i, 2, 1]
+        R_22 = R[_i, 2, 2]
+        x0 = R_00 + R_11
+        x1 = R_22 + x0
+        x2 = -R_22
+        x3 = x0 + x2
+        x4 = R_00 - R_11
+        x5 = R_22 + x4
+        x6 = -R_00 + R_11 + R_22
+        x7 = (((x1 >= -x3)) & ((x1 >= -x5)) & ((x1 >= -x6)))
+        x8 = -R_12 + R_21
+        x9 = (((x6 <= x3)) & ((x6 <= x5)))
+        x10 = R_02 - R_20
+        x11 = (x5 <= x3)
+        x12 = -R_01 + R_10
+        x13 = R_01 + R_10
+        x14 = R_02 + R_20
+        x15 = R_12 + R_21
+        n_0 = x12
+        n_0 = (x10) if x11 else n_0
+        n_0 = (x8) if x9 else n_0
+        n_0 = (x1 + 1) if x7 else n_0
+        n_1 = x14
+        n_1 = (x13) if x11 else n_1
+        n_1 = (x2 + x4 + 1) if x9 else n_1
+        n_1 = (x8) if x7 else n_1
+        n_2 = x15
+        n_2 = (1 - x5) if x11 else n_2
+        n_2 = (x13) if x9 else n_2
+        n_2 = (x10) if x7 else n_2
+        n_3 = 1 - x3
+        n_3 = (x15) if x11 else n_3
+        n_3 = (x14) if x9 else n_3
+        n_3 = (x12) if x7 else n_3
+        nv_sq = n_1**2 + n_2**2 + n_3**2
+        n_sq = n_0**2 + nv_sq
+        if not (math.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22) and (((n_sq >= 1.0e-280)) & ((n_sq <= 1.0e+290)))):
+            _failed += 1
+            continue
+        x16 = ((-1) if (n_0 < 0) else (1))/math.sqrt(n_sq)
+        det_C = R_20*(R_01*R_12 - R_02*R_11) + R_21*(-R_00*R_12 + R_02*R_10) + R_22*(R_00*R_11 - R_01*R_10)
+        out_q[_i, 0] = n_0*x16
+        out_q[_i, 1] = n_1*x16
+        out_q[_i, 2] = n_2*x16
+        out_q[_i, 3] = n_3*x16
+        out_d[_i] = det_C
+    return _failed
+
+
+def rotvec_from_rotation_matrix_and_det(R, out_r, out_d):
+    """rotvec_from_rotation_matrix, and det R for the window (ep-det-window). Notes eq. (2.18), (2.91)-(2.96).
+
+    R : array, shape (..., 3, 3)
+    out_r : array, shape (..., 3)
+    out_d : array, shape (...)
+
+    Guard: the sum of the inputs is finite, and (n_sq >= 1.0e-280) & (n_sq <= 1.0e+290)
+    Returns the number of items where the guard fails (0: every output
+    is written; otherwise the outputs are not valid).
+    """
+    _failed = 0
+    for _i in prange(out_r.shape[0]):
+        R_00 = R[_i, 0, 0]
+        R_01 = R[_i, 0, 1]
+        R_02 = R[_i, 0, 2]
+        R_10 = R[_i, 1, 0]
+        R_11 = R[_i, 1, 1]
+        R_12 = R[_i, 1, 2]
+        R_20 = R[_i, 2, 0]
+        R_21 = R[_i, 2, 1]
+        R_22 = R[_i, 2, 2]
+        x0 = R_00 + R_11
+        x1 = R_22 + x0
+        x2 = -R_22
+        x3 = x0 + x2
+        x4 = R_00 - R_11
+        x5 = R_22 + x4
+        x6 = -R_00 + R_11 + R_22
+        x7 = (((x1 >= -x3)) & ((x1 >= -x5)) & ((x1 >= -x6)))
+        x8 = -R_12 + R_21
+        x9 = (((x6 <= x3)) & ((x6 <= x5)))
+        x10 = R_02 - R_20
+        x11 = (x5 <= x3)
+        x12 = -R_01 + R_10
+        x13 = R_01 + R_10
+        x14 = R_02 + R_20
+        x15 = R_12 + R_21
+        n_0 = x12
+        n_0 = (x10) if x11 else n_0
+        n_0 = (x8) if x9 else n_0
+        n_0 = (x1 + 1) if x7 else n_0
+        n_1 = x14
+        n_1 = (x13) if x11 else n_1
+        n_1 = (x2 + x4 + 1) if x9 else n_1
+        n_1 = (x8) if x7 else n_1
+        n_2 = x15
+        n_2 = (1 - x5) if x11 else n_2
+        n_2 = (x13) if x9 else n_2
+        n_2 = (x10) if x7 else n_2
+        n_3 = 1 - x3
+        n_3 = (x15) if x11 else n_3
+        n_3 = (x14) if x9 else n_3
+        n_3 = (x12) if x7 else n_3
+        nv_sq = n_1**2 + n_2**2 + n_3**2
+        n_sq = n_0**2 + nv_sq
+        if not (math.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22) and (((n_sq >= 1.0e-280)) & ((n_sq <= 1.0e+290)))):
+            _failed += 1
+            continue
+        x16 = abs(n_0)
+        x17 = (nv_sq > 0)
+        nv = math.sqrt(nv_sq)
+        h = math.atan2(nv, x16)
+        f_num = 1
+        f_num = (h) if x17 else f_num
+        f_den = x16
+        f_den = (nv) if x17 else f_den
+        x18 = 2*f_num*((-1) if (n_0 < 0) else (1))/f_den
+        det_C = R_20*(R_01*R_12 - R_02*R_11) + R_21*(-R_00*R_12 + R_02*R_10) + R_22*(R_00*R_11 - R_01*R_10)
+        out_r[_i, 0] = n_1*x18
+        out_r[_i, 1] = n_2*x18
+        out_r[_i, 2] = n_3*x18
+        out_d[_i] = det_C
     return _failed
 
 

@@ -43,13 +43,13 @@ def quat_mul(p, q, out_pq):
 
 
 def quat_mul_checked(p, q, out_pq):
-    """Hamilton product pq of two quaternions, refusing items with a NaN or an infinity. Notes eq. (2.58), (2.62).
+    """Hamilton product pq of two quaternions, refusing items whose product could overflow (or with a NaN or an infinity). Notes eq. (2.58), (2.62).
 
     p : array, shape (..., 4)
     q : array, shape (..., 4)
     out_pq : array, shape (..., 4)
 
-    Guard: the sum of the inputs is finite.
+    Guard: (p_0**2 + p_1**2 + p_2**2 + p_3**2 <= 1.0e+300) & (q_0**2 + q_1**2 + q_2**2 + q_3**2 <= 1.0e+300) (false for a NaN or an infinity in any input)
     Returns the number of items where the guard fails (0: every output
     is written; otherwise the outputs are not valid).
     """
@@ -63,7 +63,7 @@ def quat_mul_checked(p, q, out_pq):
         q_1 = q[_i, 1]
         q_2 = q[_i, 2]
         q_3 = q[_i, 3]
-        if not math.isfinite(p_0 + p_1 + p_2 + p_3 + q_0 + q_1 + q_2 + q_3):
+        if not (((p_0**2 + p_1**2 + p_2**2 + p_3**2 <= 1.0e+300)) & ((q_0**2 + q_1**2 + q_2**2 + q_3**2 <= 1.0e+300))):
             _failed += 1
             continue
         out_pq[_i, 0] = p_0*q_0 - p_1*q_1 - p_2*q_2 - p_3*q_3

@@ -68,7 +68,7 @@ def quat_rotate(q, v, out_v):
     v : array, shape (..., 3)
     out_v : array, shape (..., 3)
 
-    Guard: v_0 + v_1 + v_2 is finite, and (n2 >= 1.0e-280) & (n2 <= 1.0e+290)
+    Guard: the condition ``_valid`` below (false for a NaN or an infinity in any input)
     Returns the number of items where the guard fails (0: every output
     is written; otherwise the outputs are not valid).
     """
@@ -81,8 +81,9 @@ def quat_rotate(q, v, out_v):
         v_0 = v[_i, 0]
         v_1 = v[_i, 1]
         v_2 = v[_i, 2]
+        x0 = v_0**2 + v_1**2 + v_2**2
         n2 = q_0**2 + q_1**2 + q_2**2 + q_3**2
-        if not (math.isfinite(v_0 + v_1 + v_2) and (((n2 >= 1.0e-280)) & ((n2 <= 1.0e+290)))):
+        if not (((n2 >= 1.0e-280)) & ((n2 <= 1.0e+290)) & ((x0 <= 1.0e+290)) & ((((x0 >= 1.0e-280)) | ((((n2 >= 0.25)) & ((n2 <= 4))))))):
             _failed += 1
             continue
         s = 2/n2
