@@ -20,6 +20,16 @@ settings.register_profile("explore", derandomize=False, **_COMMON)
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "rigidmotion"))
 
 
+@pytest.fixture(params=["numpy", "numba"])
+def backend(request):
+    """Run a test on each path of the package, the numpy kernels and the compiled loops (the
+    second skipped where numba is not installed); the backend chosen before is restored."""
+    if request.param not in _backend.available():
+        pytest.skip("numba is not installed")
+    with _backend.using(request.param):
+        yield request.param
+
+
 @pytest.fixture(scope="session", autouse=True)
 def _compiled_kernels_ready():
     """Load (or compile) every numba kernel before the first test, if numba is the backend.

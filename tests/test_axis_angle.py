@@ -16,7 +16,12 @@ from hypothesis.extra.numpy import arrays
 from scipy.spatial.transform import Rotation
 
 import rigidmotion.axis_angle as aa
-from rigidmotion import axis_angle_from_dcm, dcm_from_axis_angle, rotation_matrix_from_axis_angle
+from rigidmotion import (
+    _backend,
+    axis_angle_from_dcm,
+    dcm_from_axis_angle,
+    rotation_matrix_from_axis_angle,
+)
 from rigidmotion.axis_angle import rotation_matrix_from_rotvec
 
 RNG_SEED = 20240611
@@ -462,31 +467,6 @@ def test_bad_input_of_the_inverse():
 
 # -- extreme magnitudes, on both backends ---------------------------------------------------
 
-_BACKENDS = ("numpy", "numba")
-
-
-class _On:
-    def __init__(self, name):
-        self.name = name
-
-    def __enter__(self):
-        import importlib.util
-
-        from rigidmotion import _backend
-        if self.name == "numba" and importlib.util.find_spec("numba") is None:
-            pytest.skip("numba is not installed")
-        _backend.set_backend(self.name)
-
-    def __exit__(self, *exc):
-        from rigidmotion import _backend
-        _backend.set_backend(None)
-
-
-@pytest.fixture(params=_BACKENDS)
-def backend(request):
-    with _On(request.param):
-        yield request.param
-
 
 def _reduced(angle_times_two_halves):
     """An angle given exactly as a sum of floats, reduced mod 2 pi in 400-digit arithmetic."""
@@ -531,8 +511,8 @@ def test_axis_and_angle_of_any_magnitude(components, angle):
                      for sign, m, k in components])
     axis[~np.isfinite(axis)] = np.copysign(1.7e308, axis[~np.isfinite(axis)])
     expected = Rotation.from_rotvec(_unit(axis) * _reduced([angle])).as_matrix()
-    for name in _BACKENDS:
-        with _On(name):
+    for name in _backend.available():
+        with _backend.using(name):
             np.testing.assert_allclose(rotation_matrix_from_axis_angle(axis, angle), expected,
                                        atol=1e-12)
             np.testing.assert_allclose(dcm_from_axis_angle(axis, angle), expected.T, atol=1e-12)
@@ -565,8 +545,8 @@ def test_power_of_two_multiples_give_the_axis_and_angle(k, seed):
     R = Rotation.random(3, random_state=seed)
     C = np.swapaxes(R.as_matrix(), -1, -2) * 2.0**k
     e = 2.0 ** (-1075 - k) if k > -1075 else np.inf    # rounding of the entries, relative
-    for name in _BACKENDS:
-        with _On(name):
+    for name in _backend.available():
+        with _backend.using(name):
             try:
                 axis, angle = axis_angle_from_dcm(C)
             except ValueError as error:

@@ -15,7 +15,7 @@ from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 from scipy.spatial.transform import Rotation
 
-from rigidmotion import dcm_constraints, is_rotation_matrix
+from rigidmotion import _backend, dcm_constraints, is_rotation_matrix
 
 RNG_SEED = 20261213
 
@@ -287,33 +287,6 @@ def test_numpy_scalar_atol_is_accepted():
 
 # -- the one rotation check, scale-safe, on both backends --------------------------------------
 
-BACKENDS = ("numpy", "numba")
-
-
-class _On:
-    """``with _On(name):`` runs the kernels on one backend (reset to the environment after)."""
-
-    def __init__(self, name):
-        self.name = name
-
-    def __enter__(self):
-        import importlib.util
-
-        from rigidmotion import _backend
-        if self.name == "numba" and importlib.util.find_spec("numba") is None:
-            pytest.skip("numba is not installed")
-        _backend.set_backend(self.name)
-
-    def __exit__(self, *exc):
-        from rigidmotion import _backend
-        _backend.set_backend(None)
-
-
-@pytest.fixture(params=BACKENDS)
-def backend(request):
-    with _On(request.param):
-        yield request.param
-
 
 def _verdicts(C):
     """Whether each of the four rotation checks of the package accepts each matrix."""
@@ -366,8 +339,8 @@ def test_scaled_rotations_are_refused_without_overflow(k, seed):
     # floating-point error for any k, even under np.errstate(all="raise") around the call.
     C = Rotation.random(3, random_state=seed).as_matrix()
     M = C * 2.0**k
-    for name in BACKENDS:
-        with _On(name), np.errstate(all="raise"):
+    for name in _backend.available():
+        with _backend.using(name), np.errstate(all="raise"):
             got = is_rotation_matrix(M)
         assert got.tolist() == [k == 0] * 3
 

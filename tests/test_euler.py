@@ -382,18 +382,6 @@ def test_mutation_battery_passes():
 
 # -- extreme angles and scaled matrices, on both backends -----------------------------------
 
-@pytest.fixture(params=["numpy", "numba"])
-def backend(request):
-    import importlib.util
-
-    from rigidmotion import _backend
-    if request.param == "numba" and importlib.util.find_spec("numba") is None:
-        pytest.skip("numba is not installed")
-    _backend.set_backend(request.param)
-    yield request.param
-    _backend.set_backend(None)
-
-
 def _reduced(angles):
     """Float angles reduced mod 2 pi in 700-digit arithmetic (exact for any float64)."""
     import mpmath

@@ -561,32 +561,11 @@ def test_docstring_examples():
 
 # -- matrices that are not rotations: refused (det <= 0) or rescaled; both backends ----------
 
-_BACKENDS = ("numpy", "numba")
 _MATRIX_TO_X = {
     "quat_from_dcm": (quat_from_dcm, "C", False),
     "quat_from_rotation_matrix": (quat_from_rotation_matrix, "R", True),
     "rotvec_from_rotation_matrix": (rotvec_from_rotation_matrix, "R", True),
 }
-
-
-class _On:
-    def __init__(self, name):
-        self.name = name
-
-    def __enter__(self):
-        import importlib.util
-        if self.name == "numba" and importlib.util.find_spec("numba") is None:
-            pytest.skip("numba is not installed")
-        _backend.set_backend(self.name)
-
-    def __exit__(self, *exc):
-        _backend.set_backend(None)
-
-
-@pytest.fixture(params=_BACKENDS)
-def backend(request):
-    with _On(request.param):
-        yield request.param
 
 
 def _expected(func, C_passive):
@@ -661,8 +640,8 @@ def test_power_of_two_multiples_of_a_rotation_give_its_rotation(func, k, seed):
     C = Rotation.random(4, random_state=seed).as_matrix().transpose(0, 2, 1)
     expected = _expected(func, C)
     e = 2.0 ** (-1075 - k) if k > -1075 else np.inf
-    for name in _BACKENDS:
-        with _On(name):
+    for name in _backend.available():
+        with _backend.using(name):
             try:
                 got = _call(func, C * 2.0**k)
             except ValueError as error:
@@ -682,8 +661,8 @@ def test_any_positive_multiple_of_a_rotation_gives_its_rotation(func, log_s, see
     C = Rotation.random(4, random_state=seed).as_matrix().transpose(0, 2, 1)
     s = 10.0**log_s
     atol = 4e-15 + (abs(s - 1.0) if abs(s - 1.0) <= 2.0**-20 else 0.0)
-    for name in _BACKENDS:
-        with _On(name):
+    for name in _backend.available():
+        with _backend.using(name):
             _close(func, _call(func, s * C), _expected(func, C), atol=atol)
 
 
@@ -698,8 +677,8 @@ def test_a_nearly_orthogonal_matrix_gives_nearly_its_rotation(func, log_eps, see
     E = rng.uniform(-eps, eps, C.shape)
     expected = _expected(func, C)
     q_exp = _expected("quat_from_dcm", C)
-    for name in _BACKENDS:
-        with _On(name):
+    for name in _backend.available():
+        with _backend.using(name):
             got = _call(func, C + E)
             if func == "rotvec_from_rotation_matrix":   # compare the rotations
                 angle = np.linalg.norm(got, axis=-1)

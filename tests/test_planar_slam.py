@@ -446,17 +446,6 @@ def test_import_needs_numpy_only():
 
 # -- finite inputs of any magnitude ----------------------------------------------------------
 
-@pytest.fixture(params=["numpy", "numba"])
-def backend(request):
-    """Run a test under each backend; go back to the environment's choice afterwards."""
-    from rigidmotion import _backend
-
-    pytest.importorskip(request.param)
-    _backend.set_backend(request.param)
-    yield request.param
-    _backend.set_backend(None)
-
-
 def _mp_range_bearing(x, y):
     """Range and bearing with mpmath at 200 bits, from the exact offset."""
     import mpmath

@@ -348,19 +348,6 @@ def test_integer_input_is_converted():
 
 # -- finite inputs of any magnitude, and out= overlapping an input ---------------------------
 
-BACKENDS = ["numpy", "numba"]
-
-
-@pytest.fixture(params=BACKENDS)
-def backend(request):
-    """Run a test under each backend; go back to the environment's choice afterwards."""
-    from rigidmotion import _backend
-
-    pytest.importorskip(request.param)
-    _backend.set_backend(request.param)
-    yield request.param
-    _backend.set_backend(None)
-
 
 def _exact_product(p, q):
     """The Hamilton product in exact rational arithmetic (a reference independent of floats)."""

@@ -449,17 +449,6 @@ def test_docstring_examples():
 
 # -- finite inputs of any magnitude, and out= overlapping an input ---------------------------
 
-@pytest.fixture(params=["numpy", "numba"])
-def backend(request):
-    """Run a test under each backend; go back to the environment's choice afterwards."""
-    from rigidmotion import _backend
-
-    pytest.importorskip(request.param)
-    _backend.set_backend(request.param)
-    yield request.param
-    _backend.set_backend(None)
-
-
 def _exact_rotation(q, v):
     """q v q^-1 in exact rational arithmetic: ((w^2 - |qv|^2) v + 2 (qv.v) qv + 2 w qv x v)/q.q."""
     from fractions import Fraction

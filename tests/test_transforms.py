@@ -353,18 +353,6 @@ _CALLS = {
 }
 
 
-@pytest.fixture(params=["numpy", "numba"])
-def backend(request):
-    import importlib.util
-
-    from rigidmotion import _backend
-    if request.param == "numba" and importlib.util.find_spec("numba") is None:
-        pytest.skip("numba is not installed")
-    _backend.set_backend(request.param)
-    yield request.param
-    _backend.set_backend(None)
-
-
 @pytest.mark.parametrize("func", sorted(_CALLS))
 @pytest.mark.parametrize("atol", [np.nan, np.inf, -np.inf, -1e-3, 1.0, 5.0])
 def test_bad_atol_value_is_named(func, atol):

@@ -225,17 +225,6 @@ def test_import_rigidmotion_does_not_import_sympy():
 
 # -- finite inputs of any magnitude ----------------------------------------------------------
 
-@pytest.fixture(params=["numpy", "numba"])
-def backend(request):
-    """Run a test under each backend; go back to the environment's choice afterwards."""
-    from rigidmotion import _backend
-
-    pytest.importorskip(request.param)
-    _backend.set_backend(request.param)
-    yield request.param
-    _backend.set_backend(None)
-
-
 def test_skew_is_exact_at_the_extremes(backend):
     u = np.array([5e-324, -1.7976931348623157e308, 1e-310])
     a, b, c = u

@@ -33,6 +33,7 @@ suite, swapped in for a module's ``_gen``) always runs as given.
 
 from __future__ import annotations
 
+import contextlib
 import importlib
 import importlib.util
 import math
@@ -42,8 +43,9 @@ import types
 
 import numpy as np
 
-__all__ = ["CHUNK", "PARALLEL", "apart", "backend", "check_out", "chunks", "copy_back", "flat",
-           "flat_out", "run", "run_guarded", "set_backend", "unit_axes", "unit_rows", "warm_up"]
+__all__ = ["CHUNK", "PARALLEL", "apart", "available", "backend", "check_out", "chunks",
+           "copy_back", "flat", "flat_out", "run", "run_guarded", "set_backend", "unit_axes",
+           "unit_rows", "using", "warm_up"]
 
 #: Items per chunk on the numpy path. A chunk of one 3x3 matrix per item is 576 kB; with the
 #: kernel's temporaries it stays within a 1-2 MB L2 cache.
@@ -98,6 +100,24 @@ def set_backend(name: str | None) -> None:
         raise ValueError(f"backend must be 'numpy' or 'numba', got {name!r}")
     _forced[0] = name
     _selected[0] = None
+
+
+def available() -> tuple[str, ...]:
+    """The backends this installation can run: ``("numpy",)`` or ``("numpy", "numba")``."""
+    return _CHOICES if importlib.util.find_spec("numba") is not None else _CHOICES[:1]
+
+
+@contextlib.contextmanager
+def using(name: str):
+    """``with using("numpy"):`` runs the kernels on one backend, then goes back to the choice
+    made before (:func:`set_backend`, or ``RIGIDMOTION_BACKEND``). The choice is global to
+    the process, not to a thread."""
+    previous = _forced[0]
+    set_backend(name)
+    try:
+        yield name
+    finally:
+        set_backend(previous)
 
 
 def _spec(kernel):
