@@ -62,11 +62,15 @@ test: $(STAMP)
 # Every notebook once more, as another machine would run it: numpy's SIMD dispatch limited to
 # its baseline features, another OpenBLAS kernel, one BLAS thread, the numpy path of the
 # package. A stored output that depends on any of these fails here.
-OPENBLAS_OTHER = $(shell case "$$(uname -m)" in x86_64) echo Nehalem;; aarch64|arm64) echo ARMV8;; esac)
+# The OpenBLAS kernel: one that every CPU of the architecture runs (SSE only on x86-64).
+OPENBLAS_OTHER_x86_64  := Nehalem
+OPENBLAS_OTHER_aarch64 := ARMV8
+OPENBLAS_OTHER_arm64   := ARMV8
+OPENBLAS_OTHER := $(OPENBLAS_OTHER_$(shell uname -m))
 portability: $(STAMP)
 	NPY_DISABLE_CPU_FEATURES="$$($(BIN)/python -c 'from numpy._core._multiarray_umath import __cpu_dispatch__ as d; print(*d)')" \
-	OPENBLAS_CORETYPE=$(OPENBLAS_OTHER) OPENBLAS_NUM_THREADS=1 RIGIDMOTION_BACKEND=numpy \
-	  $(BIN)/pytest book -q
+	$(if $(OPENBLAS_OTHER),OPENBLAS_CORETYPE=$(OPENBLAS_OTHER)) OPENBLAS_NUM_THREADS=1 \
+	RIGIDMOTION_BACKEND=numpy $(BIN)/pytest book -q
 
 # The unit tests in an environment without numba: what `pip install rigidmotion` gives.
 NONUMBA := $(VENV)-nonumba
