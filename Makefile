@@ -78,7 +78,8 @@ $(NONUMBA)/.installed: requirements.txt pyproject.toml
 	rm -rf $(NONUMBA)
 	$(PYTHON) -m venv $(NONUMBA)
 	$(NONUMBA)/bin/python -m pip install --quiet --upgrade "$(PIP_PIN)"
-	grep -v -E '^(numba|llvmlite)==' requirements.txt > $(NONUMBA)/requirements.txt
+	# quaternionic, a benchmark peer, needs numba itself: it is left out too
+	grep -v -E '^(numba|llvmlite|quaternionic)==' requirements.txt > $(NONUMBA)/requirements.txt
 	$(NONUMBA)/bin/python -m pip install --quiet -r $(NONUMBA)/requirements.txt
 	$(NONUMBA)/bin/python -m pip install --quiet --no-deps --no-build-isolation -e .
 	touch $@
