@@ -10,7 +10,7 @@ PYTHON ?= $(shell command -v python3.11 || command -v python3)
 VENV   ?= .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
-# sophuspy 1.2.0 has wheels for Python 3.11 at the newest: the side interpreter needs one.
+# sophuspy 1.2.0 and numpy 1.26.4 have no wheels for Python 3.13: the side interpreter is 3.11.
 SOPHUS_PYTHON ?= $(shell command -v python3.11 || echo $(PYTHON))
 PIP_PIN := pip==26.3
 
@@ -72,14 +72,17 @@ portability: $(STAMP)
 	$(if $(OPENBLAS_OTHER),OPENBLAS_CORETYPE=$(OPENBLAS_OTHER)) OPENBLAS_NUM_THREADS=1 \
 	RIGIDMOTION_BACKEND=numpy $(BIN)/pytest book -q
 
-# The unit tests in an environment without numba: what `pip install rigidmotion` gives.
+# The pinned requirements without numba: what `pip install rigidmotion` gives. quaternionic,
+# a benchmark peer, needs numba itself and is left out too.
+WITHOUT_NUMBA := grep -v -E '^(numba|llvmlite|quaternionic)==' requirements.txt
+
+# The unit tests in an environment without numba.
 NONUMBA := $(VENV)-nonumba
 $(NONUMBA)/.installed: requirements.txt pyproject.toml
 	rm -rf $(NONUMBA)
 	$(PYTHON) -m venv $(NONUMBA)
 	$(NONUMBA)/bin/python -m pip install --quiet --upgrade "$(PIP_PIN)"
-	# quaternionic, a benchmark peer, needs numba itself: it is left out too
-	grep -v -E '^(numba|llvmlite|quaternionic)==' requirements.txt > $(NONUMBA)/requirements.txt
+	$(WITHOUT_NUMBA) > $(NONUMBA)/requirements.txt
 	$(NONUMBA)/bin/python -m pip install --quiet -r $(NONUMBA)/requirements.txt
 	$(NONUMBA)/bin/python -m pip install --quiet --no-deps --no-build-isolation -e .
 	touch $@
@@ -89,15 +92,18 @@ unit-without-numba: $(NONUMBA)/.installed
 	$(NONUMBA)/bin/pytest tests -q
 
 # The unit tests under every other Python 3.11+ of the machine (tools/other_pythons.py finds
-# them), each in its own environment from the same pinned requirements.txt.
+# them), each in its own environment from the same pins, without numba: what the runtime
+# reads of its kernels, and the numpy path, are what differ between Pythons; the compiled
+# path is tested on the main Python, and on another with `make test PYTHON=...`.
 unit-other-pythons: $(STAMP)
 	@set -e; for py in $$($(BIN)/python tools/other_pythons.py); do \
 	  v=$$($$py -c 'import sys; print("%d.%d" % sys.version_info[:2])'); env=$(VENV)-py$$v; \
 	  if [ ! -f $$env/.installed ] || [ requirements.txt -nt $$env/.installed ] \
-	     || [ pyproject.toml -nt $$env/.installed ]; then \
+	     || [ pyproject.toml -nt $$env/.installed ] || [ Makefile -nt $$env/.installed ]; then \
 	    echo "creating $$env with $$py"; rm -rf $$env; $$py -m venv $$env; \
 	    $$env/bin/python -m pip install --quiet --upgrade "$(PIP_PIN)"; \
-	    $$env/bin/python -m pip install --quiet -r requirements.txt; \
+	    $(WITHOUT_NUMBA) > $$env/requirements.txt; \
+	    $$env/bin/python -m pip install --quiet -r $$env/requirements.txt; \
 	    $$env/bin/python -m pip install --quiet --no-deps --no-build-isolation -e .; \
 	    touch $$env/.installed; \
 	  fi; \
