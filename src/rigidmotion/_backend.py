@@ -298,11 +298,6 @@ ERRSTATE = {"all": "ignore"}
 
 def _evaluate(kernel, args, dims, n_in, guarded) -> int:
     """The work of :func:`run`; the number of items that failed the guard (if ``guarded``)."""
-    with np.errstate(**ERRSTATE):
-        return _evaluate_in_errstate(kernel, args, dims, n_in, guarded)
-
-
-def _evaluate_in_errstate(kernel, args, dims, n_in, guarded) -> int:
     ins, outs = args[:n_in], args[n_in:]
     first = outs[0]
     batch = first.shape[:first.ndim - dims[n_in]]
@@ -325,6 +320,12 @@ def _evaluate_in_errstate(kernel, args, dims, n_in, guarded) -> int:
             for o, f in zip(outs, tmp, strict=True):
                 o[...] = f.reshape(o.shape)
             return failed
+    with np.errstate(**ERRSTATE):
+        return _evaluate_numpy(kernel, ins, outs, batch, dims, n_in, guarded)
+
+
+def _evaluate_numpy(kernel, ins, outs, batch, dims, n_in, guarded) -> int:
+    """The numpy path of :func:`_evaluate`, under :data:`ERRSTATE`."""
     n = math.prod(batch)
     if n <= SMALL:
         loop = _loop_variant(kernel)
