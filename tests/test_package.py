@@ -115,8 +115,19 @@ def test_every_generated_kernel_carries_its_signature_as_data():
 
 
 def test_the_suite_runs_hypothesis_without_deadlines_and_reproducibly():
+    """The profile of conftest.py holds for every property test, those with settings of their
+    own (``@settings(max_examples=...)``) included: no deadline anywhere."""
     from hypothesis import settings
 
     assert settings.default.deadline is None
     assert settings.default.derandomize or settings._current_profile == "explore"
     assert settings.default.print_blob
+    checked = 0
+    for path in sorted((ROOT / "tests").glob("test_*.py")):
+        module = importlib.import_module(path.stem)
+        for name, func in vars(module).items():
+            own = getattr(func, "_hypothesis_internal_use_settings", None)
+            if name.startswith("test_") and own is not None:
+                assert own.deadline is None, f"{path.name}::{name} has a deadline"
+                checked += 1
+    assert checked > 20, f"only {checked} property tests found"
