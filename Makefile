@@ -45,7 +45,7 @@ unit: $(STAMP)
 notebooks: $(STAMP)
 	$(BIN)/pytest book
 
-# About a minute: lint and the unit tests that are not marked slow.
+# The edit-test loop, about 1.5 minutes: lint and the unit tests that are not marked slow.
 quick: $(STAMP)
 	$(BIN)/ruff check .
 	$(BIN)/pytest tests -m "not slow" -q
