@@ -2,6 +2,7 @@
 
 Used by the book's performance appendix (book/performance.ipynb), which only reads the file:
 nothing here times anything, so the appendix's outputs depend on the stored file alone.
+The notebook puts ``benchmarks/`` on ``sys.path`` and imports this module as ``report``.
 """
 
 from __future__ import annotations
@@ -9,6 +10,8 @@ from __future__ import annotations
 import json
 import math
 import pathlib
+
+from rmbench.fmt import fmt_n, fmt_time  # the one formatting of times, shared with run.py
 
 LIBRARY_ORDER = ("rigidmotion", "scipy", "numpy-quaternion", "quaternionic", "pytransform3d",
                  "transforms3d")
@@ -34,19 +37,6 @@ def load(path: pathlib.Path | None = None) -> dict:
 
 def sizes(results: dict) -> list[int]:
     return list(results["settings"]["sizes"])
-
-
-def fmt_time(t: float) -> str:
-    """A duration with three significant digits and a unit."""
-    for unit, scale in (("s", 1.0), ("ms", 1e-3), ("us", 1e-6), ("ns", 1e-9)):
-        if t >= scale:
-            return f"{t / scale:.3g} {unit}"
-    return f"{t / 1e-9:.3g} ns"
-
-
-def fmt_n(n: int) -> str:
-    return "1" if n == 1 else f"1e{round(math.log10(n))}" if 10 ** round(math.log10(n)) == n \
-        else str(n)
 
 
 def label(row: dict) -> str:

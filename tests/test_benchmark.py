@@ -9,7 +9,6 @@ book's performance appendix) is a complete full run.
 
 from __future__ import annotations
 
-import importlib.util
 import json
 import pathlib
 import subprocess
@@ -25,12 +24,13 @@ SCRIPT = ROOT / "benchmarks" / "run.py"
 TASKS = {"q2m", "m2q", "mul", "rv2m", "m2rv", "rotate"}
 
 
-def _load_script():
-    spec = importlib.util.spec_from_file_location("benchmark_run", SCRIPT)
-    module = importlib.util.module_from_spec(spec)
-    sys.modules["benchmark_run"] = module  # dataclasses look their module up here
-    spec.loader.exec_module(module)
-    return module
+def _benchmark_modules():
+    """The adapters and the verification of the benchmark (benchmarks/rmbench)."""
+    if str(ROOT / "benchmarks") not in sys.path:
+        sys.path.insert(0, str(ROOT / "benchmarks"))
+    from rmbench import peers, verify
+
+    return peers, verify
 
 
 @pytest.fixture(scope="module")
@@ -87,16 +87,16 @@ def test_accuracy_and_import_checks_ran(smoke):
 
 
 def test_a_wrong_mapping_is_caught():
-    run = _load_script()
-    table = run.BUILDERS["rigidmotion"]()
-    ours = {task: [run.Variant("rigidmotion", *rows[0][:3])] for task, rows in table.items()}
-    assert len(run.verify(ours, np.random.default_rng(0), 8)) == len(TASKS)
+    peers, verify = _benchmark_modules()
+    table = peers.BUILDERS["rigidmotion"]()
+    ours = {task: [peers.Variant("rigidmotion", *rows[0][:3])] for task, rows in table.items()}
+    assert len(verify.verify(ours, np.random.default_rng(0), 8)) == len(TASKS)
     # a peer whose matrices are passive (transposed) where active ones are expected
-    transposed = run.Variant("peer", "default", "R.T",
-                             lambda q: np.swapaxes(ours["q2m"][0].fn(q), -1, -2))
+    transposed = peers.Variant("peer", "default", "R.T",
+                               lambda q: np.swapaxes(ours["q2m"][0].fn(q), -1, -2))
     ours["q2m"].append(transposed)
     with pytest.raises(AssertionError, match="disagrees"):
-        run.verify(ours, np.random.default_rng(0), 8)
+        verify.verify(ours, np.random.default_rng(0), 8)
 
 
 @pytest.mark.parametrize(("name", "backend"), [("results.json", "numpy"),
