@@ -1,6 +1,7 @@
 # Every numbered item of chapters 1-3 of the notes and where the book checks it.
-# Generated, then checked by tests/test_ledger.py. marker: the first line of the code cell(s)
-# of `chapter` (book/<chapter>.ipynb) that check the item; null for not applicable.
+# Checked by tests/test_ledger.py. marker: the first line of the code cell(s) of `chapter`
+# (book/<chapter>.ipynb) that check the item; null for not applicable. see: for an item that
+# prints another item's error, the item whose errata record covers it.
 ledger:
 - item: (1.1)
   status: definition
@@ -49,7 +50,7 @@ ledger:
   status: erratum
   chapter: vectors
   marker: '# notes: (2.1) -- as printed, against (2.2)'
-  note: u_s printed for u_x.
+  note: 'u_s printed for u_x (a slip or a misreading: cannot tell).'
 - item: (2.2)
   status: definition
   chapter: vectors
@@ -79,7 +80,7 @@ ledger:
   status: erratum
   chapter: vectors
   marker: '# notes: (2.7) -- as printed'
-  note: e^T b printed for e^T v.
+  note: 'e^T b printed for e^T v (a slip or a misreading: cannot tell).'
 - item: (2.8)
   status: verified
   chapter: vectors
@@ -91,10 +92,12 @@ ledger:
   marker: '# notes: (2.9) -- the middle term as printed'
   note: Result verified for rotations; the middle term lacks its ^x (extraction loss).
 - item: (2.10)
-  status: erratum
+  status: verified
   chapter: vectors
   marker: '# notes: (2.10)'
-  note: True for det C = +1 only; (Cu)^x = det(C) C u^x C^T in general.
+  note: 'Holds for every direction cosine matrix, which is what C is throughout the section: a hypothesis
+    left implicit, not an error. For an orthogonal C, (Cu)^x = det(C) C u^x C^T; for any invertible C,
+    (Cu)^x = det(C) C^{-T} u^x C^{-1}.'
 - item: (2.11)
   status: verified
   chapter: vectors
@@ -104,7 +107,7 @@ ledger:
   status: erratum
   chapter: dcm
   marker: '# notes: (2.12)'
-  note: 'Transposes missing: u = e_b^T u_b = e_a^T u_a.'
+  note: 'Transposes missing: u = e_b^T u_b = e_a^T u_a (notes or extraction: cannot tell).'
 - item: (2.13)
   status: erratum
   chapter: dcm
@@ -135,7 +138,7 @@ ledger:
   status: erratum
   chapter: dcm
   marker: '# notes: (2.18)'
-  note: det(C C) printed for det(C C^T).
+  note: 'det(C C) printed for det(C C^T) (a lost T or a slip: cannot tell).'
 - item: (2.19)
   status: erratum
   chapter: dcm
@@ -303,12 +306,12 @@ ledger:
   status: erratum
   chapter: quaternions
   marker: '# notes: (2.51), (2.58) -- the term ak'
-  note: ak printed for ahk.
+  note: ak printed for ahk (cannot tell whether the notes or the extraction dropped the h).
 - item: (2.52)
   status: erratum
   chapter: quaternions
   marker: '# notes: (2.52)'
-  note: jk = i right; the middle step ijk = -i lacks the left factor i.
+  note: jk = i right; the middle step ijk = -i lacks the left factor i (cannot tell whose).
 - item: (2.53)
   status: verified
   chapter: quaternions
@@ -320,12 +323,11 @@ ledger:
   marker: '# notes: (2.54)'
   note: ji = -k.
 - item: (2.55)
-  status: not applicable
+  status: erratum
   chapter: quaternions
-  marker: null
-  note: The notes' numbering skips (2.55); the product ki = j that table 2.2 uses is never derived. The
-    chapter fills the gap in the cell marked 'table 2.2 -- ki = j, the step missing where (2.55) would
-    be'.
+  marker: '# notes: (2.55), table 2.2 -- ki = j, the step missing where (2.55) would be'
+  note: 'Lost in the text extraction, with its line: the derivations jump from (2.54) to (2.56). The lost
+    step is ki = j, which table 2.2 uses; the chapter derives it.'
 - item: (2.56)
   status: verified
   chapter: quaternions
@@ -410,7 +412,8 @@ ledger:
   status: erratum
   chapter: quaternion_rotation
   marker: '# notes: (2.72) -- a_par = b_par = e in the text before it'
-  note: (2.72) right; the text before it writes a_par = b_par = e and a_perp x e for e x a_perp.
+  note: (2.72) right; the text before it writes a_par = b_par = e (cannot tell whose) and a_perp x e for
+    e x a_perp (the notes').
 - item: (2.73)
   status: verified
   chapter: quaternion_rotation
@@ -430,7 +433,8 @@ ledger:
   status: erratum
   chapter: quaternion_rotation
   marker: '# notes: (2.76)'
-  note: '|q| = 1 is written with a vector u that should be the axis e.'
+  note: '|q| = 1 is written with a vector u that should be the axis e: u in every line and in the remark
+    before them, so read as the notes'' slip.'
 - item: (2.77)
   status: verified
   chapter: quaternion_rotation
@@ -622,8 +626,8 @@ ledger:
   status: erratum
   chapter: proofs
   marker: '# notes: (3.7)'
-  note: q a q^* is the Rodrigues formula; the expansion drops a term (line 7), loses a sin in extraction
-    (line 10), and writes b = twice.
+  note: q a q^* is the Rodrigues formula; the expansion drops a term (line 7, the notes'), loses a sin
+    in extraction (line 10), and writes b = twice (cannot tell whose).
 - item: (3.8)
   status: verified
   chapter: proofs
@@ -638,7 +642,7 @@ ledger:
   status: erratum
   chapter: proofs
   marker: '# notes: (3.10)'
-  note: Flawed argument (u as a diagonal array; wrong basis in the display of b).
+  note: Flawed argument (u used as a diagonal array; wrong basis in the display of b).
 - item: (3.11)
   status: erratum
   chapter: proofs
@@ -658,7 +662,7 @@ ledger:
   status: verified
   chapter: proofs
   marker: '# notes: (3.14)'
-  note: edot^x e = -e^x edot; the heading of item 3 repeats item 2 (prose slip).
+  note: edot^x e = -e^x edot; the heading of item 3 reads as item 2's (cannot tell whose).
 - item: (3.15)
   status: erratum
   chapter: proofs
@@ -701,15 +705,18 @@ ledger:
   marker: '# notes: definition 2.2, (2.8)'
   note: Generalized cross product (广义向量叉乘运算).
 - item: definition 2.3
-  status: definition
+  status: erratum
   chapter: euler_angles
   marker: '# notes: definition 2.3'
-  note: 'Elementary rotation matrices (基元旋转矩阵): orthogonal, det +1, C(a)^-1 = C(-a).'
+  note: 'Elementary rotation matrices (基元旋转矩阵): orthogonal, det +1, C(a)^-1 = C(-a); the definition prints
+    the matrices of (2.21), with the wrong C_y.'
+  see: (2.21)
 - item: definition 2.4
   status: definition
   chapter: axis_angle
   marker: '# notes: definition 2.4'
-  note: Euler axis/angle (欧拉轴/角); the text says S_a relative to S_a for S_b relative to S_a (prose slip).
+  note: Euler axis/angle (欧拉轴/角); the text says S_a relative to S_a for S_b relative to S_a (cannot tell
+    whose), and 方向余项矩阵 for 方向余弦矩阵 (an input-method near-homophone).
 - item: definition 2.5
   status: definition
   chapter: quaternions
@@ -726,10 +733,11 @@ ledger:
   marker: '# notes: definition 2.7, (2.63), theorem 2.6, (2.68)'
   note: Inverse (四元数的逆).
 - item: definition 2.8
-  status: definition
+  status: erratum
   chapter: quaternions
   marker: '# notes: definition 2.8, (2.64), (2.65)'
-  note: Conjugate (共轭四元数); see the erratum of (2.64).
+  note: Conjugate (共轭四元数); the definition prints (2.64), with ci for cj.
+  see: (2.64)
 - item: definition 2.9
   status: definition
   chapter: quaternions
@@ -795,7 +803,7 @@ ledger:
   status: erratum
   chapter: proofs
   marker: '# notes: lemma 3.2'
-  note: q a_par = a_par q; a stray +alpha in the proof.
+  note: q a_par = a_par q; a stray +alpha in the proof (cannot tell whose).
 - item: lemma 3.3
   status: erratum
   chapter: proofs

@@ -3,7 +3,8 @@
 The expected items are written out here from the numbering of the notes, not read from the
 ledger, so an item that drops out of the ledger fails the test. Every entry that claims a check
 must point at a `# notes: ...` marker, the first line of a code cell of its chapter, and that cell
-must be stored executed and must assert or show something that nbval compares.
+must be stored executed and must assert or show something that nbval compares. Each errata
+record says whose error it is (the notes', the text extraction's, or cannot tell).
 """
 
 from __future__ import annotations
@@ -14,6 +15,7 @@ import re
 from collections import Counter
 
 import pytest
+import sympy
 import yaml
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
@@ -25,8 +27,9 @@ UNCHECKED = ERRATA_FILE.get("unchecked", [])
 
 STATUSES = {"verified", "definition", "erratum", "not applicable", "figure"}
 CHECKED = {"verified", "erratum", "figure"}
-KINDS = {"typo", "sign", "swapped symbols", "wrong index", "flawed argument", "omission",
-         "extraction loss"}
+KINDS = {"typo", "sign", "swapped symbols", "wrong index", "wrong formula", "flawed argument",
+         "omission", "extraction loss"}
+SOURCES = {"notes", "extraction", "cannot tell"}
 
 
 def _numbered(prefix, chapter, first, last):
@@ -37,8 +40,8 @@ def _equations(chapter, last):
     return [f"({chapter}.{n})" for n in range(1, last + 1)]
 
 
-# The numbered items of chapters 1-3 of the notes. (2.55) is in the list: the notes skip it, and
-# the ledger must say so ("not applicable"). (2.102) is lost in the text extraction.
+# The numbered items of chapters 1-3 of the notes. Automatically numbered equations do not skip
+# a number: (2.55) and (2.102), missing from the extracted text, are losses of the extraction.
 EXPECTED = (
     _equations(1, 8) + _equations(2, 107) + _equations(3, 17)
     + _numbered("definition ", 1, 1, 3) + _numbered("definition ", 2, 1, 9)
@@ -105,7 +108,7 @@ def test_no_item_appears_twice_and_nothing_else_is_listed():
 
 @pytest.mark.parametrize("entry", LEDGER, ids=lambda e: e["item"])
 def test_ledger_entry(entry):
-    assert set(entry) == {"item", "status", "chapter", "marker", "note"}, entry
+    assert set(entry) - {"see"} == {"item", "status", "chapter", "marker", "note"}, entry
     assert entry["status"] in STATUSES, f"{entry['item']}: unknown status {entry['status']!r}"
     assert isinstance(entry["note"], str) and entry["note"].strip(), f"{entry['item']}: no note"
     if entry["status"] == "not applicable":
@@ -116,18 +119,66 @@ def test_ledger_entry(entry):
         _check_pointer(entry)
 
 
-def test_the_gaps_of_the_notes_are_recorded():
-    by_item = {e["item"]: e for e in LEDGER}
-    assert by_item["(2.55)"]["status"] == "not applicable"
-    assert by_item["(2.102)"]["status"] == "erratum"
-    assert any(r["item"] == "(2.102)" and r["kind"] == "extraction loss" for r in ERRATA)
+@pytest.mark.parametrize("item", ["(2.55)", "(2.102)"])
+def test_the_gaps_of_the_extracted_text_are_extraction_losses(item):
+    entry = {e["item"]: e for e in LEDGER}[item]
+    assert entry["status"] == "erratum", f"{item}: {entry['status']!r}, not an erratum"
+    assert item in _listed(entry["marker"]), f"{item}: marker {entry['marker']!r} does not list it"
+    records = [r for r in ERRATA if r["item"] == item]
+    assert records and all(r["kind"] == "extraction loss" and r["source"] == "extraction"
+                           for r in records), f"{item}: not recorded as an extraction loss"
+
+
+def test_the_lost_step_of_2_55_is_the_product_ki_j():
+    # the record of (2.55) must state the product the lost line derives, with Hamilton's table
+    record = next(r for r in ERRATA if r["item"] == "(2.55)")
+    i, j, k = (sympy.Quaternion(*row) for row in ([0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]))
+    assert record["corrected"].replace(" ", "") == "ki=j" and k * i == j
+
+
+def test_nothing_is_left_not_applicable():
+    assert not [e["item"] for e in LEDGER if e["status"] == "not applicable"]
+
+
+def test_figures_are_counted_apart():
+    figures = {e["item"] for e in LEDGER if e["status"] == "figure"}
+    assert figures == {i for i in EXPECTED if i.startswith("figure ")}, (
+        "the status 'figure' must be exactly the figure items")
+
+
+@pytest.mark.parametrize("item,see", [("definition 2.3", "(2.21)"), ("definition 2.8", "(2.64)")])
+def test_definitions_that_print_an_error_point_at_its_record(item, see):
+    entry = {e["item"]: e for e in LEDGER}[item]
+    assert entry["status"] == "erratum" and entry.get("see") == see, entry
+    assert any(r["item"] == see for r in ERRATA), f"{see} has no errata record"
+
+
+def test_the_identity_of_2_10_as_the_ledger_states_it():
+    # (Cu)^x = det(C) C^{-T} u^x C^{-1} for every invertible C; det(C) C u^x C^T only for an
+    # orthogonal C (C = 2I is a counterexample), and C u^x C^T for a rotation
+    u = sympy.Matrix(sympy.symbols("u1:4"))
+    C = sympy.Matrix(3, 3, sympy.symbols("c1:10"))
+
+    def hat(v):
+        return sympy.Matrix([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]])
+
+    # times C on the right: (Cu)^x C = det(C) C^{-T} u^x = adj(C)^T u^x, a polynomial identity
+    assert sympy.expand(hat(C * u) * C - C.adjugate().T * hat(u)) == sympy.zeros(3, 3)
+    assert sympy.expand(C.adjugate().T * C.T - C.det() * sympy.eye(3)) == sympy.zeros(3, 3)
+    two = 2 * sympy.eye(3)
+    assert hat(two * u) != two.det() * two * hat(u) * two.T
+    note = {e["item"]: e for e in LEDGER}["(2.10)"]
+    assert note["status"] == "verified"
+    assert "det(C) C^{-T} u^x C^{-1}" in note["note"] and "orthogonal C" in note["note"]
 
 
 def test_errata_and_ledger_agree():
     with_record = {r["item"] for r in ERRATA}
+    seen = {e["item"] for e in LEDGER if e.get("see") in with_record}
     erratum_entries = {e["item"] for e in LEDGER if e["status"] == "erratum"}
-    assert not erratum_entries - with_record, (
-        f"erratum entries without an errata.yml record: {sorted(erratum_entries - with_record)}")
+    missing = sorted(erratum_entries - with_record - seen)
+    assert not missing, f"erratum entries without an errata.yml record: {missing}"
+    erratum_entries -= seen
     stray = sorted(with_record - erratum_entries)
     assert not stray, f"errata.yml records whose item is not an erratum entry: {stray}"
 
@@ -135,9 +186,10 @@ def test_errata_and_ledger_agree():
 @pytest.mark.parametrize("record", ERRATA, ids=lambda r: f"{r['item']} {r['where']}")
 def test_errata_record(record):
     assert set(record) == {"item", "chapter", "marker", "where", "printed", "corrected", "kind",
-                           "note"}, record
+                           "source", "note"}, record
     assert record["kind"] in KINDS, (
         f"{record['item']}: kind {record['kind']!r} not in {sorted(KINDS)}")
+    _check_source(record)
     assert record["printed"].strip() and record["corrected"].strip()
     assert record["printed"] != record["corrected"]
     chapter = {e["item"]: e["chapter"] for e in LEDGER}[record["item"]]
@@ -147,8 +199,34 @@ def test_errata_record(record):
 
 @pytest.mark.parametrize("slip", UNCHECKED, ids=lambda r: f"{r['item']} {r['where']}")
 def test_unchecked_slip(slip):
+    assert set(slip) == {"item", "chapter", "where", "printed", "corrected", "kind", "source",
+                         "note"}, slip
     assert slip["kind"] in KINDS
     assert slip["item"] in EXPECTED
+    _check_source(slip)
+
+
+def _check_source(record):
+    """Whose error: an extraction loss is the extraction's; a note never contradicts the source."""
+    where = f"{record['item']} ({record['where']})"
+    assert record["source"] in SOURCES, f"{where}: source {record['source']!r}"
+    assert (record["kind"] == "extraction loss") == (record["source"] == "extraction"), (
+        f"{where}: kind {record['kind']!r} with source {record['source']!r}")
+    says_cannot_tell = "cannot tell" in record["note"].lower()
+    assert says_cannot_tell == (record["source"] == "cannot tell"), (
+        f"{where}: source {record['source']!r}, but the note reads {record['note']!r}")
+
+
+def test_single_glyph_slips_are_not_attributed():
+    # the places where a letter, an index or a superscript differs and nothing else in the text
+    # tells whose slip it is (written out here from the notes, not read from errata.yml)
+    undecided = {("(2.1)", "(2.1)"), ("(2.7)", "(2.7), left-hand side"), ("(2.18)", "(2.18)"),
+                 ("(2.51)", "(2.51), first line"), ("(2.52)", "(2.52), middle step"),
+                 ("(2.64)", "(2.64)"),
+                 ("lemma 3.2", "proof, third line of the right-hand side")}
+    records = {(r["item"], r["where"]): r["source"] for r in ERRATA + UNCHECKED}
+    wrong = {k: records.get(k) for k in undecided if records.get(k) != "cannot tell"}
+    assert not wrong, f"attributed without evidence: {wrong}"
 
 
 def test_the_check_fails_on_a_missing_marker():
