@@ -13,6 +13,7 @@ import scipy.linalg
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
+from reference import matrix_from_rotvec as _long_double_rotvec_matrix  # tests/reference.py
 from scipy.spatial.transform import Rotation
 
 import rigidmotion.axis_angle as aa
@@ -138,18 +139,6 @@ def test_rotation_matrix_turns_vectors_like_the_rodrigues_formula():
 
 
 # -- rotation vectors ---------------------------------------------------------------------------
-
-
-def _long_double_rotvec_matrix(r):
-    """(2.31)-(2.33) with e = r/|r|, Phi = |r|, in long double (any axis at r = 0)."""
-    r = np.asarray(r, dtype=np.longdouble)
-    t = np.sqrt(np.sum(r * r, axis=-1))
-    e = r / np.where(t == 0, 1, t)[..., None]
-    K = np.zeros(r.shape[:-1] + (3, 3), dtype=np.longdouble)
-    K[..., 0, 1], K[..., 0, 2], K[..., 1, 2] = -e[..., 2], e[..., 1], -e[..., 0]
-    K = K - np.swapaxes(K, -1, -2)
-    c, s = np.cos(t)[..., None, None], np.sin(t)[..., None, None]
-    return c * np.eye(3) + (1 - c) * e[..., :, None] * e[..., None, :] + s * K
 
 
 @pytest.mark.parametrize("name", list(AXES))

@@ -15,6 +15,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
+from reference import rotvec_from_matrix as _rotvec_longdouble  # tests/reference.py
 from scipy.spatial.transform import Rotation
 
 import rigidmotion.euler_parameters as ep
@@ -423,30 +424,6 @@ def test_rotvec_hard_angles(angle):
     # an independent route in long double (quaternion from the largest diagonal, then atan2)
     np.testing.assert_allclose(got, _rotvec_longdouble(R), atol=3e-15, rtol=0)
     np.testing.assert_allclose(got, rotvec, atol=1e-8 if angle > 3 else 3e-15, rtol=0)
-
-
-def _rotvec_longdouble(R):
-    R = np.asarray(R, dtype=np.longdouble)
-    tr = R[:, 0, 0] + R[:, 1, 1] + R[:, 2, 2]
-    K = np.empty(R.shape[:1] + (4, 4), dtype=np.longdouble)
-    K[:, 0, 0] = 1 + tr
-    for i in range(3):
-        K[:, i + 1, i + 1] = 1 + 2 * R[:, i, i] - tr
-    K[:, 0, 1] = K[:, 1, 0] = R[:, 2, 1] - R[:, 1, 2]
-    K[:, 0, 2] = K[:, 2, 0] = R[:, 0, 2] - R[:, 2, 0]
-    K[:, 0, 3] = K[:, 3, 0] = R[:, 1, 0] - R[:, 0, 1]
-    K[:, 1, 2] = K[:, 2, 1] = R[:, 0, 1] + R[:, 1, 0]
-    K[:, 1, 3] = K[:, 3, 1] = R[:, 0, 2] + R[:, 2, 0]
-    K[:, 2, 3] = K[:, 3, 2] = R[:, 1, 2] + R[:, 2, 1]
-    b = np.argmax(np.diagonal(K, axis1=1, axis2=2), axis=-1)
-    n = K[np.arange(len(b)), :, b]
-    n *= np.where(n[:, :1] < 0, -1, 1)
-    nv = np.sqrt(np.sum(n[:, 1:] ** 2, axis=-1))
-    angle = 2 * np.arctan2(nv, n[:, 0])
-    with np.errstate(invalid="ignore", divide="ignore"):
-        axis = n[:, 1:] / nv[:, None]
-    axis[nv == 0] = 0
-    return (angle[:, None] * axis).astype(float)
 
 
 def test_rotvec_random_batch_against_long_double():

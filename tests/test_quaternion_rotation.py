@@ -11,6 +11,7 @@ import doctest
 
 import numpy as np
 import pytest
+import reference  # tests/reference.py: the longdouble references
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
@@ -191,11 +192,7 @@ def test_quat_rotate_hard_cases_against_long_double():
                         np.sin(halves)[None, :, None] * axes[:, None, :]], axis=-1).reshape(-1, 4)
     q = np.concatenate([q, -q])
     v = np.resize(np.array([[1.0, 0, 0], [0, 1.0, 0], [0, 0, 1.0], [0.6, 0, -0.8]]), (len(q), 3))
-    ql, vl = q.astype(np.longdouble), v.astype(np.longdouble)
-    w, qv = ql[:, :1], ql[:, 1:]
-    ref = ((w**2 - np.sum(qv * qv, 1, keepdims=True)) * vl
-           + 2 * np.sum(qv * vl, 1, keepdims=True) * qv + 2 * w * np.cross(qv, vl))
-    ref /= np.sum(ql * ql, 1, keepdims=True)
+    ref = reference.rotate(q, v)
     assert np.max(np.abs(qr.quat_rotate(q, v) - ref)) < 3e-15
 
 
