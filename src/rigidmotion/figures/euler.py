@@ -27,6 +27,10 @@ ELEMENTARY = {"x": dcm_x, "y": dcm_y, "z": dcm_z}
 FONTSIZE = 12
 
 
+#: The label size in use; a stacked (narrow) figure draws with larger labels.
+_FONT = {"size": FONTSIZE}
+
+
 def _setup_axes(ax, title=None):
     lim = 1.05
     ax.set_xlim(-lim, lim)
@@ -36,7 +40,7 @@ def _setup_axes(ax, title=None):
     ax.view_init(elev=22, azim=35)
     ax.set_axis_off()
     if title:
-        ax.set_title(title, fontsize=FONTSIZE + 1, pad=0)
+        ax.set_title(title, fontsize=_FONT["size"] + 1, pad=0)
 
 
 def draw_frame(ax, C, labels, colors=AXIS_COLORS, linestyle="-", linewidth=2.2, alpha=1.0,
@@ -60,7 +64,7 @@ def draw_frame(ax, C, labels, colors=AXIS_COLORS, linestyle="-", linewidth=2.2, 
         ax.quiver(*(0.88 * axis), *(0.12 * axis), color=color, alpha=alpha,
                   arrow_length_ratio=1.0, linewidth=linewidth)
         if label:
-            ax.text(*(label_offset * axis), label, color=color, fontsize=FONTSIZE,
+            ax.text(*(label_offset * axis), label, color=color, fontsize=_FONT["size"],
                     ha="center", va="center")
 
 
@@ -79,7 +83,7 @@ def draw_angle_arc(ax, axis, start, angle, label=None, radius=0.55, color="k"):
     ax.quiver(*before, *(tip - before), color=color, arrow_length_ratio=1.0, linewidth=1.6)
     if label:
         mid = 1.3 * arc[len(arc) // 2]
-        ax.text(*mid, label, color=color, fontsize=FONTSIZE + 1, ha="center", va="center")
+        ax.text(*mid, label, color=color, fontsize=_FONT["size"] + 1, ha="center", va="center")
 
 
 def _step(ax, C_old, C_new, axis_name, angle, old_labels, new_labels, angle_label):
@@ -98,26 +102,54 @@ def _step(ax, C_old, C_new, axis_name, angle, old_labels, new_labels, angle_labe
     draw_angle_arc(ax, axis, C_old[q], angle, None, radius=0.45)
 
 
-def elementary_rotations_figure(angle=None):
+def _three_panels(layout, row_size):
+    """A figure with three 3D panels side by side (``"row"``) or stacked (``"column"``).
+
+    The stacked layout is narrow, so that on a narrow screen (a phone) the labels are scaled
+    down 2.5 times less than in a row of three panels.
+    """
+    if layout == "row":
+        fig = plt.figure(figsize=row_size)
+        return fig, [fig.add_subplot(1, 3, k + 1, projection="3d") for k in range(3)]
+    if layout == "column":
+        width = row_size[0] / 2.5
+        fig = plt.figure(figsize=(width, 3 * width * 0.82))
+        return fig, [fig.add_subplot(3, 1, k + 1, projection="3d") for k in range(3)]
+    raise ValueError(f"layout must be 'row' or 'column', got {layout!r}")
+
+
+def _tight(fig, layout, top):
+    if layout == "row":
+        fig.subplots_adjust(left=0.0, right=1.0, bottom=0.0, top=top, wspace=0.0)
+    else:
+        fig.subplots_adjust(left=0.0, right=1.0, bottom=0.0, top=1 - (1 - top) / 3,
+                            hspace=0.0)
+
+
+def elementary_rotations_figure(angle=None, layout="row"):
     """Figures 2.1–2.3 of the notes: frame b is frame a turned about x, y and z.
 
-    ``angle`` in radians, default 35 degrees. Returns the matplotlib figure (three 3D panels).
+    ``angle`` in radians, default 35 degrees; ``layout`` ``"row"`` (panels side by side) or
+    ``"column"`` (stacked, readable on a narrow screen). Returns the matplotlib figure
+    (three 3D panels).
     """
     angle = np.deg2rad(35.0) if angle is None else angle
-    fig = plt.figure(figsize=(13.5, 4.8))
+    _FONT["size"] = FONTSIZE + 3 if layout == "column" else FONTSIZE
+    fig, axes = _three_panels(layout, (13.5, 4.8))
     names = {"x": r"\varphi", "y": r"\theta", "z": r"\psi"}
     for col, axis_name in enumerate("xyz"):
-        ax = fig.add_subplot(1, 3, col + 1, projection="3d")
+        ax = axes[col]
         C = ELEMENTARY[axis_name](angle)
         _step(ax, np.eye(3), C, axis_name, angle, ["$x_a$", "$y_a$", "$z_a$"],
               ["$x_b$", "$y_b$", "$z_b$"], f"${names[axis_name]}$")
         _setup_axes(ax, f"Fig. 2.{col + 1}: $C_{axis_name}({names[axis_name]})$, "
                         f"about ${axis_name}_a = {axis_name}_b$")
-    fig.subplots_adjust(left=0.0, right=1.0, bottom=0.0, top=0.92, wspace=0.0)
+    _tight(fig, layout, 0.92)
+    _FONT["size"] = FONTSIZE
     return fig
 
 
-def sequence_figure(seq, angles, angle_names, title):
+def sequence_figure(seq, angles, angle_names, title, layout="row"):
     """The three steps of a rotation sequence, one panel per step (figures 2.4, 2.5).
 
     Parameters
@@ -130,23 +162,27 @@ def sequence_figure(seq, angles, angle_names, title):
         TeX names of the angles, e.g. ``[r"\\psi", r"\\theta", r"\\varphi"]``.
     title : str
         Figure title.
+    layout : {"row", "column"}
+        Panels side by side, or stacked (readable on a narrow screen).
     """
-    fig = plt.figure(figsize=(13.5, 5.0))
+    _FONT["size"] = FONTSIZE + 3 if layout == "column" else FONTSIZE
+    fig, axes = _three_panels(layout, (13.5, 5.0))
     frames = ["a", "1", "2", "b"]
     C_old = np.eye(3)
     for step in range(3):
         axis_name = seq[step]
         C_new = ELEMENTARY[axis_name](angles[step]) @ C_old   # C_{k+1,a} = C_k(a) C_{k,a}
         old, new = frames[step], frames[step + 1]
-        ax = fig.add_subplot(1, 3, step + 1, projection="3d")
+        ax = axes[step]
         _step(ax, C_old, C_new, axis_name, angles[step],
               [f"${c}_{old}$" for c in "xyz"], [f"${c}_{new}$" for c in "xyz"],
               f"${angle_names[step]}$")
         _setup_axes(ax, f"step {step + 1}: ${angle_names[step]}$ about ${axis_name}_{old}$, "
                         f"frame {old} → {new}")
         C_old = C_new
-    fig.suptitle(title, fontsize=FONTSIZE + 2, y=0.99)
-    fig.subplots_adjust(left=0.0, right=1.0, bottom=0.0, top=0.88, wspace=0.0)
+    fig.suptitle(title, fontsize=_FONT["size"] + 2, y=0.99)
+    _tight(fig, layout, 0.88)
+    _FONT["size"] = FONTSIZE
     return fig
 
 
@@ -214,7 +250,7 @@ def gimbal_lock_figure(seq, first, third, middle_regular, middle_singular, names
         state = "regular" if col == 0 else "gimbal lock"
         _setup_axes(ax, f"{state}: middle angle {np.rad2deg(middle):.0f}°, "
                         f"$n_1 \\cdot n_3 = {cosine:+.2f}$")
-        ax.legend(handles=handles, loc="lower center", fontsize=FONTSIZE - 1, frameon=False,
+        ax.legend(handles=handles, loc="lower center", fontsize=_FONT["size"] - 1, frameon=False,
                   bbox_to_anchor=(0.5, -0.04))
     fig.subplots_adjust(left=0.0, right=1.0, bottom=0.02, top=0.92, wspace=0.02)
     return fig
