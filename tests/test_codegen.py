@@ -1,10 +1,15 @@
-"""The exporter: printed kernels compute what the expressions say, and the drift check bites."""
+"""The exporter: printed kernels compute what the expressions say, the drift check bites, and
+the generated files are formatted, within 100 columns, and carry their contract as data."""
 
 from __future__ import annotations
 
+import importlib
 import importlib.util
+import inspect
 import pathlib
 import shutil
+import subprocess
+import sys
 
 import nbformat
 import numpy as np
@@ -28,7 +33,17 @@ def _module(tmp_path):
     return m
 
 
-def _load(path):
+def _load(path, monkeypatch):
+    """The module of a generated file outside the package (its loop twin imported first)."""
+    path = pathlib.Path(path)
+    loops = path.parent / "_loops" / path.name if path.parent.name != "_loops" else path
+    spec = importlib.util.spec_from_file_location("demo_generated_loops", loops)
+    twin = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(twin)
+    if loops == path:
+        return twin
+    # ``from rigidmotion._generated._loops import <name> as _loops`` finds the twin here
+    monkeypatch.setitem(sys.modules, f"rigidmotion._generated._loops.{path.stem}", twin)
     spec = importlib.util.spec_from_file_location("demo_generated", path)
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
@@ -38,16 +53,20 @@ def _load(path):
 def test_export_writes_then_matches(tmp_path, monkeypatch):
     monkeypatch.setenv("RIGIDMOTION_GENERATED_DIR", str(tmp_path))
     monkeypatch.setenv("RIGIDMOTION_EXPORT", "1")
-    assert "written" in _module(tmp_path).export()
+    assert not (tmp_path / "demo.py").exists()
+    written = _module(tmp_path).export()
+    assert (tmp_path / "demo.py").exists() and (tmp_path / "_loops" / "demo.py").exists()
     monkeypatch.delenv("RIGIDMOTION_EXPORT")
-    assert "match the committed file" in _module(tmp_path).export()
+    checked = _module(tmp_path).export()
+    assert written == "src/rigidmotion/_generated/demo.py: 1 kernels written"
+    assert checked == "src/rigidmotion/_generated/demo.py: 1 kernels match the committed file"
 
 
 def test_generated_kernel_computes_the_expression_batched(tmp_path, monkeypatch):
     monkeypatch.setenv("RIGIDMOTION_GENERATED_DIR", str(tmp_path))
     monkeypatch.setenv("RIGIDMOTION_EXPORT", "1")
     _module(tmp_path).export()
-    mod = _load(tmp_path / "demo.py")
+    mod = _load(tmp_path / "demo.py", monkeypatch)
     rng = np.random.default_rng(1)
     a, t = rng.normal(size=(2, 5, 3)), rng.normal(size=(5,))
     M, n = mod.scaled_outer(a, t, np.empty((2, 5, 3, 3)), np.empty((2, 5)))
@@ -63,7 +82,7 @@ def test_drift_is_reported_with_a_diff_and_the_command(tmp_path, monkeypatch):
     _module(tmp_path).export()
     monkeypatch.delenv("RIGIDMOTION_EXPORT")
     path = tmp_path / "demo.py"
-    path.write_text(path.read_text().replace("numpy.cos", "-numpy.cos", 1))
+    path.write_text(path.read_text().replace("= numpy.cos", "= -numpy.cos", 1))
     with pytest.raises(codegen.GeneratedCodeDrift) as err:
         _module(tmp_path).export()
     message = str(err.value)
@@ -124,7 +143,7 @@ def test_a_guarded_kernel_counts_what_it_refuses_without_a_warning(tmp_path, mon
     monkeypatch.setenv("RIGIDMOTION_EXPORT", "1")
     _guarded_module().export()
     path = tmp_path / ("guarded.py" if variant == "numpy" else "_loops/guarded.py")
-    kernel = _load(path).unit
+    kernel = _load(path, monkeypatch).unit
     rng = np.random.default_rng(3)
     q, h = rng.normal(size=(6, 4)), np.array([0.0, 1e-300, 0.5, -2.0, 3.0, 1e-9])
     u, s = np.empty((6, 4)), np.empty(6)
@@ -180,7 +199,7 @@ def test_steps_are_computed_once_and_used_by_outputs_and_guard(tmp_path, monkeyp
     source = path.read_text()
     assert source.count("n2_sum = ") == 1              # one assignment of the step
     assert "numpy.where" not in source.split("n2_sum = ")[1].split("\n")[0]
-    kernel = _load(path).longer_unit
+    kernel = _load(path, monkeypatch).longer_unit
     rng = np.random.default_rng(4)
     a, b = rng.normal(size=(7, 3)), rng.normal(size=(7, 3))
     u = np.empty((7, 3))
@@ -203,3 +222,66 @@ def test_steps_must_be_new_symbols_used_in_order():
               steps={sp.Symbol("x7"): x})
     with pytest.raises(ValueError, match="must be a new symbol"):
         m.add("k", inputs={"x": x}, outputs={"o": x}, equations="(0)", doc="K.", steps={x: 2 * x})
+
+
+GENERATED = ROOT / "src/rigidmotion/_generated"
+FILES = sorted(GENERATED.glob("[!_]*.py")) + sorted((GENERATED / "_loops").glob("[!_]*.py"))
+
+
+def test_every_generated_line_fits_in_100_columns():
+    assert len(FILES) >= 18, "the generated modules and their loop variants"
+    long = [f"{path.relative_to(ROOT)}:{n}: {len(line)} columns"
+            for path in FILES for n, line in enumerate(path.read_text().splitlines(), 1)
+            if len(line) > 100]
+    assert not long, "\n".join(long)
+
+
+@pytest.mark.parametrize("command", [["check"], ["format", "--check"]], ids=["check", "format"])
+def test_ruff_passes_on_the_generated_files_without_exceptions(command, tmp_path, monkeypatch):
+    """The committed files and a fresh export, under the repository's ruff configuration
+    (which has no per-file exception for them)."""
+    config = (ROOT / "pyproject.toml").read_text()
+    assert "_generated" not in config.split("[tool.ruff")[1], "a ruff exception for them"
+    monkeypatch.setenv("RIGIDMOTION_GENERATED_DIR", str(tmp_path))
+    monkeypatch.setenv("RIGIDMOTION_EXPORT", "1")
+    for module in (_module(tmp_path), _guarded_module(), _steps_module()):
+        module.export()
+    fresh = sorted(tmp_path.rglob("[!_]*.py"))
+    done = subprocess.run([sys.executable, "-m", "ruff", *command, "--config",
+                           str(ROOT / "pyproject.toml"), *map(str, FILES + fresh)],
+                          cwd=ROOT, capture_output=True, text=True)
+    assert done.returncode == 0, done.stdout + done.stderr
+
+
+def test_every_kernel_has_sections_signature_and_loop_twin():
+    """Each numpy kernel's signature names its parameters in order, its ``loop`` is the
+    function of the same name in the loop module, and a guarded kernel returns a count."""
+    kernels = 0
+    for path in sorted(GENERATED.glob("[!_]*.py")):
+        mod = importlib.import_module(f"rigidmotion._generated.{path.stem}")
+        loops = importlib.import_module(f"rigidmotion._generated._loops.{path.stem}")
+        assert mod.__all__ == loops.__all__, path.name
+        for name in mod.__all__:
+            kernel, kernels = getattr(mod, name), kernels + 1
+            sig = kernel.signature
+            assert set(sig) == {"inputs", "outputs", "guarded"}, name
+            outs = ["out_" + o for o in sig["outputs"]]
+            assert list(inspect.signature(kernel).parameters) == [*sig["inputs"], *outs], name
+            assert kernel.loop is getattr(loops, name), name
+            loop_params = [a + "_all" if s == () else a for a, s in sig["inputs"].items()]
+            assert list(inspect.signature(kernel.loop).parameters) == loop_params + outs, name
+            source = inspect.getsource(kernel)
+            sections = ["# inputs", "# outputs"] + (["# guard"] if sig["guarded"] else [])
+            assert all(s in source for s in sections), name
+            # called on a batch of two items of its shapes: a count, or its out arrays
+            args = [np.full((2, *s), 0.5) for s in sig["inputs"].values()]
+            out = [np.empty((2, *s)) for s in sig["outputs"].values()]
+            with np.errstate(all="ignore"):
+                result = kernel(*args, *out)
+            if sig["guarded"]:
+                assert isinstance(result, (int, np.integer)) and 0 <= result <= 2, name
+            else:
+                result = result if isinstance(result, tuple) else (result,)
+                assert len(result) == len(out) and all(
+                    r is o for r, o in zip(result, out, strict=True)), name
+    assert kernels >= 60

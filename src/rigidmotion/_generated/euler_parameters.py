@@ -2,121 +2,160 @@
 # Regenerate with `make export` after changing the notebook.
 """Euler parameters and the direction cosine matrix (notes §2.5.4).
 
-Kernels derived in book/euler_parameters.ipynb. Each takes float arrays whose trailing
-dimensions are given in its ``signature`` and whose leading dimensions broadcast,
-and writes every output component into the preallocated ``out`` arrays. It returns
-them, or, if its signature says it is guarded, the number of items it refused. The
-public, validated functions that call these kernels live in the modules of
-:mod:`rigidmotion`.
+Kernels derived in book/euler_parameters.ipynb. Each takes float arrays whose trailing dimensions
+are given in its ``signature`` and whose leading dimensions broadcast, and writes every output
+component into the preallocated ``out`` arrays. A kernel whose signature says it is not guarded
+returns its ``out`` arrays; a guarded one returns the number of items its guard refused (0: every
+output is written). Each kernel's ``loop`` is its twin in
+``rigidmotion._generated._loops.euler_parameters``. The public, validated functions that call these
+kernels live in the modules of :mod:`rigidmotion`.
 """
 
 import numpy
 
-__all__ = ["rotation_matrix_from_quat", "dcm_from_quat", "quat_from_dcm", "quat_from_rotation_matrix", "rotvec_from_rotation_matrix", "quat_from_dcm_and_det", "quat_from_rotation_matrix_and_det", "rotvec_from_rotation_matrix_and_det", "quat_from_dcm_pivots", "quat_from_dcm_branch0", "quat_from_dcm_branch1", "quat_from_dcm_branch2", "quat_from_dcm_branch3"]
+from rigidmotion._generated._loops import euler_parameters as _loops
+
+__all__ = [
+    "rotation_matrix_from_quat",
+    "dcm_from_quat",
+    "quat_from_dcm",
+    "quat_from_rotation_matrix",
+    "rotvec_from_rotation_matrix",
+    "quat_from_dcm_and_det",
+    "quat_from_rotation_matrix_and_det",
+    "rotvec_from_rotation_matrix_and_det",
+    "quat_from_dcm_pivots",
+    "quat_from_dcm_branch0",
+    "quat_from_dcm_branch1",
+    "quat_from_dcm_branch2",
+    "quat_from_dcm_branch3",
+]
 
 
 def rotation_matrix_from_quat(q, out_R):
-    """Active rotation matrix R_ba(q/|q|) of a non-zero quaternion q = [q0, q1, q2, q3]. Notes eq. (2.86).
+    """Active rotation matrix R_ba(q/|q|) of a non-zero quaternion q = [q0, q1, q2, q3]. Notes eq.
+    (2.86).
 
     q : array, shape (..., 4)
     out_R : array, shape (..., 3, 3)
 
-    Guard: (q_0**2 + q_1**2 + q_2**2 + q_3**2 >= 1.0e-280) & (q_0**2 + q_1**2 + q_2**2 + q_3**2 <= 1.0e+290) (false for a NaN or an infinity in any input)
-    Returns the number of items where the guard fails (0: every output
-    is written; otherwise the outputs are not valid).
+    Guard: (q_0**2 + q_1**2 + q_2**2 + q_3**2 >= 1.0e-280) & (q_0**2 + q_1**2 + q_2**2 + q_3**2 <=
+    1.0e+290) (false for a NaN or an infinity in any input)
+    Returns the number of items where the guard fails (0: every output is written; otherwise the
+    outputs are not valid).
     """
+    # inputs
     q_0 = q[..., 0]
     q_1 = q[..., 1]
     q_2 = q[..., 2]
     q_3 = q[..., 3]
+    # guard
     with numpy.errstate(over="ignore", invalid="ignore"):
         x0 = q_2**2
         x2 = q_3**2
         x4 = q_1**2
         x5 = q_0**2 + x0 + x2 + x4
-        _valid = numpy.logical_and(numpy.greater_equal(x5, 1.0e-280), numpy.less_equal(x5, 1.0e+290))
+        _valid = numpy.logical_and(numpy.greater_equal(x5, 1.0e-280), numpy.less_equal(x5, 1.0e290))
     _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
-    x1 = 2*x0
-    x3 = 2*x2
-    x6 = 1/(x5)
-    x7 = 2*q_0
-    x8 = q_3*x7
-    x9 = q_2*x7
-    x10 = 2*q_1
-    x11 = 2*x4
-    x12 = q_1*x7
-    out_R[..., 0, 0] = x6*(-x1 - x3) + 1
-    out_R[..., 0, 1] = x6*(2*q_1*q_2 - x8)
-    out_R[..., 0, 2] = x6*(q_3*x10 + x9)
-    out_R[..., 1, 0] = x6*(q_2*x10 + x8)
-    out_R[..., 1, 1] = x6*(-x11 - x3) + 1
-    out_R[..., 1, 2] = x6*(2*q_2*q_3 - x12)
-    out_R[..., 2, 0] = x6*(2*q_1*q_3 - x9)
-    out_R[..., 2, 1] = x6*(2*q_2*q_3 + x12)
-    out_R[..., 2, 2] = x6*(-x1 - x11) + 1
+    # common subexpressions
+    x1 = 2 * x0
+    x3 = 2 * x2
+    x6 = 1 / (x5)
+    x7 = 2 * q_0
+    x8 = q_3 * x7
+    x9 = q_2 * x7
+    x10 = 2 * q_1
+    x11 = 2 * x4
+    x12 = q_1 * x7
+    # outputs
+    out_R[..., 0, 0] = x6 * (-x1 - x3) + 1
+    out_R[..., 0, 1] = x6 * (2 * q_1 * q_2 - x8)
+    out_R[..., 0, 2] = x6 * (q_3 * x10 + x9)
+    out_R[..., 1, 0] = x6 * (q_2 * x10 + x8)
+    out_R[..., 1, 1] = x6 * (-x11 - x3) + 1
+    out_R[..., 1, 2] = x6 * (2 * q_2 * q_3 - x12)
+    out_R[..., 2, 0] = x6 * (2 * q_1 * q_3 - x9)
+    out_R[..., 2, 1] = x6 * (2 * q_2 * q_3 + x12)
+    out_R[..., 2, 2] = x6 * (-x1 - x11) + 1
     return 0
 
-rotation_matrix_from_quat.signature = {"inputs": {"q": (4,)}, "outputs": {"R": (3, 3)}, "guarded": True}
+
+rotation_matrix_from_quat.signature = {
+    "inputs": {"q": (4,)},
+    "outputs": {"R": (3, 3)},
+    "guarded": True,
+}
+rotation_matrix_from_quat.loop = _loops.rotation_matrix_from_quat
 
 
 def dcm_from_quat(q, out_C):
-    """Direction cosine matrix C_ba(q/|q|) = R_ba(q/|q|)^T of a non-zero quaternion. Notes eq. (2.87).
+    """Direction cosine matrix C_ba(q/|q|) = R_ba(q/|q|)^T of a non-zero quaternion. Notes eq.
+    (2.87).
 
     q : array, shape (..., 4)
     out_C : array, shape (..., 3, 3)
 
-    Guard: (q_0**2 + q_1**2 + q_2**2 + q_3**2 >= 1.0e-280) & (q_0**2 + q_1**2 + q_2**2 + q_3**2 <= 1.0e+290) (false for a NaN or an infinity in any input)
-    Returns the number of items where the guard fails (0: every output
-    is written; otherwise the outputs are not valid).
+    Guard: (q_0**2 + q_1**2 + q_2**2 + q_3**2 >= 1.0e-280) & (q_0**2 + q_1**2 + q_2**2 + q_3**2 <=
+    1.0e+290) (false for a NaN or an infinity in any input)
+    Returns the number of items where the guard fails (0: every output is written; otherwise the
+    outputs are not valid).
     """
+    # inputs
     q_0 = q[..., 0]
     q_1 = q[..., 1]
     q_2 = q[..., 2]
     q_3 = q[..., 3]
+    # guard
     with numpy.errstate(over="ignore", invalid="ignore"):
         x0 = q_2**2
         x2 = q_3**2
         x4 = q_1**2
         x5 = q_0**2 + x0 + x2 + x4
-        _valid = numpy.logical_and(numpy.greater_equal(x5, 1.0e-280), numpy.less_equal(x5, 1.0e+290))
+        _valid = numpy.logical_and(numpy.greater_equal(x5, 1.0e-280), numpy.less_equal(x5, 1.0e290))
     _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
-    x1 = 2*x0
-    x3 = 2*x2
-    x6 = 1/(x5)
-    x7 = 2*q_0
-    x8 = q_3*x7
-    x9 = 2*q_1
-    x10 = q_2*x7
-    x11 = 2*x4
-    x12 = q_1*x7
-    out_C[..., 0, 0] = x6*(-x1 - x3) + 1
-    out_C[..., 0, 1] = x6*(q_2*x9 + x8)
-    out_C[..., 0, 2] = x6*(2*q_1*q_3 - x10)
-    out_C[..., 1, 0] = x6*(2*q_1*q_2 - x8)
-    out_C[..., 1, 1] = x6*(-x11 - x3) + 1
-    out_C[..., 1, 2] = x6*(2*q_2*q_3 + x12)
-    out_C[..., 2, 0] = x6*(q_3*x9 + x10)
-    out_C[..., 2, 1] = x6*(2*q_2*q_3 - x12)
-    out_C[..., 2, 2] = x6*(-x1 - x11) + 1
+    # common subexpressions
+    x1 = 2 * x0
+    x3 = 2 * x2
+    x6 = 1 / (x5)
+    x7 = 2 * q_0
+    x8 = q_3 * x7
+    x9 = 2 * q_1
+    x10 = q_2 * x7
+    x11 = 2 * x4
+    x12 = q_1 * x7
+    # outputs
+    out_C[..., 0, 0] = x6 * (-x1 - x3) + 1
+    out_C[..., 0, 1] = x6 * (q_2 * x9 + x8)
+    out_C[..., 0, 2] = x6 * (2 * q_1 * q_3 - x10)
+    out_C[..., 1, 0] = x6 * (2 * q_1 * q_2 - x8)
+    out_C[..., 1, 1] = x6 * (-x11 - x3) + 1
+    out_C[..., 1, 2] = x6 * (2 * q_2 * q_3 + x12)
+    out_C[..., 2, 0] = x6 * (q_3 * x9 + x10)
+    out_C[..., 2, 1] = x6 * (2 * q_2 * q_3 - x12)
+    out_C[..., 2, 2] = x6 * (-x1 - x11) + 1
     return 0
 
+
 dcm_from_quat.signature = {"inputs": {"q": (4,)}, "outputs": {"C": (3, 3)}, "guarded": True}
+dcm_from_quat.loop = _loops.dcm_from_quat
 
 
 def quat_from_dcm(C, out_q):
-    """Unit quaternion (w >= 0) of C by the column of K(C) of the largest pivot. Notes eq. (2.91)-(2.96).
+    """Unit quaternion (w >= 0) of C by the column of K(C) of the largest pivot. Notes eq.
+    (2.91)-(2.96).
 
     C : array, shape (..., 3, 3)
     out_q : array, shape (..., 4)
 
     Guard: the sum of the inputs is finite, and (n_sq >= 1.0e-280) & (n_sq <= 1.0e+290)
-    Returns the number of items where the guard fails (0: every output
-    is written; otherwise the outputs are not valid).
+    Returns the number of items where the guard fails (0: every output is written; otherwise the
+    outputs are not valid).
     """
+    # inputs
     C_00 = C[..., 0, 0]
     C_01 = C[..., 0, 1]
     C_02 = C[..., 0, 2]
@@ -126,6 +165,7 @@ def quat_from_dcm(C, out_q):
     C_20 = C[..., 2, 0]
     C_21 = C[..., 2, 1]
     C_22 = C[..., 2, 2]
+    # guard
     with numpy.errstate(over="ignore", invalid="ignore"):
         x0 = C_00 + C_11
         x1 = C_22 + x0
@@ -134,7 +174,10 @@ def quat_from_dcm(C, out_q):
         x4 = C_00 - C_11
         x5 = C_22 + x4
         x6 = -C_00 + C_11 + C_22
-        x7 = numpy.logical_and(numpy.logical_and(numpy.greater_equal(x1, -x3), numpy.greater_equal(x1, -x5)), numpy.greater_equal(x1, -x6))
+        x7 = numpy.logical_and(
+            numpy.logical_and(numpy.greater_equal(x1, -x3), numpy.greater_equal(x1, -x5)),
+            numpy.greater_equal(x1, -x6),
+        )
         x8 = C_12 - C_21
         x9 = numpy.logical_and(numpy.less_equal(x6, x3), numpy.less_equal(x6, x5))
         x10 = -C_02 + C_20
@@ -149,30 +192,39 @@ def quat_from_dcm(C, out_q):
         n_3 = numpy.where(x7, x12, numpy.where(x9, x14, numpy.where(x11, x15, 1 - x3)))
         nv_sq = n_1**2 + n_2**2 + n_3**2
         n_sq = n_0**2 + nv_sq
-        _valid = numpy.logical_and(numpy.isfinite(C_00 + C_01 + C_02 + C_10 + C_11 + C_12 + C_20 + C_21 + C_22), numpy.logical_and(numpy.greater_equal(n_sq, 1.0e-280), numpy.less_equal(n_sq, 1.0e+290)))
+        _valid = numpy.logical_and(
+            numpy.isfinite(C_00 + C_01 + C_02 + C_10 + C_11 + C_12 + C_20 + C_21 + C_22),
+            numpy.logical_and(numpy.greater_equal(n_sq, 1.0e-280), numpy.less_equal(n_sq, 1.0e290)),
+        )
     _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
-    x16 = numpy.where(numpy.less(n_0, 0), -1, 1)/numpy.sqrt(n_sq)
-    out_q[..., 0] = n_0*x16
-    out_q[..., 1] = n_1*x16
-    out_q[..., 2] = n_2*x16
-    out_q[..., 3] = n_3*x16
+    # steps and common subexpressions
+    x16 = numpy.where(numpy.less(n_0, 0), -1, 1) / numpy.sqrt(n_sq)
+    # outputs
+    out_q[..., 0] = n_0 * x16
+    out_q[..., 1] = n_1 * x16
+    out_q[..., 2] = n_2 * x16
+    out_q[..., 3] = n_3 * x16
     return 0
 
+
 quat_from_dcm.signature = {"inputs": {"C": (3, 3)}, "outputs": {"q": (4,)}, "guarded": True}
+quat_from_dcm.loop = _loops.quat_from_dcm
 
 
 def quat_from_rotation_matrix(R, out_q):
-    """Unit quaternion (w >= 0) of an active R = C^T by the column of K of the largest pivot. Notes eq. (2.91)-(2.96).
+    """Unit quaternion (w >= 0) of an active R = C^T by the column of K of the largest pivot. Notes
+    eq. (2.91)-(2.96).
 
     R : array, shape (..., 3, 3)
     out_q : array, shape (..., 4)
 
     Guard: the sum of the inputs is finite, and (n_sq >= 1.0e-280) & (n_sq <= 1.0e+290)
-    Returns the number of items where the guard fails (0: every output
-    is written; otherwise the outputs are not valid).
+    Returns the number of items where the guard fails (0: every output is written; otherwise the
+    outputs are not valid).
     """
+    # inputs
     R_00 = R[..., 0, 0]
     R_01 = R[..., 0, 1]
     R_02 = R[..., 0, 2]
@@ -182,6 +234,7 @@ def quat_from_rotation_matrix(R, out_q):
     R_20 = R[..., 2, 0]
     R_21 = R[..., 2, 1]
     R_22 = R[..., 2, 2]
+    # guard
     with numpy.errstate(over="ignore", invalid="ignore"):
         x0 = R_00 + R_11
         x1 = R_22 + x0
@@ -190,7 +243,10 @@ def quat_from_rotation_matrix(R, out_q):
         x4 = R_00 - R_11
         x5 = R_22 + x4
         x6 = -R_00 + R_11 + R_22
-        x7 = numpy.logical_and(numpy.logical_and(numpy.greater_equal(x1, -x3), numpy.greater_equal(x1, -x5)), numpy.greater_equal(x1, -x6))
+        x7 = numpy.logical_and(
+            numpy.logical_and(numpy.greater_equal(x1, -x3), numpy.greater_equal(x1, -x5)),
+            numpy.greater_equal(x1, -x6),
+        )
         x8 = -R_12 + R_21
         x9 = numpy.logical_and(numpy.less_equal(x6, x3), numpy.less_equal(x6, x5))
         x10 = R_02 - R_20
@@ -205,30 +261,43 @@ def quat_from_rotation_matrix(R, out_q):
         n_3 = numpy.where(x7, x12, numpy.where(x9, x14, numpy.where(x11, x15, 1 - x3)))
         nv_sq = n_1**2 + n_2**2 + n_3**2
         n_sq = n_0**2 + nv_sq
-        _valid = numpy.logical_and(numpy.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22), numpy.logical_and(numpy.greater_equal(n_sq, 1.0e-280), numpy.less_equal(n_sq, 1.0e+290)))
+        _valid = numpy.logical_and(
+            numpy.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22),
+            numpy.logical_and(numpy.greater_equal(n_sq, 1.0e-280), numpy.less_equal(n_sq, 1.0e290)),
+        )
     _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
-    x16 = numpy.where(numpy.less(n_0, 0), -1, 1)/numpy.sqrt(n_sq)
-    out_q[..., 0] = n_0*x16
-    out_q[..., 1] = n_1*x16
-    out_q[..., 2] = n_2*x16
-    out_q[..., 3] = n_3*x16
+    # steps and common subexpressions
+    x16 = numpy.where(numpy.less(n_0, 0), -1, 1) / numpy.sqrt(n_sq)
+    # outputs
+    out_q[..., 0] = n_0 * x16
+    out_q[..., 1] = n_1 * x16
+    out_q[..., 2] = n_2 * x16
+    out_q[..., 3] = n_3 * x16
     return 0
 
-quat_from_rotation_matrix.signature = {"inputs": {"R": (3, 3)}, "outputs": {"q": (4,)}, "guarded": True}
+
+quat_from_rotation_matrix.signature = {
+    "inputs": {"R": (3, 3)},
+    "outputs": {"q": (4,)},
+    "guarded": True,
+}
+quat_from_rotation_matrix.loop = _loops.quat_from_rotation_matrix
 
 
 def rotvec_from_rotation_matrix(R, out_r):
-    """Rotation vector (angle in [0, pi]) of an active R from the column of K of the largest pivot. Notes eq. (2.91)-(2.96).
+    """Rotation vector (angle in [0, pi]) of an active R from the column of K of the largest pivot.
+    Notes eq. (2.91)-(2.96).
 
     R : array, shape (..., 3, 3)
     out_r : array, shape (..., 3)
 
     Guard: the sum of the inputs is finite, and (n_sq >= 1.0e-280) & (n_sq <= 1.0e+290)
-    Returns the number of items where the guard fails (0: every output
-    is written; otherwise the outputs are not valid).
+    Returns the number of items where the guard fails (0: every output is written; otherwise the
+    outputs are not valid).
     """
+    # inputs
     R_00 = R[..., 0, 0]
     R_01 = R[..., 0, 1]
     R_02 = R[..., 0, 2]
@@ -238,6 +307,7 @@ def rotvec_from_rotation_matrix(R, out_r):
     R_20 = R[..., 2, 0]
     R_21 = R[..., 2, 1]
     R_22 = R[..., 2, 2]
+    # guard
     with numpy.errstate(over="ignore", invalid="ignore"):
         x0 = R_00 + R_11
         x1 = R_22 + x0
@@ -246,7 +316,10 @@ def rotvec_from_rotation_matrix(R, out_r):
         x4 = R_00 - R_11
         x5 = R_22 + x4
         x6 = -R_00 + R_11 + R_22
-        x7 = numpy.logical_and(numpy.logical_and(numpy.greater_equal(x1, -x3), numpy.greater_equal(x1, -x5)), numpy.greater_equal(x1, -x6))
+        x7 = numpy.logical_and(
+            numpy.logical_and(numpy.greater_equal(x1, -x3), numpy.greater_equal(x1, -x5)),
+            numpy.greater_equal(x1, -x6),
+        )
         x8 = -R_12 + R_21
         x9 = numpy.logical_and(numpy.less_equal(x6, x3), numpy.less_equal(x6, x5))
         x10 = R_02 - R_20
@@ -261,23 +334,34 @@ def rotvec_from_rotation_matrix(R, out_r):
         n_3 = numpy.where(x7, x12, numpy.where(x9, x14, numpy.where(x11, x15, 1 - x3)))
         nv_sq = n_1**2 + n_2**2 + n_3**2
         n_sq = n_0**2 + nv_sq
-        _valid = numpy.logical_and(numpy.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22), numpy.logical_and(numpy.greater_equal(n_sq, 1.0e-280), numpy.less_equal(n_sq, 1.0e+290)))
+        _valid = numpy.logical_and(
+            numpy.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22),
+            numpy.logical_and(numpy.greater_equal(n_sq, 1.0e-280), numpy.less_equal(n_sq, 1.0e290)),
+        )
     _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
+    # steps and common subexpressions
     x16 = abs(n_0)
     x17 = numpy.greater(nv_sq, 0)
     nv = numpy.sqrt(nv_sq)
     h = numpy.arctan2(nv, x16)
     f_num = numpy.where(x17, h, 1)
     f_den = numpy.where(x17, nv, x16)
-    x18 = 2*f_num*numpy.where(numpy.less(n_0, 0), -1, 1)/f_den
-    out_r[..., 0] = n_1*x18
-    out_r[..., 1] = n_2*x18
-    out_r[..., 2] = n_3*x18
+    x18 = 2 * f_num * numpy.where(numpy.less(n_0, 0), -1, 1) / f_den
+    # outputs
+    out_r[..., 0] = n_1 * x18
+    out_r[..., 1] = n_2 * x18
+    out_r[..., 2] = n_3 * x18
     return 0
 
-rotvec_from_rotation_matrix.signature = {"inputs": {"R": (3, 3)}, "outputs": {"r": (3,)}, "guarded": True}
+
+rotvec_from_rotation_matrix.signature = {
+    "inputs": {"R": (3, 3)},
+    "outputs": {"r": (3,)},
+    "guarded": True,
+}
+rotvec_from_rotation_matrix.loop = _loops.rotvec_from_rotation_matrix
 
 
 def quat_from_dcm_and_det(C, out_q, out_d):
@@ -288,9 +372,10 @@ def quat_from_dcm_and_det(C, out_q, out_d):
     out_d : array, shape (...)
 
     Guard: the sum of the inputs is finite, and (n_sq >= 1.0e-280) & (n_sq <= 1.0e+290)
-    Returns the number of items where the guard fails (0: every output
-    is written; otherwise the outputs are not valid).
+    Returns the number of items where the guard fails (0: every output is written; otherwise the
+    outputs are not valid).
     """
+    # inputs
     C_00 = C[..., 0, 0]
     C_01 = C[..., 0, 1]
     C_02 = C[..., 0, 2]
@@ -300,6 +385,7 @@ def quat_from_dcm_and_det(C, out_q, out_d):
     C_20 = C[..., 2, 0]
     C_21 = C[..., 2, 1]
     C_22 = C[..., 2, 2]
+    # guard
     with numpy.errstate(over="ignore", invalid="ignore"):
         x0 = C_00 + C_11
         x1 = C_22 + x0
@@ -308,7 +394,10 @@ def quat_from_dcm_and_det(C, out_q, out_d):
         x4 = C_00 - C_11
         x5 = C_22 + x4
         x6 = -C_00 + C_11 + C_22
-        x7 = numpy.logical_and(numpy.logical_and(numpy.greater_equal(x1, -x3), numpy.greater_equal(x1, -x5)), numpy.greater_equal(x1, -x6))
+        x7 = numpy.logical_and(
+            numpy.logical_and(numpy.greater_equal(x1, -x3), numpy.greater_equal(x1, -x5)),
+            numpy.greater_equal(x1, -x6),
+        )
         x8 = C_12 - C_21
         x9 = numpy.logical_and(numpy.less_equal(x6, x3), numpy.less_equal(x6, x5))
         x10 = -C_02 + C_20
@@ -323,33 +412,50 @@ def quat_from_dcm_and_det(C, out_q, out_d):
         n_3 = numpy.where(x7, x12, numpy.where(x9, x14, numpy.where(x11, x15, 1 - x3)))
         nv_sq = n_1**2 + n_2**2 + n_3**2
         n_sq = n_0**2 + nv_sq
-        _valid = numpy.logical_and(numpy.isfinite(C_00 + C_01 + C_02 + C_10 + C_11 + C_12 + C_20 + C_21 + C_22), numpy.logical_and(numpy.greater_equal(n_sq, 1.0e-280), numpy.less_equal(n_sq, 1.0e+290)))
+        _valid = numpy.logical_and(
+            numpy.isfinite(C_00 + C_01 + C_02 + C_10 + C_11 + C_12 + C_20 + C_21 + C_22),
+            numpy.logical_and(numpy.greater_equal(n_sq, 1.0e-280), numpy.less_equal(n_sq, 1.0e290)),
+        )
     _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
-    x16 = numpy.where(numpy.less(n_0, 0), -1, 1)/numpy.sqrt(n_sq)
-    det_C = C_20*(C_01*C_12 - C_02*C_11) + C_21*(-C_00*C_12 + C_02*C_10) + C_22*(C_00*C_11 - C_01*C_10)
-    out_q[..., 0] = n_0*x16
-    out_q[..., 1] = n_1*x16
-    out_q[..., 2] = n_2*x16
-    out_q[..., 3] = n_3*x16
+    # steps and common subexpressions
+    x16 = numpy.where(numpy.less(n_0, 0), -1, 1) / numpy.sqrt(n_sq)
+    det_C = (
+        C_20 * (C_01 * C_12 - C_02 * C_11)
+        + C_21 * (-C_00 * C_12 + C_02 * C_10)
+        + C_22 * (C_00 * C_11 - C_01 * C_10)
+    )
+    # outputs
+    out_q[..., 0] = n_0 * x16
+    out_q[..., 1] = n_1 * x16
+    out_q[..., 2] = n_2 * x16
+    out_q[..., 3] = n_3 * x16
     out_d[...] = det_C
     return 0
 
-quat_from_dcm_and_det.signature = {"inputs": {"C": (3, 3)}, "outputs": {"q": (4,), "d": ()}, "guarded": True}
+
+quat_from_dcm_and_det.signature = {
+    "inputs": {"C": (3, 3)},
+    "outputs": {"q": (4,), "d": ()},
+    "guarded": True,
+}
+quat_from_dcm_and_det.loop = _loops.quat_from_dcm_and_det
 
 
 def quat_from_rotation_matrix_and_det(R, out_q, out_d):
-    """quat_from_rotation_matrix, and det R for the window (ep-det-window). Notes eq. (2.18), (2.91)-(2.96).
+    """quat_from_rotation_matrix, and det R for the window (ep-det-window). Notes eq. (2.18),
+    (2.91)-(2.96).
 
     R : array, shape (..., 3, 3)
     out_q : array, shape (..., 4)
     out_d : array, shape (...)
 
     Guard: the sum of the inputs is finite, and (n_sq >= 1.0e-280) & (n_sq <= 1.0e+290)
-    Returns the number of items where the guard fails (0: every output
-    is written; otherwise the outputs are not valid).
+    Returns the number of items where the guard fails (0: every output is written; otherwise the
+    outputs are not valid).
     """
+    # inputs
     R_00 = R[..., 0, 0]
     R_01 = R[..., 0, 1]
     R_02 = R[..., 0, 2]
@@ -359,6 +465,7 @@ def quat_from_rotation_matrix_and_det(R, out_q, out_d):
     R_20 = R[..., 2, 0]
     R_21 = R[..., 2, 1]
     R_22 = R[..., 2, 2]
+    # guard
     with numpy.errstate(over="ignore", invalid="ignore"):
         x0 = R_00 + R_11
         x1 = R_22 + x0
@@ -367,7 +474,10 @@ def quat_from_rotation_matrix_and_det(R, out_q, out_d):
         x4 = R_00 - R_11
         x5 = R_22 + x4
         x6 = -R_00 + R_11 + R_22
-        x7 = numpy.logical_and(numpy.logical_and(numpy.greater_equal(x1, -x3), numpy.greater_equal(x1, -x5)), numpy.greater_equal(x1, -x6))
+        x7 = numpy.logical_and(
+            numpy.logical_and(numpy.greater_equal(x1, -x3), numpy.greater_equal(x1, -x5)),
+            numpy.greater_equal(x1, -x6),
+        )
         x8 = -R_12 + R_21
         x9 = numpy.logical_and(numpy.less_equal(x6, x3), numpy.less_equal(x6, x5))
         x10 = R_02 - R_20
@@ -382,33 +492,50 @@ def quat_from_rotation_matrix_and_det(R, out_q, out_d):
         n_3 = numpy.where(x7, x12, numpy.where(x9, x14, numpy.where(x11, x15, 1 - x3)))
         nv_sq = n_1**2 + n_2**2 + n_3**2
         n_sq = n_0**2 + nv_sq
-        _valid = numpy.logical_and(numpy.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22), numpy.logical_and(numpy.greater_equal(n_sq, 1.0e-280), numpy.less_equal(n_sq, 1.0e+290)))
+        _valid = numpy.logical_and(
+            numpy.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22),
+            numpy.logical_and(numpy.greater_equal(n_sq, 1.0e-280), numpy.less_equal(n_sq, 1.0e290)),
+        )
     _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
-    x16 = numpy.where(numpy.less(n_0, 0), -1, 1)/numpy.sqrt(n_sq)
-    det_C = R_20*(R_01*R_12 - R_02*R_11) + R_21*(-R_00*R_12 + R_02*R_10) + R_22*(R_00*R_11 - R_01*R_10)
-    out_q[..., 0] = n_0*x16
-    out_q[..., 1] = n_1*x16
-    out_q[..., 2] = n_2*x16
-    out_q[..., 3] = n_3*x16
+    # steps and common subexpressions
+    x16 = numpy.where(numpy.less(n_0, 0), -1, 1) / numpy.sqrt(n_sq)
+    det_C = (
+        R_20 * (R_01 * R_12 - R_02 * R_11)
+        + R_21 * (-R_00 * R_12 + R_02 * R_10)
+        + R_22 * (R_00 * R_11 - R_01 * R_10)
+    )
+    # outputs
+    out_q[..., 0] = n_0 * x16
+    out_q[..., 1] = n_1 * x16
+    out_q[..., 2] = n_2 * x16
+    out_q[..., 3] = n_3 * x16
     out_d[...] = det_C
     return 0
 
-quat_from_rotation_matrix_and_det.signature = {"inputs": {"R": (3, 3)}, "outputs": {"q": (4,), "d": ()}, "guarded": True}
+
+quat_from_rotation_matrix_and_det.signature = {
+    "inputs": {"R": (3, 3)},
+    "outputs": {"q": (4,), "d": ()},
+    "guarded": True,
+}
+quat_from_rotation_matrix_and_det.loop = _loops.quat_from_rotation_matrix_and_det
 
 
 def rotvec_from_rotation_matrix_and_det(R, out_r, out_d):
-    """rotvec_from_rotation_matrix, and det R for the window (ep-det-window). Notes eq. (2.18), (2.91)-(2.96).
+    """rotvec_from_rotation_matrix, and det R for the window (ep-det-window). Notes eq. (2.18),
+    (2.91)-(2.96).
 
     R : array, shape (..., 3, 3)
     out_r : array, shape (..., 3)
     out_d : array, shape (...)
 
     Guard: the sum of the inputs is finite, and (n_sq >= 1.0e-280) & (n_sq <= 1.0e+290)
-    Returns the number of items where the guard fails (0: every output
-    is written; otherwise the outputs are not valid).
+    Returns the number of items where the guard fails (0: every output is written; otherwise the
+    outputs are not valid).
     """
+    # inputs
     R_00 = R[..., 0, 0]
     R_01 = R[..., 0, 1]
     R_02 = R[..., 0, 2]
@@ -418,6 +545,7 @@ def rotvec_from_rotation_matrix_and_det(R, out_r, out_d):
     R_20 = R[..., 2, 0]
     R_21 = R[..., 2, 1]
     R_22 = R[..., 2, 2]
+    # guard
     with numpy.errstate(over="ignore", invalid="ignore"):
         x0 = R_00 + R_11
         x1 = R_22 + x0
@@ -426,7 +554,10 @@ def rotvec_from_rotation_matrix_and_det(R, out_r, out_d):
         x4 = R_00 - R_11
         x5 = R_22 + x4
         x6 = -R_00 + R_11 + R_22
-        x7 = numpy.logical_and(numpy.logical_and(numpy.greater_equal(x1, -x3), numpy.greater_equal(x1, -x5)), numpy.greater_equal(x1, -x6))
+        x7 = numpy.logical_and(
+            numpy.logical_and(numpy.greater_equal(x1, -x3), numpy.greater_equal(x1, -x5)),
+            numpy.greater_equal(x1, -x6),
+        )
         x8 = -R_12 + R_21
         x9 = numpy.logical_and(numpy.less_equal(x6, x3), numpy.less_equal(x6, x5))
         x10 = R_02 - R_20
@@ -441,25 +572,40 @@ def rotvec_from_rotation_matrix_and_det(R, out_r, out_d):
         n_3 = numpy.where(x7, x12, numpy.where(x9, x14, numpy.where(x11, x15, 1 - x3)))
         nv_sq = n_1**2 + n_2**2 + n_3**2
         n_sq = n_0**2 + nv_sq
-        _valid = numpy.logical_and(numpy.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22), numpy.logical_and(numpy.greater_equal(n_sq, 1.0e-280), numpy.less_equal(n_sq, 1.0e+290)))
+        _valid = numpy.logical_and(
+            numpy.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22),
+            numpy.logical_and(numpy.greater_equal(n_sq, 1.0e-280), numpy.less_equal(n_sq, 1.0e290)),
+        )
     _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
+    # steps and common subexpressions
     x16 = abs(n_0)
     x17 = numpy.greater(nv_sq, 0)
     nv = numpy.sqrt(nv_sq)
     h = numpy.arctan2(nv, x16)
     f_num = numpy.where(x17, h, 1)
     f_den = numpy.where(x17, nv, x16)
-    x18 = 2*f_num*numpy.where(numpy.less(n_0, 0), -1, 1)/f_den
-    det_C = R_20*(R_01*R_12 - R_02*R_11) + R_21*(-R_00*R_12 + R_02*R_10) + R_22*(R_00*R_11 - R_01*R_10)
-    out_r[..., 0] = n_1*x18
-    out_r[..., 1] = n_2*x18
-    out_r[..., 2] = n_3*x18
+    x18 = 2 * f_num * numpy.where(numpy.less(n_0, 0), -1, 1) / f_den
+    det_C = (
+        R_20 * (R_01 * R_12 - R_02 * R_11)
+        + R_21 * (-R_00 * R_12 + R_02 * R_10)
+        + R_22 * (R_00 * R_11 - R_01 * R_10)
+    )
+    # outputs
+    out_r[..., 0] = n_1 * x18
+    out_r[..., 1] = n_2 * x18
+    out_r[..., 2] = n_3 * x18
     out_d[...] = det_C
     return 0
 
-rotvec_from_rotation_matrix_and_det.signature = {"inputs": {"R": (3, 3)}, "outputs": {"r": (3,), "d": ()}, "guarded": True}
+
+rotvec_from_rotation_matrix_and_det.signature = {
+    "inputs": {"R": (3, 3)},
+    "outputs": {"r": (3,), "d": ()},
+    "guarded": True,
+}
+rotvec_from_rotation_matrix_and_det.loop = _loops.rotvec_from_rotation_matrix_and_det
 
 
 def quat_from_dcm_pivots(C, out_t):
@@ -468,26 +614,25 @@ def quat_from_dcm_pivots(C, out_t):
     C : array, shape (..., 3, 3)
     out_t : array, shape (..., 4)
     """
+    # inputs
     C_00 = C[..., 0, 0]
-    C_01 = C[..., 0, 1]
-    C_02 = C[..., 0, 2]
-    C_10 = C[..., 1, 0]
     C_11 = C[..., 1, 1]
-    C_12 = C[..., 1, 2]
-    C_20 = C[..., 2, 0]
-    C_21 = C[..., 2, 1]
     C_22 = C[..., 2, 2]
+    # common subexpressions
     x0 = C_00 + 1
     x1 = -C_11
     x2 = -C_22
     x3 = C_00 - 1
+    # outputs
     out_t[..., 0] = C_11 + C_22 + x0
     out_t[..., 1] = x0 + x1 + x2
     out_t[..., 2] = -C_22 - x1 - x3
     out_t[..., 3] = -C_11 - x2 - x3
     return out_t
 
+
 quat_from_dcm_pivots.signature = {"inputs": {"C": (3, 3)}, "outputs": {"t": (4,)}, "guarded": False}
+quat_from_dcm_pivots.loop = _loops.quat_from_dcm_pivots
 
 
 def quat_from_dcm_branch0(C, out_q):
@@ -496,6 +641,7 @@ def quat_from_dcm_branch0(C, out_q):
     C : array, shape (..., 3, 3)
     out_q : array, shape (..., 4)
     """
+    # inputs
     C_00 = C[..., 0, 0]
     C_01 = C[..., 0, 1]
     C_02 = C[..., 0, 2]
@@ -505,15 +651,23 @@ def quat_from_dcm_branch0(C, out_q):
     C_20 = C[..., 2, 0]
     C_21 = C[..., 2, 1]
     C_22 = C[..., 2, 2]
+    # common subexpressions
     x0 = numpy.sqrt(C_00 + C_11 + C_22 + 1)
-    x1 = (1/2)/x0
-    out_q[..., 0] = (1/2)*x0
-    out_q[..., 1] = x1*(C_12 - C_21)
-    out_q[..., 2] = x1*(-C_02 + C_20)
-    out_q[..., 3] = x1*(C_01 - C_10)
+    x1 = (1 / 2) / x0
+    # outputs
+    out_q[..., 0] = (1 / 2) * x0
+    out_q[..., 1] = x1 * (C_12 - C_21)
+    out_q[..., 2] = x1 * (-C_02 + C_20)
+    out_q[..., 3] = x1 * (C_01 - C_10)
     return out_q
 
-quat_from_dcm_branch0.signature = {"inputs": {"C": (3, 3)}, "outputs": {"q": (4,)}, "guarded": False}
+
+quat_from_dcm_branch0.signature = {
+    "inputs": {"C": (3, 3)},
+    "outputs": {"q": (4,)},
+    "guarded": False,
+}
+quat_from_dcm_branch0.loop = _loops.quat_from_dcm_branch0
 
 
 def quat_from_dcm_branch1(C, out_q):
@@ -522,6 +676,7 @@ def quat_from_dcm_branch1(C, out_q):
     C : array, shape (..., 3, 3)
     out_q : array, shape (..., 4)
     """
+    # inputs
     C_00 = C[..., 0, 0]
     C_01 = C[..., 0, 1]
     C_02 = C[..., 0, 2]
@@ -531,17 +686,25 @@ def quat_from_dcm_branch1(C, out_q):
     C_20 = C[..., 2, 0]
     C_21 = C[..., 2, 1]
     C_22 = C[..., 2, 2]
+    # common subexpressions
     x0 = C_12 - C_21
     x1 = numpy.sqrt(C_00 - C_11 - C_22 + 1)
-    x2 = (1/2)*numpy.where(numpy.less(x0, 0), -1, 1)
-    x3 = x2/x1
-    out_q[..., 0] = x0*x3
-    out_q[..., 1] = x1*x2
-    out_q[..., 2] = x3*(C_01 + C_10)
-    out_q[..., 3] = x3*(C_02 + C_20)
+    x2 = (1 / 2) * numpy.where(numpy.less(x0, 0), -1, 1)
+    x3 = x2 / x1
+    # outputs
+    out_q[..., 0] = x0 * x3
+    out_q[..., 1] = x1 * x2
+    out_q[..., 2] = x3 * (C_01 + C_10)
+    out_q[..., 3] = x3 * (C_02 + C_20)
     return out_q
 
-quat_from_dcm_branch1.signature = {"inputs": {"C": (3, 3)}, "outputs": {"q": (4,)}, "guarded": False}
+
+quat_from_dcm_branch1.signature = {
+    "inputs": {"C": (3, 3)},
+    "outputs": {"q": (4,)},
+    "guarded": False,
+}
+quat_from_dcm_branch1.loop = _loops.quat_from_dcm_branch1
 
 
 def quat_from_dcm_branch2(C, out_q):
@@ -550,6 +713,7 @@ def quat_from_dcm_branch2(C, out_q):
     C : array, shape (..., 3, 3)
     out_q : array, shape (..., 4)
     """
+    # inputs
     C_00 = C[..., 0, 0]
     C_01 = C[..., 0, 1]
     C_02 = C[..., 0, 2]
@@ -559,17 +723,25 @@ def quat_from_dcm_branch2(C, out_q):
     C_20 = C[..., 2, 0]
     C_21 = C[..., 2, 1]
     C_22 = C[..., 2, 2]
+    # common subexpressions
     x0 = C_02 - C_20
     x1 = numpy.sqrt(-C_00 + C_11 - C_22 + 1)
-    x2 = (1/2)*numpy.where(numpy.greater(x0, 0), -1, 1)
-    x3 = x2/x1
-    out_q[..., 0] = -x0*x3
-    out_q[..., 1] = x3*(C_01 + C_10)
-    out_q[..., 2] = x1*x2
-    out_q[..., 3] = x3*(C_12 + C_21)
+    x2 = (1 / 2) * numpy.where(numpy.greater(x0, 0), -1, 1)
+    x3 = x2 / x1
+    # outputs
+    out_q[..., 0] = -x0 * x3
+    out_q[..., 1] = x3 * (C_01 + C_10)
+    out_q[..., 2] = x1 * x2
+    out_q[..., 3] = x3 * (C_12 + C_21)
     return out_q
 
-quat_from_dcm_branch2.signature = {"inputs": {"C": (3, 3)}, "outputs": {"q": (4,)}, "guarded": False}
+
+quat_from_dcm_branch2.signature = {
+    "inputs": {"C": (3, 3)},
+    "outputs": {"q": (4,)},
+    "guarded": False,
+}
+quat_from_dcm_branch2.loop = _loops.quat_from_dcm_branch2
 
 
 def quat_from_dcm_branch3(C, out_q):
@@ -578,6 +750,7 @@ def quat_from_dcm_branch3(C, out_q):
     C : array, shape (..., 3, 3)
     out_q : array, shape (..., 4)
     """
+    # inputs
     C_00 = C[..., 0, 0]
     C_01 = C[..., 0, 1]
     C_02 = C[..., 0, 2]
@@ -587,14 +760,22 @@ def quat_from_dcm_branch3(C, out_q):
     C_20 = C[..., 2, 0]
     C_21 = C[..., 2, 1]
     C_22 = C[..., 2, 2]
+    # common subexpressions
     x0 = C_01 - C_10
     x1 = numpy.sqrt(-C_00 - C_11 + C_22 + 1)
-    x2 = (1/2)*numpy.where(numpy.less(x0, 0), -1, 1)
-    x3 = x2/x1
-    out_q[..., 0] = x0*x3
-    out_q[..., 1] = x3*(C_02 + C_20)
-    out_q[..., 2] = x3*(C_12 + C_21)
-    out_q[..., 3] = x1*x2
+    x2 = (1 / 2) * numpy.where(numpy.less(x0, 0), -1, 1)
+    x3 = x2 / x1
+    # outputs
+    out_q[..., 0] = x0 * x3
+    out_q[..., 1] = x3 * (C_02 + C_20)
+    out_q[..., 2] = x3 * (C_12 + C_21)
+    out_q[..., 3] = x1 * x2
     return out_q
 
-quat_from_dcm_branch3.signature = {"inputs": {"C": (3, 3)}, "outputs": {"q": (4,)}, "guarded": False}
+
+quat_from_dcm_branch3.signature = {
+    "inputs": {"C": (3, 3)},
+    "outputs": {"q": (4,)},
+    "guarded": False,
+}
+quat_from_dcm_branch3.loop = _loops.quat_from_dcm_branch3

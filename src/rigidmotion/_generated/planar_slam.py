@@ -2,65 +2,78 @@
 # Regenerate with `make export` after changing the notebook.
 """Planar SLAM: body-frame odometry and range-bearing observation (notes §1.4).
 
-Kernels derived in book/slam_problem.ipynb. Each takes float arrays whose trailing
-dimensions are given in its ``signature`` and whose leading dimensions broadcast,
-and writes every output component into the preallocated ``out`` arrays. It returns
-them, or, if its signature says it is guarded, the number of items it refused. The
-public, validated functions that call these kernels live in the modules of
-:mod:`rigidmotion`.
+Kernels derived in book/slam_problem.ipynb. Each takes float arrays whose trailing dimensions are
+given in its ``signature`` and whose leading dimensions broadcast, and writes every output component
+into the preallocated ``out`` arrays. A kernel whose signature says it is not guarded returns its
+``out`` arrays; a guarded one returns the number of items its guard refused (0: every output is
+written). Each kernel's ``loop`` is its twin in ``rigidmotion._generated._loops.planar_slam``. The
+public, validated functions that call these kernels live in the modules of :mod:`rigidmotion`.
 """
 
 import numpy
+
+from rigidmotion._generated._loops import planar_slam as _loops
 
 __all__ = ["planar_motion", "planar_motion_jacobians", "range_bearing", "range_bearing_jacobians"]
 
 
 def planar_motion(x, u, out_x_next):
-    """Pose after a body-frame odometry step u, heading wrapped by atan2. Notes eq. (1.1), (1.3)-(1.5).
+    """Pose after a body-frame odometry step u, heading wrapped by atan2. Notes eq. (1.1),
+    (1.3)-(1.5).
 
     x : array, shape (..., 3)
     u : array, shape (..., 3)
     out_x_next : array, shape (..., 3)
     """
+    # inputs
     x_0 = x[..., 0]
     x_1 = x[..., 1]
     x_2 = x[..., 2]
     u_0 = u[..., 0]
     u_1 = u[..., 1]
     u_2 = u[..., 2]
+    # common subexpressions
     x0 = numpy.cos(x_2)
     x1 = numpy.sin(x_2)
     x2 = u_2 + x_2
-    out_x_next[..., 0] = u_0*x0 - u_1*x1 + x_0
-    out_x_next[..., 1] = u_0*x1 + u_1*x0 + x_1
+    # outputs
+    out_x_next[..., 0] = u_0 * x0 - u_1 * x1 + x_0
+    out_x_next[..., 1] = u_0 * x1 + u_1 * x0 + x_1
     out_x_next[..., 2] = numpy.arctan2(numpy.sin(x2), numpy.cos(x2))
     return out_x_next
 
-planar_motion.signature = {"inputs": {"x": (3,), "u": (3,)}, "outputs": {"x_next": (3,)}, "guarded": False}
+
+planar_motion.signature = {
+    "inputs": {"x": (3,), "u": (3,)},
+    "outputs": {"x_next": (3,)},
+    "guarded": False,
+}
+planar_motion.loop = _loops.planar_motion
 
 
 def planar_motion_jacobians(x, u, out_F, out_G):
-    """Jacobians F = df/dx and G = df/du of the body-frame motion model. Notes eq. (1.1), (1.3)-(1.5).
+    """Jacobians F = df/dx and G = df/du of the body-frame motion model. Notes eq. (1.1),
+    (1.3)-(1.5).
 
     x : array, shape (..., 3)
     u : array, shape (..., 3)
     out_F : array, shape (..., 3, 3)
     out_G : array, shape (..., 3, 3)
     """
-    x_0 = x[..., 0]
-    x_1 = x[..., 1]
+    # inputs
     x_2 = x[..., 2]
     u_0 = u[..., 0]
     u_1 = u[..., 1]
-    u_2 = u[..., 2]
+    # common subexpressions
     x0 = numpy.sin(x_2)
     x1 = numpy.cos(x_2)
+    # outputs
     out_F[..., 0, 0] = 1
     out_F[..., 0, 1] = 0
-    out_F[..., 0, 2] = -u_0*x0 - u_1*x1
+    out_F[..., 0, 2] = -u_0 * x0 - u_1 * x1
     out_F[..., 1, 0] = 0
     out_F[..., 1, 1] = 1
-    out_F[..., 1, 2] = u_0*x1 - u_1*x0
+    out_F[..., 1, 2] = u_0 * x1 - u_1 * x0
     out_F[..., 2, 0] = 0
     out_F[..., 2, 1] = 0
     out_F[..., 2, 2] = 1
@@ -75,54 +88,73 @@ def planar_motion_jacobians(x, u, out_F, out_G):
     out_G[..., 2, 2] = 1
     return out_F, out_G
 
-planar_motion_jacobians.signature = {"inputs": {"x": (3,), "u": (3,)}, "outputs": {"F": (3, 3), "G": (3, 3)}, "guarded": False}
+
+planar_motion_jacobians.signature = {
+    "inputs": {"x": (3,), "u": (3,)},
+    "outputs": {"F": (3, 3), "G": (3, 3)},
+    "guarded": False,
+}
+planar_motion_jacobians.loop = _loops.planar_motion_jacobians
 
 
 def range_bearing(x, y, out_z):
-    """Range and heading-relative bearing (atan2) of landmark y seen from pose x. Notes eq. (1.2), (1.6)-(1.7).
+    """Range and heading-relative bearing (atan2) of landmark y seen from pose x. Notes eq. (1.2),
+    (1.6)-(1.7).
 
     x : array, shape (..., 3)
     y : array, shape (..., 2)
     out_z : array, shape (..., 2)
     """
+    # inputs
     x_0 = x[..., 0]
     x_1 = x[..., 1]
     x_2 = x[..., 2]
     y_0 = y[..., 0]
     y_1 = y[..., 1]
+    # common subexpressions
     x0 = -x_0 + y_0
     x1 = -x_1 + y_1
     x2 = numpy.sin(x_2)
     x3 = numpy.cos(x_2)
+    # outputs
     out_z[..., 0] = numpy.sqrt(x0**2 + x1**2)
-    out_z[..., 1] = numpy.arctan2(-x0*x2 + x1*x3, x0*x3 + x1*x2)
+    out_z[..., 1] = numpy.arctan2(-x0 * x2 + x1 * x3, x0 * x3 + x1 * x2)
     return out_z
 
-range_bearing.signature = {"inputs": {"x": (3,), "y": (2,)}, "outputs": {"z": (2,)}, "guarded": False}
+
+range_bearing.signature = {
+    "inputs": {"x": (3,), "y": (2,)},
+    "outputs": {"z": (2,)},
+    "guarded": False,
+}
+range_bearing.loop = _loops.range_bearing
 
 
 def range_bearing_jacobians(x, y, out_H_x, out_H_y):
-    """Jacobians H_x = dh/dx and H_y = dh/dy of the range-bearing model. Notes eq. (1.2), (1.6)-(1.7).
+    """Jacobians H_x = dh/dx and H_y = dh/dy of the range-bearing model. Notes eq. (1.2),
+    (1.6)-(1.7).
 
     x : array, shape (..., 3)
     y : array, shape (..., 2)
     out_H_x : array, shape (..., 2, 3)
     out_H_y : array, shape (..., 2, 2)
     """
+    # inputs
     x_0 = x[..., 0]
     x_1 = x[..., 1]
-    x_2 = x[..., 2]
     y_0 = y[..., 0]
     y_1 = y[..., 1]
+    # common subexpressions
     x0 = -x_0 + y_0
     x1 = -x_1 + y_1
     x2 = x0**2 + x1**2
-    x3 = 1/numpy.sqrt(x2)
-    x4 = x0*x3
-    x5 = x1*x3
-    x6 = 1/(x2)
-    x7 = x1*x6
-    x8 = x0*x6
+    x3 = 1 / numpy.sqrt(x2)
+    x4 = x0 * x3
+    x5 = x1 * x3
+    x6 = 1 / (x2)
+    x7 = x1 * x6
+    x8 = x0 * x6
+    # outputs
     out_H_x[..., 0, 0] = -x4
     out_H_x[..., 0, 1] = -x5
     out_H_x[..., 0, 2] = 0
@@ -135,4 +167,10 @@ def range_bearing_jacobians(x, y, out_H_x, out_H_y):
     out_H_y[..., 1, 1] = x8
     return out_H_x, out_H_y
 
-range_bearing_jacobians.signature = {"inputs": {"x": (3,), "y": (2,)}, "outputs": {"H_x": (2, 3), "H_y": (2, 2)}, "guarded": False}
+
+range_bearing_jacobians.signature = {
+    "inputs": {"x": (3,), "y": (2,)},
+    "outputs": {"H_x": (2, 3), "H_y": (2, 2)},
+    "guarded": False,
+}
+range_bearing_jacobians.loop = _loops.range_bearing_jacobians

@@ -3,32 +3,65 @@
 """Euler angles: elementary rotations and the twelve sequences (notes §2.3). Loop variant.
 
 The kernels of ``rigidmotion._generated.euler``, derived in book/euler_angles.ipynb, printed from
-the same common-subexpression-eliminated scalar expressions as loops over a flattened
-batch: every argument has its batch flattened into the first axis, all of the same
-length, followed by the trailing dimensions given in the docstrings.
-:mod:`rigidmotion._backend` flattens and broadcasts the arguments, and compiles these
-functions with ``numba.njit(cache=True, error_model="numpy")`` when numba is installed,
-and for large batches also with ``parallel=True`` and ``prange`` bound to ``numba.prange``:
-every item is independent of the others, so the items may be spread over threads.
+the same common-subexpression-eliminated scalar expressions as loops over a flattened batch: every
+argument has its batch flattened into the first axis, all of the same length, followed by the
+trailing dimensions given in the ``signature`` of its numpy twin
+(``rigidmotion._generated.euler.<kernel>.signature``). :mod:`rigidmotion._backend` flattens and
+broadcasts the arguments, and compiles these functions with ``numba.njit(cache=True,
+error_model="numpy")`` when numba is installed, and for large batches also with ``parallel=True``
+and ``prange`` bound to ``numba.prange``: every item is independent of the others, so the items may
+be spread over threads.
 """
 
 import math
 
 prange = range
 
-__all__ = ["dcm_x", "dcm_y", "dcm_z", "dcm_from_euler_zxz", "dcm_from_euler_xyx", "dcm_from_euler_yzy", "dcm_from_euler_zyz", "dcm_from_euler_xzx", "dcm_from_euler_yxy", "dcm_from_euler_xyz", "dcm_from_euler_yzx", "dcm_from_euler_zxy", "dcm_from_euler_xzy", "dcm_from_euler_zyx", "dcm_from_euler_yxz", "euler_from_dcm_zxz", "euler_from_dcm_xyx", "euler_from_dcm_yzy", "euler_from_dcm_zyz", "euler_from_dcm_xzx", "euler_from_dcm_yxy", "euler_from_dcm_xyz", "euler_from_dcm_yzx", "euler_from_dcm_zxy", "euler_from_dcm_xzy", "euler_from_dcm_zyx", "euler_from_dcm_yxz"]
+__all__ = [
+    "dcm_x",
+    "dcm_y",
+    "dcm_z",
+    "dcm_from_euler_zxz",
+    "dcm_from_euler_xyx",
+    "dcm_from_euler_yzy",
+    "dcm_from_euler_zyz",
+    "dcm_from_euler_xzx",
+    "dcm_from_euler_yxy",
+    "dcm_from_euler_xyz",
+    "dcm_from_euler_yzx",
+    "dcm_from_euler_zxy",
+    "dcm_from_euler_xzy",
+    "dcm_from_euler_zyx",
+    "dcm_from_euler_yxz",
+    "euler_from_dcm_zxz",
+    "euler_from_dcm_xyx",
+    "euler_from_dcm_yzy",
+    "euler_from_dcm_zyz",
+    "euler_from_dcm_xzx",
+    "euler_from_dcm_yxy",
+    "euler_from_dcm_xyz",
+    "euler_from_dcm_yzx",
+    "euler_from_dcm_zxy",
+    "euler_from_dcm_xzy",
+    "euler_from_dcm_zyx",
+    "euler_from_dcm_yxz",
+]
 
 
 def dcm_x(angle_all, out_C):
-    """Elementary direction cosine matrix C_x(angle): frame turned about its x axis (passive). Notes eq. (2.21).
+    """Elementary direction cosine matrix C_x(angle): frame turned about its x axis (passive). Notes
+    eq. (2.21).
 
     angle : array, shape (...)
     out_C : array, shape (..., 3, 3)
     """
     for _i in prange(out_C.shape[0]):
+        # inputs
         angle = angle_all[_i]
+        # common subexpressions
         x0 = math.cos(angle)
         x1 = math.sin(angle)
+        # outputs
         out_C[_i, 0, 0] = 1
         out_C[_i, 0, 1] = 0
         out_C[_i, 0, 2] = 0
@@ -42,15 +75,19 @@ def dcm_x(angle_all, out_C):
 
 
 def dcm_y(angle_all, out_C):
-    """Elementary direction cosine matrix C_y(angle): frame turned about its y axis (passive). Notes eq. (2.21).
+    """Elementary direction cosine matrix C_y(angle): frame turned about its y axis (passive). Notes
+    eq. (2.21).
 
     angle : array, shape (...)
     out_C : array, shape (..., 3, 3)
     """
     for _i in prange(out_C.shape[0]):
+        # inputs
         angle = angle_all[_i]
+        # common subexpressions
         x0 = math.cos(angle)
         x1 = math.sin(angle)
+        # outputs
         out_C[_i, 0, 0] = x0
         out_C[_i, 0, 1] = 0
         out_C[_i, 0, 2] = -x1
@@ -64,15 +101,19 @@ def dcm_y(angle_all, out_C):
 
 
 def dcm_z(angle_all, out_C):
-    """Elementary direction cosine matrix C_z(angle): frame turned about its z axis (passive). Notes eq. (2.21).
+    """Elementary direction cosine matrix C_z(angle): frame turned about its z axis (passive). Notes
+    eq. (2.21).
 
     angle : array, shape (...)
     out_C : array, shape (..., 3, 3)
     """
     for _i in prange(out_C.shape[0]):
+        # inputs
         angle = angle_all[_i]
+        # common subexpressions
         x0 = math.cos(angle)
         x1 = math.sin(angle)
+        # outputs
         out_C[_i, 0, 0] = x0
         out_C[_i, 0, 1] = x1
         out_C[_i, 0, 2] = 0
@@ -86,394 +127,443 @@ def dcm_z(angle_all, out_C):
 
 
 def dcm_from_euler_zxz(angles, out_C):
-    """C_ba = C_z(a3) C_x(a2) C_z(a1), angles in the order applied (moving axes). Notes eq. (2.20)-(2.24).
+    """C_ba = C_z(a3) C_x(a2) C_z(a1), angles in the order applied (moving axes). Notes eq.
+    (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
     for _i in prange(out_C.shape[0]):
+        # inputs
         angles_0 = angles[_i, 0]
         angles_1 = angles[_i, 1]
         angles_2 = angles[_i, 2]
+        # common subexpressions
         x0 = math.cos(angles_0)
         x1 = math.cos(angles_2)
         x2 = math.cos(angles_1)
         x3 = math.sin(angles_0)
         x4 = math.sin(angles_2)
-        x5 = x3*x4
-        x6 = x1*x3
-        x7 = x0*x4
+        x5 = x3 * x4
+        x6 = x1 * x3
+        x7 = x0 * x4
         x8 = math.sin(angles_1)
-        out_C[_i, 0, 0] = x0*x1 - x2*x5
-        out_C[_i, 0, 1] = x2*x7 + x6
-        out_C[_i, 0, 2] = x4*x8
-        out_C[_i, 1, 0] = -x2*x6 - x7
-        out_C[_i, 1, 1] = x0*x1*x2 - x5
-        out_C[_i, 1, 2] = x1*x8
-        out_C[_i, 2, 0] = x3*x8
-        out_C[_i, 2, 1] = -x0*x8
+        # outputs
+        out_C[_i, 0, 0] = x0 * x1 - x2 * x5
+        out_C[_i, 0, 1] = x2 * x7 + x6
+        out_C[_i, 0, 2] = x4 * x8
+        out_C[_i, 1, 0] = -x2 * x6 - x7
+        out_C[_i, 1, 1] = x0 * x1 * x2 - x5
+        out_C[_i, 1, 2] = x1 * x8
+        out_C[_i, 2, 0] = x3 * x8
+        out_C[_i, 2, 1] = -x0 * x8
         out_C[_i, 2, 2] = x2
     return out_C
 
 
 def dcm_from_euler_xyx(angles, out_C):
-    """C_ba = C_x(a3) C_y(a2) C_x(a1), angles in the order applied (moving axes). Notes eq. (2.20)-(2.24).
+    """C_ba = C_x(a3) C_y(a2) C_x(a1), angles in the order applied (moving axes). Notes eq.
+    (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
     for _i in prange(out_C.shape[0]):
+        # inputs
         angles_0 = angles[_i, 0]
         angles_1 = angles[_i, 1]
         angles_2 = angles[_i, 2]
+        # common subexpressions
         x0 = math.cos(angles_1)
         x1 = math.sin(angles_0)
         x2 = math.sin(angles_1)
         x3 = math.cos(angles_0)
         x4 = math.sin(angles_2)
         x5 = math.cos(angles_2)
-        x6 = x1*x4
-        x7 = x1*x5
-        x8 = x3*x4
+        x6 = x1 * x4
+        x7 = x1 * x5
+        x8 = x3 * x4
+        # outputs
         out_C[_i, 0, 0] = x0
-        out_C[_i, 0, 1] = x1*x2
-        out_C[_i, 0, 2] = -x2*x3
-        out_C[_i, 1, 0] = x2*x4
-        out_C[_i, 1, 1] = -x0*x6 + x3*x5
-        out_C[_i, 1, 2] = x0*x8 + x7
-        out_C[_i, 2, 0] = x2*x5
-        out_C[_i, 2, 1] = -x0*x7 - x8
-        out_C[_i, 2, 2] = x0*x3*x5 - x6
+        out_C[_i, 0, 1] = x1 * x2
+        out_C[_i, 0, 2] = -x2 * x3
+        out_C[_i, 1, 0] = x2 * x4
+        out_C[_i, 1, 1] = -x0 * x6 + x3 * x5
+        out_C[_i, 1, 2] = x0 * x8 + x7
+        out_C[_i, 2, 0] = x2 * x5
+        out_C[_i, 2, 1] = -x0 * x7 - x8
+        out_C[_i, 2, 2] = x0 * x3 * x5 - x6
     return out_C
 
 
 def dcm_from_euler_yzy(angles, out_C):
-    """C_ba = C_y(a3) C_z(a2) C_y(a1), angles in the order applied (moving axes). Notes eq. (2.20)-(2.24).
+    """C_ba = C_y(a3) C_z(a2) C_y(a1), angles in the order applied (moving axes). Notes eq.
+    (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
     for _i in prange(out_C.shape[0]):
+        # inputs
         angles_0 = angles[_i, 0]
         angles_1 = angles[_i, 1]
         angles_2 = angles[_i, 2]
+        # common subexpressions
         x0 = math.sin(angles_0)
         x1 = math.sin(angles_2)
-        x2 = x0*x1
+        x2 = x0 * x1
         x3 = math.cos(angles_0)
         x4 = math.cos(angles_1)
         x5 = math.cos(angles_2)
         x6 = math.sin(angles_1)
-        x7 = x1*x3
-        x8 = x0*x5
-        out_C[_i, 0, 0] = -x2 + x3*x4*x5
-        out_C[_i, 0, 1] = x5*x6
-        out_C[_i, 0, 2] = -x4*x8 - x7
-        out_C[_i, 1, 0] = -x3*x6
+        x7 = x1 * x3
+        x8 = x0 * x5
+        # outputs
+        out_C[_i, 0, 0] = -x2 + x3 * x4 * x5
+        out_C[_i, 0, 1] = x5 * x6
+        out_C[_i, 0, 2] = -x4 * x8 - x7
+        out_C[_i, 1, 0] = -x3 * x6
         out_C[_i, 1, 1] = x4
-        out_C[_i, 1, 2] = x0*x6
-        out_C[_i, 2, 0] = x4*x7 + x8
-        out_C[_i, 2, 1] = x1*x6
-        out_C[_i, 2, 2] = -x2*x4 + x3*x5
+        out_C[_i, 1, 2] = x0 * x6
+        out_C[_i, 2, 0] = x4 * x7 + x8
+        out_C[_i, 2, 1] = x1 * x6
+        out_C[_i, 2, 2] = -x2 * x4 + x3 * x5
     return out_C
 
 
 def dcm_from_euler_zyz(angles, out_C):
-    """C_ba = C_z(a3) C_y(a2) C_z(a1), angles in the order applied (moving axes). Notes eq. (2.20)-(2.24).
+    """C_ba = C_z(a3) C_y(a2) C_z(a1), angles in the order applied (moving axes). Notes eq.
+    (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
     for _i in prange(out_C.shape[0]):
+        # inputs
         angles_0 = angles[_i, 0]
         angles_1 = angles[_i, 1]
         angles_2 = angles[_i, 2]
+        # common subexpressions
         x0 = math.sin(angles_0)
         x1 = math.sin(angles_2)
-        x2 = x0*x1
+        x2 = x0 * x1
         x3 = math.cos(angles_0)
         x4 = math.cos(angles_1)
         x5 = math.cos(angles_2)
-        x6 = x1*x3
-        x7 = x0*x5
+        x6 = x1 * x3
+        x7 = x0 * x5
         x8 = math.sin(angles_1)
-        out_C[_i, 0, 0] = -x2 + x3*x4*x5
-        out_C[_i, 0, 1] = x4*x7 + x6
-        out_C[_i, 0, 2] = -x5*x8
-        out_C[_i, 1, 0] = -x4*x6 - x7
-        out_C[_i, 1, 1] = -x2*x4 + x3*x5
-        out_C[_i, 1, 2] = x1*x8
-        out_C[_i, 2, 0] = x3*x8
-        out_C[_i, 2, 1] = x0*x8
+        # outputs
+        out_C[_i, 0, 0] = -x2 + x3 * x4 * x5
+        out_C[_i, 0, 1] = x4 * x7 + x6
+        out_C[_i, 0, 2] = -x5 * x8
+        out_C[_i, 1, 0] = -x4 * x6 - x7
+        out_C[_i, 1, 1] = -x2 * x4 + x3 * x5
+        out_C[_i, 1, 2] = x1 * x8
+        out_C[_i, 2, 0] = x3 * x8
+        out_C[_i, 2, 1] = x0 * x8
         out_C[_i, 2, 2] = x4
     return out_C
 
 
 def dcm_from_euler_xzx(angles, out_C):
-    """C_ba = C_x(a3) C_z(a2) C_x(a1), angles in the order applied (moving axes). Notes eq. (2.20)-(2.24).
+    """C_ba = C_x(a3) C_z(a2) C_x(a1), angles in the order applied (moving axes). Notes eq.
+    (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
     for _i in prange(out_C.shape[0]):
+        # inputs
         angles_0 = angles[_i, 0]
         angles_1 = angles[_i, 1]
         angles_2 = angles[_i, 2]
+        # common subexpressions
         x0 = math.cos(angles_1)
         x1 = math.sin(angles_1)
         x2 = math.cos(angles_0)
         x3 = math.sin(angles_0)
         x4 = math.cos(angles_2)
         x5 = math.sin(angles_2)
-        x6 = x3*x5
-        x7 = x2*x5
-        x8 = x3*x4
+        x6 = x3 * x5
+        x7 = x2 * x5
+        x8 = x3 * x4
+        # outputs
         out_C[_i, 0, 0] = x0
-        out_C[_i, 0, 1] = x1*x2
-        out_C[_i, 0, 2] = x1*x3
-        out_C[_i, 1, 0] = -x1*x4
-        out_C[_i, 1, 1] = x0*x2*x4 - x6
-        out_C[_i, 1, 2] = x0*x8 + x7
-        out_C[_i, 2, 0] = x1*x5
-        out_C[_i, 2, 1] = -x0*x7 - x8
-        out_C[_i, 2, 2] = -x0*x6 + x2*x4
+        out_C[_i, 0, 1] = x1 * x2
+        out_C[_i, 0, 2] = x1 * x3
+        out_C[_i, 1, 0] = -x1 * x4
+        out_C[_i, 1, 1] = x0 * x2 * x4 - x6
+        out_C[_i, 1, 2] = x0 * x8 + x7
+        out_C[_i, 2, 0] = x1 * x5
+        out_C[_i, 2, 1] = -x0 * x7 - x8
+        out_C[_i, 2, 2] = -x0 * x6 + x2 * x4
     return out_C
 
 
 def dcm_from_euler_yxy(angles, out_C):
-    """C_ba = C_y(a3) C_x(a2) C_y(a1), angles in the order applied (moving axes). Notes eq. (2.20)-(2.24).
+    """C_ba = C_y(a3) C_x(a2) C_y(a1), angles in the order applied (moving axes). Notes eq.
+    (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
     for _i in prange(out_C.shape[0]):
+        # inputs
         angles_0 = angles[_i, 0]
         angles_1 = angles[_i, 1]
         angles_2 = angles[_i, 2]
+        # common subexpressions
         x0 = math.cos(angles_0)
         x1 = math.cos(angles_2)
         x2 = math.cos(angles_1)
         x3 = math.sin(angles_0)
         x4 = math.sin(angles_2)
-        x5 = x3*x4
+        x5 = x3 * x4
         x6 = math.sin(angles_1)
-        x7 = x1*x3
-        x8 = x0*x4
-        out_C[_i, 0, 0] = x0*x1 - x2*x5
-        out_C[_i, 0, 1] = x4*x6
-        out_C[_i, 0, 2] = -x2*x8 - x7
-        out_C[_i, 1, 0] = x3*x6
+        x7 = x1 * x3
+        x8 = x0 * x4
+        # outputs
+        out_C[_i, 0, 0] = x0 * x1 - x2 * x5
+        out_C[_i, 0, 1] = x4 * x6
+        out_C[_i, 0, 2] = -x2 * x8 - x7
+        out_C[_i, 1, 0] = x3 * x6
         out_C[_i, 1, 1] = x2
-        out_C[_i, 1, 2] = x0*x6
-        out_C[_i, 2, 0] = x2*x7 + x8
-        out_C[_i, 2, 1] = -x1*x6
-        out_C[_i, 2, 2] = x0*x1*x2 - x5
+        out_C[_i, 1, 2] = x0 * x6
+        out_C[_i, 2, 0] = x2 * x7 + x8
+        out_C[_i, 2, 1] = -x1 * x6
+        out_C[_i, 2, 2] = x0 * x1 * x2 - x5
     return out_C
 
 
 def dcm_from_euler_xyz(angles, out_C):
-    """C_ba = C_z(a3) C_y(a2) C_x(a1), angles in the order applied (moving axes). Notes eq. (2.20)-(2.24).
+    """C_ba = C_z(a3) C_y(a2) C_x(a1), angles in the order applied (moving axes). Notes eq.
+    (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
     for _i in prange(out_C.shape[0]):
+        # inputs
         angles_0 = angles[_i, 0]
         angles_1 = angles[_i, 1]
         angles_2 = angles[_i, 2]
+        # common subexpressions
         x0 = math.cos(angles_1)
         x1 = math.cos(angles_2)
         x2 = math.sin(angles_2)
         x3 = math.cos(angles_0)
-        x4 = x2*x3
+        x4 = x2 * x3
         x5 = math.sin(angles_1)
         x6 = math.sin(angles_0)
-        x7 = x1*x6
-        x8 = x2*x6
-        out_C[_i, 0, 0] = x0*x1
-        out_C[_i, 0, 1] = x4 + x5*x7
-        out_C[_i, 0, 2] = -x1*x3*x5 + x8
-        out_C[_i, 1, 0] = -x0*x2
-        out_C[_i, 1, 1] = x1*x3 - x5*x8
-        out_C[_i, 1, 2] = x4*x5 + x7
+        x7 = x1 * x6
+        x8 = x2 * x6
+        # outputs
+        out_C[_i, 0, 0] = x0 * x1
+        out_C[_i, 0, 1] = x4 + x5 * x7
+        out_C[_i, 0, 2] = -x1 * x3 * x5 + x8
+        out_C[_i, 1, 0] = -x0 * x2
+        out_C[_i, 1, 1] = x1 * x3 - x5 * x8
+        out_C[_i, 1, 2] = x4 * x5 + x7
         out_C[_i, 2, 0] = x5
-        out_C[_i, 2, 1] = -x0*x6
-        out_C[_i, 2, 2] = x0*x3
+        out_C[_i, 2, 1] = -x0 * x6
+        out_C[_i, 2, 2] = x0 * x3
     return out_C
 
 
 def dcm_from_euler_yzx(angles, out_C):
-    """C_ba = C_x(a3) C_z(a2) C_y(a1), angles in the order applied (moving axes). Notes eq. (2.20)-(2.24).
+    """C_ba = C_x(a3) C_z(a2) C_y(a1), angles in the order applied (moving axes). Notes eq.
+    (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
     for _i in prange(out_C.shape[0]):
+        # inputs
         angles_0 = angles[_i, 0]
         angles_1 = angles[_i, 1]
         angles_2 = angles[_i, 2]
+        # common subexpressions
         x0 = math.cos(angles_0)
         x1 = math.cos(angles_1)
         x2 = math.sin(angles_1)
         x3 = math.sin(angles_0)
         x4 = math.sin(angles_2)
-        x5 = x3*x4
+        x5 = x3 * x4
         x6 = math.cos(angles_2)
-        x7 = x0*x4
-        x8 = x3*x6
-        out_C[_i, 0, 0] = x0*x1
+        x7 = x0 * x4
+        x8 = x3 * x6
+        # outputs
+        out_C[_i, 0, 0] = x0 * x1
         out_C[_i, 0, 1] = x2
-        out_C[_i, 0, 2] = -x1*x3
-        out_C[_i, 1, 0] = -x0*x2*x6 + x5
-        out_C[_i, 1, 1] = x1*x6
-        out_C[_i, 1, 2] = x2*x8 + x7
-        out_C[_i, 2, 0] = x2*x7 + x8
-        out_C[_i, 2, 1] = -x1*x4
-        out_C[_i, 2, 2] = x0*x6 - x2*x5
+        out_C[_i, 0, 2] = -x1 * x3
+        out_C[_i, 1, 0] = -x0 * x2 * x6 + x5
+        out_C[_i, 1, 1] = x1 * x6
+        out_C[_i, 1, 2] = x2 * x8 + x7
+        out_C[_i, 2, 0] = x2 * x7 + x8
+        out_C[_i, 2, 1] = -x1 * x4
+        out_C[_i, 2, 2] = x0 * x6 - x2 * x5
     return out_C
 
 
 def dcm_from_euler_zxy(angles, out_C):
-    """C_ba = C_y(a3) C_x(a2) C_z(a1), angles in the order applied (moving axes). Notes eq. (2.20)-(2.24).
+    """C_ba = C_y(a3) C_x(a2) C_z(a1), angles in the order applied (moving axes). Notes eq.
+    (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
     for _i in prange(out_C.shape[0]):
+        # inputs
         angles_0 = angles[_i, 0]
         angles_1 = angles[_i, 1]
         angles_2 = angles[_i, 2]
+        # common subexpressions
         x0 = math.cos(angles_0)
         x1 = math.cos(angles_2)
         x2 = math.sin(angles_1)
         x3 = math.sin(angles_0)
         x4 = math.sin(angles_2)
-        x5 = x3*x4
-        x6 = x1*x3
-        x7 = x0*x4
+        x5 = x3 * x4
+        x6 = x1 * x3
+        x7 = x0 * x4
         x8 = math.cos(angles_1)
-        out_C[_i, 0, 0] = x0*x1 - x2*x5
-        out_C[_i, 0, 1] = x2*x7 + x6
-        out_C[_i, 0, 2] = -x4*x8
-        out_C[_i, 1, 0] = -x3*x8
-        out_C[_i, 1, 1] = x0*x8
+        # outputs
+        out_C[_i, 0, 0] = x0 * x1 - x2 * x5
+        out_C[_i, 0, 1] = x2 * x7 + x6
+        out_C[_i, 0, 2] = -x4 * x8
+        out_C[_i, 1, 0] = -x3 * x8
+        out_C[_i, 1, 1] = x0 * x8
         out_C[_i, 1, 2] = x2
-        out_C[_i, 2, 0] = x2*x6 + x7
-        out_C[_i, 2, 1] = -x0*x1*x2 + x5
-        out_C[_i, 2, 2] = x1*x8
+        out_C[_i, 2, 0] = x2 * x6 + x7
+        out_C[_i, 2, 1] = -x0 * x1 * x2 + x5
+        out_C[_i, 2, 2] = x1 * x8
     return out_C
 
 
 def dcm_from_euler_xzy(angles, out_C):
-    """C_ba = C_y(a3) C_z(a2) C_x(a1), angles in the order applied (moving axes). Notes eq. (2.20)-(2.24).
+    """C_ba = C_y(a3) C_z(a2) C_x(a1), angles in the order applied (moving axes). Notes eq.
+    (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
     for _i in prange(out_C.shape[0]):
+        # inputs
         angles_0 = angles[_i, 0]
         angles_1 = angles[_i, 1]
         angles_2 = angles[_i, 2]
+        # common subexpressions
         x0 = math.cos(angles_1)
         x1 = math.cos(angles_2)
         x2 = math.sin(angles_0)
         x3 = math.sin(angles_2)
-        x4 = x2*x3
+        x4 = x2 * x3
         x5 = math.sin(angles_1)
         x6 = math.cos(angles_0)
-        x7 = x1*x6
-        x8 = x1*x2
-        out_C[_i, 0, 0] = x0*x1
-        out_C[_i, 0, 1] = x4 + x5*x7
-        out_C[_i, 0, 2] = -x3*x6 + x5*x8
+        x7 = x1 * x6
+        x8 = x1 * x2
+        # outputs
+        out_C[_i, 0, 0] = x0 * x1
+        out_C[_i, 0, 1] = x4 + x5 * x7
+        out_C[_i, 0, 2] = -x3 * x6 + x5 * x8
         out_C[_i, 1, 0] = -x5
-        out_C[_i, 1, 1] = x0*x6
-        out_C[_i, 1, 2] = x0*x2
-        out_C[_i, 2, 0] = x0*x3
-        out_C[_i, 2, 1] = x3*x5*x6 - x8
-        out_C[_i, 2, 2] = x4*x5 + x7
+        out_C[_i, 1, 1] = x0 * x6
+        out_C[_i, 1, 2] = x0 * x2
+        out_C[_i, 2, 0] = x0 * x3
+        out_C[_i, 2, 1] = x3 * x5 * x6 - x8
+        out_C[_i, 2, 2] = x4 * x5 + x7
     return out_C
 
 
 def dcm_from_euler_zyx(angles, out_C):
-    """C_ba = C_x(a3) C_y(a2) C_z(a1), angles in the order applied (moving axes). Notes eq. (2.20)-(2.24).
+    """C_ba = C_x(a3) C_y(a2) C_z(a1), angles in the order applied (moving axes). Notes eq.
+    (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
     for _i in prange(out_C.shape[0]):
+        # inputs
         angles_0 = angles[_i, 0]
         angles_1 = angles[_i, 1]
         angles_2 = angles[_i, 2]
+        # common subexpressions
         x0 = math.cos(angles_0)
         x1 = math.cos(angles_1)
         x2 = math.sin(angles_0)
         x3 = math.sin(angles_1)
         x4 = math.cos(angles_2)
-        x5 = x2*x4
+        x5 = x2 * x4
         x6 = math.sin(angles_2)
-        x7 = x0*x4
-        x8 = x2*x6
-        out_C[_i, 0, 0] = x0*x1
-        out_C[_i, 0, 1] = x1*x2
+        x7 = x0 * x4
+        x8 = x2 * x6
+        # outputs
+        out_C[_i, 0, 0] = x0 * x1
+        out_C[_i, 0, 1] = x1 * x2
         out_C[_i, 0, 2] = -x3
-        out_C[_i, 1, 0] = x0*x3*x6 - x5
-        out_C[_i, 1, 1] = x3*x8 + x7
-        out_C[_i, 1, 2] = x1*x6
-        out_C[_i, 2, 0] = x3*x7 + x8
-        out_C[_i, 2, 1] = -x0*x6 + x3*x5
-        out_C[_i, 2, 2] = x1*x4
+        out_C[_i, 1, 0] = x0 * x3 * x6 - x5
+        out_C[_i, 1, 1] = x3 * x8 + x7
+        out_C[_i, 1, 2] = x1 * x6
+        out_C[_i, 2, 0] = x3 * x7 + x8
+        out_C[_i, 2, 1] = -x0 * x6 + x3 * x5
+        out_C[_i, 2, 2] = x1 * x4
     return out_C
 
 
 def dcm_from_euler_yxz(angles, out_C):
-    """C_ba = C_z(a3) C_x(a2) C_y(a1), angles in the order applied (moving axes). Notes eq. (2.20)-(2.24).
+    """C_ba = C_z(a3) C_x(a2) C_y(a1), angles in the order applied (moving axes). Notes eq.
+    (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
     for _i in prange(out_C.shape[0]):
+        # inputs
         angles_0 = angles[_i, 0]
         angles_1 = angles[_i, 1]
         angles_2 = angles[_i, 2]
+        # common subexpressions
         x0 = math.cos(angles_0)
         x1 = math.cos(angles_2)
-        x2 = x0*x1
+        x2 = x0 * x1
         x3 = math.sin(angles_1)
         x4 = math.sin(angles_0)
         x5 = math.sin(angles_2)
-        x6 = x4*x5
+        x6 = x4 * x5
         x7 = math.cos(angles_1)
-        x8 = x1*x4
-        out_C[_i, 0, 0] = x2 + x3*x6
-        out_C[_i, 0, 1] = x5*x7
-        out_C[_i, 0, 2] = x0*x3*x5 - x8
-        out_C[_i, 1, 0] = -x0*x5 + x3*x8
-        out_C[_i, 1, 1] = x1*x7
-        out_C[_i, 1, 2] = x2*x3 + x6
-        out_C[_i, 2, 0] = x4*x7
+        x8 = x1 * x4
+        # outputs
+        out_C[_i, 0, 0] = x2 + x3 * x6
+        out_C[_i, 0, 1] = x5 * x7
+        out_C[_i, 0, 2] = x0 * x3 * x5 - x8
+        out_C[_i, 1, 0] = -x0 * x5 + x3 * x8
+        out_C[_i, 1, 1] = x1 * x7
+        out_C[_i, 1, 2] = x2 * x3 + x6
+        out_C[_i, 2, 0] = x4 * x7
         out_C[_i, 2, 1] = -x3
-        out_C[_i, 2, 2] = x0*x7
+        out_C[_i, 2, 2] = x0 * x7
     return out_C
 
 
 def euler_from_dcm_zxz(C, out_angles, out_first_locked):
-    """Regular zxz angles by atan2, and the first angle at gimbal lock with the third set to 0. Notes eq. (2.23), (2.25).
+    """Regular zxz angles by atan2, and the first angle at gimbal lock with the third set to 0.
+    Notes eq. (2.23), (2.25).
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
     out_first_locked : array, shape (...)
     """
     for _i in prange(out_angles.shape[0]):
+        # inputs
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]
-        C_10 = C[_i, 1, 0]
-        C_11 = C[_i, 1, 1]
         C_12 = C[_i, 1, 2]
         C_20 = C[_i, 2, 0]
         C_21 = C[_i, 2, 1]
         C_22 = C[_i, 2, 2]
+        # outputs
         out_angles[_i, 0] = math.atan2(C_20, -C_21)
         out_angles[_i, 1] = math.atan2(math.sqrt(C_20**2 + C_21**2), C_22)
         out_angles[_i, 2] = math.atan2(C_02, C_12)
@@ -482,13 +572,15 @@ def euler_from_dcm_zxz(C, out_angles, out_first_locked):
 
 
 def euler_from_dcm_xyx(C, out_angles, out_first_locked):
-    """Regular xyx angles by atan2, and the first angle at gimbal lock with the third set to 0. Notes eq. (2.23), (2.25).
+    """Regular xyx angles by atan2, and the first angle at gimbal lock with the third set to 0.
+    Notes eq. (2.23), (2.25).
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
     out_first_locked : array, shape (...)
     """
     for _i in prange(out_angles.shape[0]):
+        # inputs
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]
@@ -496,8 +588,7 @@ def euler_from_dcm_xyx(C, out_angles, out_first_locked):
         C_11 = C[_i, 1, 1]
         C_12 = C[_i, 1, 2]
         C_20 = C[_i, 2, 0]
-        C_21 = C[_i, 2, 1]
-        C_22 = C[_i, 2, 2]
+        # outputs
         out_angles[_i, 0] = math.atan2(C_01, -C_02)
         out_angles[_i, 1] = math.atan2(math.sqrt(C_01**2 + C_02**2), C_00)
         out_angles[_i, 2] = math.atan2(C_10, C_20)
@@ -506,22 +597,23 @@ def euler_from_dcm_xyx(C, out_angles, out_first_locked):
 
 
 def euler_from_dcm_yzy(C, out_angles, out_first_locked):
-    """Regular yzy angles by atan2, and the first angle at gimbal lock with the third set to 0. Notes eq. (2.23), (2.25).
+    """Regular yzy angles by atan2, and the first angle at gimbal lock with the third set to 0.
+    Notes eq. (2.23), (2.25).
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
     out_first_locked : array, shape (...)
     """
     for _i in prange(out_angles.shape[0]):
-        C_00 = C[_i, 0, 0]
+        # inputs
         C_01 = C[_i, 0, 1]
-        C_02 = C[_i, 0, 2]
         C_10 = C[_i, 1, 0]
         C_11 = C[_i, 1, 1]
         C_12 = C[_i, 1, 2]
         C_20 = C[_i, 2, 0]
         C_21 = C[_i, 2, 1]
         C_22 = C[_i, 2, 2]
+        # outputs
         out_angles[_i, 0] = math.atan2(C_12, -C_10)
         out_angles[_i, 1] = math.atan2(math.sqrt(C_10**2 + C_12**2), C_11)
         out_angles[_i, 2] = math.atan2(C_21, C_01)
@@ -530,15 +622,15 @@ def euler_from_dcm_yzy(C, out_angles, out_first_locked):
 
 
 def euler_from_dcm_zyz(C, out_angles, out_first_locked):
-    """Regular zyz angles by atan2, and the first angle at gimbal lock with the third set to 0. Notes eq. (2.23), (2.25).
+    """Regular zyz angles by atan2, and the first angle at gimbal lock with the third set to 0.
+    Notes eq. (2.23), (2.25).
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
     out_first_locked : array, shape (...)
     """
     for _i in prange(out_angles.shape[0]):
-        C_00 = C[_i, 0, 0]
-        C_01 = C[_i, 0, 1]
+        # inputs
         C_02 = C[_i, 0, 2]
         C_10 = C[_i, 1, 0]
         C_11 = C[_i, 1, 1]
@@ -546,6 +638,7 @@ def euler_from_dcm_zyz(C, out_angles, out_first_locked):
         C_20 = C[_i, 2, 0]
         C_21 = C[_i, 2, 1]
         C_22 = C[_i, 2, 2]
+        # outputs
         out_angles[_i, 0] = math.atan2(C_21, C_20)
         out_angles[_i, 1] = math.atan2(math.sqrt(C_20**2 + C_21**2), C_22)
         out_angles[_i, 2] = math.atan2(C_12, -C_02)
@@ -554,22 +647,23 @@ def euler_from_dcm_zyz(C, out_angles, out_first_locked):
 
 
 def euler_from_dcm_xzx(C, out_angles, out_first_locked):
-    """Regular xzx angles by atan2, and the first angle at gimbal lock with the third set to 0. Notes eq. (2.23), (2.25).
+    """Regular xzx angles by atan2, and the first angle at gimbal lock with the third set to 0.
+    Notes eq. (2.23), (2.25).
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
     out_first_locked : array, shape (...)
     """
     for _i in prange(out_angles.shape[0]):
+        # inputs
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]
         C_10 = C[_i, 1, 0]
-        C_11 = C[_i, 1, 1]
-        C_12 = C[_i, 1, 2]
         C_20 = C[_i, 2, 0]
         C_21 = C[_i, 2, 1]
         C_22 = C[_i, 2, 2]
+        # outputs
         out_angles[_i, 0] = math.atan2(C_02, C_01)
         out_angles[_i, 1] = math.atan2(math.sqrt(C_01**2 + C_02**2), C_00)
         out_angles[_i, 2] = math.atan2(C_20, -C_10)
@@ -578,22 +672,23 @@ def euler_from_dcm_xzx(C, out_angles, out_first_locked):
 
 
 def euler_from_dcm_yxy(C, out_angles, out_first_locked):
-    """Regular yxy angles by atan2, and the first angle at gimbal lock with the third set to 0. Notes eq. (2.23), (2.25).
+    """Regular yxy angles by atan2, and the first angle at gimbal lock with the third set to 0.
+    Notes eq. (2.23), (2.25).
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
     out_first_locked : array, shape (...)
     """
     for _i in prange(out_angles.shape[0]):
+        # inputs
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]
         C_10 = C[_i, 1, 0]
         C_11 = C[_i, 1, 1]
         C_12 = C[_i, 1, 2]
-        C_20 = C[_i, 2, 0]
         C_21 = C[_i, 2, 1]
-        C_22 = C[_i, 2, 2]
+        # outputs
         out_angles[_i, 0] = math.atan2(C_10, C_12)
         out_angles[_i, 1] = math.atan2(math.sqrt(C_10**2 + C_12**2), C_11)
         out_angles[_i, 2] = math.atan2(C_01, -C_21)
@@ -602,22 +697,23 @@ def euler_from_dcm_yxy(C, out_angles, out_first_locked):
 
 
 def euler_from_dcm_xyz(C, out_angles, out_first_locked):
-    """Regular xyz angles by atan2, and the first angle at gimbal lock with the third set to 0. Notes eq. (2.23), (2.25).
+    """Regular xyz angles by atan2, and the first angle at gimbal lock with the third set to 0.
+    Notes eq. (2.23), (2.25).
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
     out_first_locked : array, shape (...)
     """
     for _i in prange(out_angles.shape[0]):
+        # inputs
         C_00 = C[_i, 0, 0]
-        C_01 = C[_i, 0, 1]
-        C_02 = C[_i, 0, 2]
         C_10 = C[_i, 1, 0]
         C_11 = C[_i, 1, 1]
         C_12 = C[_i, 1, 2]
         C_20 = C[_i, 2, 0]
         C_21 = C[_i, 2, 1]
         C_22 = C[_i, 2, 2]
+        # outputs
         out_angles[_i, 0] = math.atan2(-C_21, C_22)
         out_angles[_i, 1] = math.atan2(C_20, math.sqrt(C_21**2 + C_22**2))
         out_angles[_i, 2] = math.atan2(-C_10, C_00)
@@ -626,22 +722,23 @@ def euler_from_dcm_xyz(C, out_angles, out_first_locked):
 
 
 def euler_from_dcm_yzx(C, out_angles, out_first_locked):
-    """Regular yzx angles by atan2, and the first angle at gimbal lock with the third set to 0. Notes eq. (2.23), (2.25).
+    """Regular yzx angles by atan2, and the first angle at gimbal lock with the third set to 0.
+    Notes eq. (2.23), (2.25).
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
     out_first_locked : array, shape (...)
     """
     for _i in prange(out_angles.shape[0]):
+        # inputs
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]
-        C_10 = C[_i, 1, 0]
         C_11 = C[_i, 1, 1]
-        C_12 = C[_i, 1, 2]
         C_20 = C[_i, 2, 0]
         C_21 = C[_i, 2, 1]
         C_22 = C[_i, 2, 2]
+        # outputs
         out_angles[_i, 0] = math.atan2(-C_02, C_00)
         out_angles[_i, 1] = math.atan2(C_01, math.sqrt(C_00**2 + C_02**2))
         out_angles[_i, 2] = math.atan2(-C_21, C_11)
@@ -650,22 +747,23 @@ def euler_from_dcm_yzx(C, out_angles, out_first_locked):
 
 
 def euler_from_dcm_zxy(C, out_angles, out_first_locked):
-    """Regular zxy angles by atan2, and the first angle at gimbal lock with the third set to 0. Notes eq. (2.23), (2.25).
+    """Regular zxy angles by atan2, and the first angle at gimbal lock with the third set to 0.
+    Notes eq. (2.23), (2.25).
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
     out_first_locked : array, shape (...)
     """
     for _i in prange(out_angles.shape[0]):
+        # inputs
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]
         C_10 = C[_i, 1, 0]
         C_11 = C[_i, 1, 1]
         C_12 = C[_i, 1, 2]
-        C_20 = C[_i, 2, 0]
-        C_21 = C[_i, 2, 1]
         C_22 = C[_i, 2, 2]
+        # outputs
         out_angles[_i, 0] = math.atan2(-C_10, C_11)
         out_angles[_i, 1] = math.atan2(C_12, math.sqrt(C_10**2 + C_11**2))
         out_angles[_i, 2] = math.atan2(-C_02, C_22)
@@ -674,22 +772,23 @@ def euler_from_dcm_zxy(C, out_angles, out_first_locked):
 
 
 def euler_from_dcm_xzy(C, out_angles, out_first_locked):
-    """Regular xzy angles by atan2, and the first angle at gimbal lock with the third set to 0. Notes eq. (2.23), (2.25).
+    """Regular xzy angles by atan2, and the first angle at gimbal lock with the third set to 0.
+    Notes eq. (2.23), (2.25).
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
     out_first_locked : array, shape (...)
     """
     for _i in prange(out_angles.shape[0]):
+        # inputs
         C_00 = C[_i, 0, 0]
-        C_01 = C[_i, 0, 1]
-        C_02 = C[_i, 0, 2]
         C_10 = C[_i, 1, 0]
         C_11 = C[_i, 1, 1]
         C_12 = C[_i, 1, 2]
         C_20 = C[_i, 2, 0]
         C_21 = C[_i, 2, 1]
         C_22 = C[_i, 2, 2]
+        # outputs
         out_angles[_i, 0] = math.atan2(C_12, C_11)
         out_angles[_i, 1] = math.atan2(-C_10, math.sqrt(C_11**2 + C_12**2))
         out_angles[_i, 2] = math.atan2(C_20, C_00)
@@ -698,22 +797,23 @@ def euler_from_dcm_xzy(C, out_angles, out_first_locked):
 
 
 def euler_from_dcm_zyx(C, out_angles, out_first_locked):
-    """Regular zyx angles by atan2, and the first angle at gimbal lock with the third set to 0. Notes eq. (2.23), (2.25).
+    """Regular zyx angles by atan2, and the first angle at gimbal lock with the third set to 0.
+    Notes eq. (2.23), (2.25).
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
     out_first_locked : array, shape (...)
     """
     for _i in prange(out_angles.shape[0]):
+        # inputs
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]
         C_10 = C[_i, 1, 0]
         C_11 = C[_i, 1, 1]
         C_12 = C[_i, 1, 2]
-        C_20 = C[_i, 2, 0]
-        C_21 = C[_i, 2, 1]
         C_22 = C[_i, 2, 2]
+        # outputs
         out_angles[_i, 0] = math.atan2(C_01, C_00)
         out_angles[_i, 1] = math.atan2(-C_02, math.sqrt(C_00**2 + C_01**2))
         out_angles[_i, 2] = math.atan2(C_12, C_22)
@@ -722,22 +822,23 @@ def euler_from_dcm_zyx(C, out_angles, out_first_locked):
 
 
 def euler_from_dcm_yxz(C, out_angles, out_first_locked):
-    """Regular yxz angles by atan2, and the first angle at gimbal lock with the third set to 0. Notes eq. (2.23), (2.25).
+    """Regular yxz angles by atan2, and the first angle at gimbal lock with the third set to 0.
+    Notes eq. (2.23), (2.25).
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
     out_first_locked : array, shape (...)
     """
     for _i in prange(out_angles.shape[0]):
+        # inputs
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]
-        C_10 = C[_i, 1, 0]
         C_11 = C[_i, 1, 1]
-        C_12 = C[_i, 1, 2]
         C_20 = C[_i, 2, 0]
         C_21 = C[_i, 2, 1]
         C_22 = C[_i, 2, 2]
+        # outputs
         out_angles[_i, 0] = math.atan2(C_20, C_22)
         out_angles[_i, 1] = math.atan2(-C_21, math.sqrt(C_20**2 + C_22**2))
         out_angles[_i, 2] = math.atan2(C_01, C_11)

@@ -2,123 +2,152 @@
 # Regenerate with `make export` after changing the notebook.
 """Euler parameters and the direction cosine matrix (notes §2.5.4). Loop variant.
 
-The kernels of ``rigidmotion._generated.euler_parameters``, derived in book/euler_parameters.ipynb, printed from
-the same common-subexpression-eliminated scalar expressions as loops over a flattened
-batch: every argument has its batch flattened into the first axis, all of the same
-length, followed by the trailing dimensions given in the docstrings.
-:mod:`rigidmotion._backend` flattens and broadcasts the arguments, and compiles these
-functions with ``numba.njit(cache=True, error_model="numpy")`` when numba is installed,
-and for large batches also with ``parallel=True`` and ``prange`` bound to ``numba.prange``:
-every item is independent of the others, so the items may be spread over threads.
+The kernels of ``rigidmotion._generated.euler_parameters``, derived in book/euler_parameters.ipynb,
+printed from the same common-subexpression-eliminated scalar expressions as loops over a flattened
+batch: every argument has its batch flattened into the first axis, all of the same length, followed
+by the trailing dimensions given in the ``signature`` of its numpy twin
+(``rigidmotion._generated.euler_parameters.<kernel>.signature``). :mod:`rigidmotion._backend`
+flattens and broadcasts the arguments, and compiles these functions with ``numba.njit(cache=True,
+error_model="numpy")`` when numba is installed, and for large batches also with ``parallel=True``
+and ``prange`` bound to ``numba.prange``: every item is independent of the others, so the items may
+be spread over threads.
 """
 
 import math
 
 prange = range
 
-__all__ = ["rotation_matrix_from_quat", "dcm_from_quat", "quat_from_dcm", "quat_from_rotation_matrix", "rotvec_from_rotation_matrix", "quat_from_dcm_and_det", "quat_from_rotation_matrix_and_det", "rotvec_from_rotation_matrix_and_det", "quat_from_dcm_pivots", "quat_from_dcm_branch0", "quat_from_dcm_branch1", "quat_from_dcm_branch2", "quat_from_dcm_branch3"]
+__all__ = [
+    "rotation_matrix_from_quat",
+    "dcm_from_quat",
+    "quat_from_dcm",
+    "quat_from_rotation_matrix",
+    "rotvec_from_rotation_matrix",
+    "quat_from_dcm_and_det",
+    "quat_from_rotation_matrix_and_det",
+    "rotvec_from_rotation_matrix_and_det",
+    "quat_from_dcm_pivots",
+    "quat_from_dcm_branch0",
+    "quat_from_dcm_branch1",
+    "quat_from_dcm_branch2",
+    "quat_from_dcm_branch3",
+]
 
 
 def rotation_matrix_from_quat(q, out_R):
-    """Active rotation matrix R_ba(q/|q|) of a non-zero quaternion q = [q0, q1, q2, q3]. Notes eq. (2.86).
+    """Active rotation matrix R_ba(q/|q|) of a non-zero quaternion q = [q0, q1, q2, q3]. Notes eq.
+    (2.86).
 
     q : array, shape (..., 4)
     out_R : array, shape (..., 3, 3)
 
-    Guard: (q_0**2 + q_1**2 + q_2**2 + q_3**2 >= 1.0e-280) & (q_0**2 + q_1**2 + q_2**2 + q_3**2 <= 1.0e+290) (false for a NaN or an infinity in any input)
-    Returns the number of items where the guard fails (0: every output
-    is written; otherwise the outputs are not valid).
+    Guard: (q_0**2 + q_1**2 + q_2**2 + q_3**2 >= 1.0e-280) & (q_0**2 + q_1**2 + q_2**2 + q_3**2 <=
+    1.0e+290) (false for a NaN or an infinity in any input)
+    Returns the number of items where the guard fails (0: every output is written; otherwise the
+    outputs are not valid).
     """
     _failed = 0
     for _i in prange(out_R.shape[0]):
+        # inputs
         q_0 = q[_i, 0]
         q_1 = q[_i, 1]
         q_2 = q[_i, 2]
         q_3 = q[_i, 3]
+        # guard
         x0 = q_2**2
         x2 = q_3**2
         x4 = q_1**2
         x5 = q_0**2 + x0 + x2 + x4
-        if not (((x5 >= 1.0e-280)) & ((x5 <= 1.0e+290))):
+        if not ((x5 >= 1.0e-280) & (x5 <= 1.0e290)):
             _failed += 1
             continue
-        x1 = 2*x0
-        x3 = 2*x2
-        x6 = 1/x5
-        x7 = 2*q_0
-        x8 = q_3*x7
-        x9 = q_2*x7
-        x10 = 2*q_1
-        x11 = 2*x4
-        x12 = q_1*x7
-        out_R[_i, 0, 0] = x6*(-x1 - x3) + 1
-        out_R[_i, 0, 1] = x6*(2*q_1*q_2 - x8)
-        out_R[_i, 0, 2] = x6*(q_3*x10 + x9)
-        out_R[_i, 1, 0] = x6*(q_2*x10 + x8)
-        out_R[_i, 1, 1] = x6*(-x11 - x3) + 1
-        out_R[_i, 1, 2] = x6*(2*q_2*q_3 - x12)
-        out_R[_i, 2, 0] = x6*(2*q_1*q_3 - x9)
-        out_R[_i, 2, 1] = x6*(2*q_2*q_3 + x12)
-        out_R[_i, 2, 2] = x6*(-x1 - x11) + 1
+        # common subexpressions
+        x1 = 2 * x0
+        x3 = 2 * x2
+        x6 = 1 / x5
+        x7 = 2 * q_0
+        x8 = q_3 * x7
+        x9 = q_2 * x7
+        x10 = 2 * q_1
+        x11 = 2 * x4
+        x12 = q_1 * x7
+        # outputs
+        out_R[_i, 0, 0] = x6 * (-x1 - x3) + 1
+        out_R[_i, 0, 1] = x6 * (2 * q_1 * q_2 - x8)
+        out_R[_i, 0, 2] = x6 * (q_3 * x10 + x9)
+        out_R[_i, 1, 0] = x6 * (q_2 * x10 + x8)
+        out_R[_i, 1, 1] = x6 * (-x11 - x3) + 1
+        out_R[_i, 1, 2] = x6 * (2 * q_2 * q_3 - x12)
+        out_R[_i, 2, 0] = x6 * (2 * q_1 * q_3 - x9)
+        out_R[_i, 2, 1] = x6 * (2 * q_2 * q_3 + x12)
+        out_R[_i, 2, 2] = x6 * (-x1 - x11) + 1
     return _failed
 
 
 def dcm_from_quat(q, out_C):
-    """Direction cosine matrix C_ba(q/|q|) = R_ba(q/|q|)^T of a non-zero quaternion. Notes eq. (2.87).
+    """Direction cosine matrix C_ba(q/|q|) = R_ba(q/|q|)^T of a non-zero quaternion. Notes eq.
+    (2.87).
 
     q : array, shape (..., 4)
     out_C : array, shape (..., 3, 3)
 
-    Guard: (q_0**2 + q_1**2 + q_2**2 + q_3**2 >= 1.0e-280) & (q_0**2 + q_1**2 + q_2**2 + q_3**2 <= 1.0e+290) (false for a NaN or an infinity in any input)
-    Returns the number of items where the guard fails (0: every output
-    is written; otherwise the outputs are not valid).
+    Guard: (q_0**2 + q_1**2 + q_2**2 + q_3**2 >= 1.0e-280) & (q_0**2 + q_1**2 + q_2**2 + q_3**2 <=
+    1.0e+290) (false for a NaN or an infinity in any input)
+    Returns the number of items where the guard fails (0: every output is written; otherwise the
+    outputs are not valid).
     """
     _failed = 0
     for _i in prange(out_C.shape[0]):
+        # inputs
         q_0 = q[_i, 0]
         q_1 = q[_i, 1]
         q_2 = q[_i, 2]
         q_3 = q[_i, 3]
+        # guard
         x0 = q_2**2
         x2 = q_3**2
         x4 = q_1**2
         x5 = q_0**2 + x0 + x2 + x4
-        if not (((x5 >= 1.0e-280)) & ((x5 <= 1.0e+290))):
+        if not ((x5 >= 1.0e-280) & (x5 <= 1.0e290)):
             _failed += 1
             continue
-        x1 = 2*x0
-        x3 = 2*x2
-        x6 = 1/x5
-        x7 = 2*q_0
-        x8 = q_3*x7
-        x9 = 2*q_1
-        x10 = q_2*x7
-        x11 = 2*x4
-        x12 = q_1*x7
-        out_C[_i, 0, 0] = x6*(-x1 - x3) + 1
-        out_C[_i, 0, 1] = x6*(q_2*x9 + x8)
-        out_C[_i, 0, 2] = x6*(2*q_1*q_3 - x10)
-        out_C[_i, 1, 0] = x6*(2*q_1*q_2 - x8)
-        out_C[_i, 1, 1] = x6*(-x11 - x3) + 1
-        out_C[_i, 1, 2] = x6*(2*q_2*q_3 + x12)
-        out_C[_i, 2, 0] = x6*(q_3*x9 + x10)
-        out_C[_i, 2, 1] = x6*(2*q_2*q_3 - x12)
-        out_C[_i, 2, 2] = x6*(-x1 - x11) + 1
+        # common subexpressions
+        x1 = 2 * x0
+        x3 = 2 * x2
+        x6 = 1 / x5
+        x7 = 2 * q_0
+        x8 = q_3 * x7
+        x9 = 2 * q_1
+        x10 = q_2 * x7
+        x11 = 2 * x4
+        x12 = q_1 * x7
+        # outputs
+        out_C[_i, 0, 0] = x6 * (-x1 - x3) + 1
+        out_C[_i, 0, 1] = x6 * (q_2 * x9 + x8)
+        out_C[_i, 0, 2] = x6 * (2 * q_1 * q_3 - x10)
+        out_C[_i, 1, 0] = x6 * (2 * q_1 * q_2 - x8)
+        out_C[_i, 1, 1] = x6 * (-x11 - x3) + 1
+        out_C[_i, 1, 2] = x6 * (2 * q_2 * q_3 + x12)
+        out_C[_i, 2, 0] = x6 * (q_3 * x9 + x10)
+        out_C[_i, 2, 1] = x6 * (2 * q_2 * q_3 - x12)
+        out_C[_i, 2, 2] = x6 * (-x1 - x11) + 1
     return _failed
 
 
 def quat_from_dcm(C, out_q):
-    """Unit quaternion (w >= 0) of C by the column of K(C) of the largest pivot. Notes eq. (2.91)-(2.96).
+    """Unit quaternion (w >= 0) of C by the column of K(C) of the largest pivot. Notes eq.
+    (2.91)-(2.96).
 
     C : array, shape (..., 3, 3)
     out_q : array, shape (..., 4)
 
     Guard: the sum of the inputs is finite, and (n_sq >= 1.0e-280) & (n_sq <= 1.0e+290)
-    Returns the number of items where the guard fails (0: every output
-    is written; otherwise the outputs are not valid).
+    Returns the number of items where the guard fails (0: every output is written; otherwise the
+    outputs are not valid).
     """
     _failed = 0
     for _i in prange(out_q.shape[0]):
+        # inputs
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]
@@ -128,6 +157,7 @@ def quat_from_dcm(C, out_q):
         C_20 = C[_i, 2, 0]
         C_21 = C[_i, 2, 1]
         C_22 = C[_i, 2, 2]
+        # guard
         x0 = C_00 + C_11
         x1 = C_22 + x0
         x2 = -C_22
@@ -135,56 +165,63 @@ def quat_from_dcm(C, out_q):
         x4 = C_00 - C_11
         x5 = C_22 + x4
         x6 = -C_00 + C_11 + C_22
-        x7 = (((x1 >= -x3)) & ((x1 >= -x5)) & ((x1 >= -x6)))
+        x7 = (x1 >= -x3) & (x1 >= -x5) & (x1 >= -x6)
         x8 = C_12 - C_21
-        x9 = (((x6 <= x3)) & ((x6 <= x5)))
+        x9 = (x6 <= x3) & (x6 <= x5)
         x10 = -C_02 + C_20
-        x11 = (x5 <= x3)
+        x11 = x5 <= x3
         x12 = C_01 - C_10
         x13 = C_01 + C_10
         x14 = C_02 + C_20
         x15 = C_12 + C_21
         n_0 = x12
-        n_0 = (x10) if x11 else n_0
-        n_0 = (x8) if x9 else n_0
-        n_0 = (x1 + 1) if x7 else n_0
+        n_0 = x10 if x11 else n_0
+        n_0 = x8 if x9 else n_0
+        n_0 = x1 + 1 if x7 else n_0
         n_1 = x14
-        n_1 = (x13) if x11 else n_1
-        n_1 = (x2 + x4 + 1) if x9 else n_1
-        n_1 = (x8) if x7 else n_1
+        n_1 = x13 if x11 else n_1
+        n_1 = x2 + x4 + 1 if x9 else n_1
+        n_1 = x8 if x7 else n_1
         n_2 = x15
-        n_2 = (1 - x5) if x11 else n_2
-        n_2 = (x13) if x9 else n_2
-        n_2 = (x10) if x7 else n_2
+        n_2 = 1 - x5 if x11 else n_2
+        n_2 = x13 if x9 else n_2
+        n_2 = x10 if x7 else n_2
         n_3 = 1 - x3
-        n_3 = (x15) if x11 else n_3
-        n_3 = (x14) if x9 else n_3
-        n_3 = (x12) if x7 else n_3
+        n_3 = x15 if x11 else n_3
+        n_3 = x14 if x9 else n_3
+        n_3 = x12 if x7 else n_3
         nv_sq = n_1**2 + n_2**2 + n_3**2
         n_sq = n_0**2 + nv_sq
-        if not (math.isfinite(C_00 + C_01 + C_02 + C_10 + C_11 + C_12 + C_20 + C_21 + C_22) and (((n_sq >= 1.0e-280)) & ((n_sq <= 1.0e+290)))):
+        if not (
+            math.isfinite(C_00 + C_01 + C_02 + C_10 + C_11 + C_12 + C_20 + C_21 + C_22)
+            and ((n_sq >= 1.0e-280) & (n_sq <= 1.0e290))
+        ):
             _failed += 1
             continue
-        x16 = ((-1) if (n_0 < 0) else (1))/math.sqrt(n_sq)
-        out_q[_i, 0] = n_0*x16
-        out_q[_i, 1] = n_1*x16
-        out_q[_i, 2] = n_2*x16
-        out_q[_i, 3] = n_3*x16
+        # steps and common subexpressions
+        x16 = ((-1) if (n_0 < 0) else (1)) / math.sqrt(n_sq)
+        # outputs
+        out_q[_i, 0] = n_0 * x16
+        out_q[_i, 1] = n_1 * x16
+        out_q[_i, 2] = n_2 * x16
+        out_q[_i, 3] = n_3 * x16
     return _failed
 
 
 def quat_from_rotation_matrix(R, out_q):
-    """Unit quaternion (w >= 0) of an active R = C^T by the column of K of the largest pivot. Notes eq. (2.91)-(2.96).
+    """Unit quaternion (w >= 0) of an active R = C^T by the column of K of the largest pivot. Notes
+    eq. (2.91)-(2.96).
 
     R : array, shape (..., 3, 3)
     out_q : array, shape (..., 4)
 
     Guard: the sum of the inputs is finite, and (n_sq >= 1.0e-280) & (n_sq <= 1.0e+290)
-    Returns the number of items where the guard fails (0: every output
-    is written; otherwise the outputs are not valid).
+    Returns the number of items where the guard fails (0: every output is written; otherwise the
+    outputs are not valid).
     """
     _failed = 0
     for _i in prange(out_q.shape[0]):
+        # inputs
         R_00 = R[_i, 0, 0]
         R_01 = R[_i, 0, 1]
         R_02 = R[_i, 0, 2]
@@ -194,6 +231,7 @@ def quat_from_rotation_matrix(R, out_q):
         R_20 = R[_i, 2, 0]
         R_21 = R[_i, 2, 1]
         R_22 = R[_i, 2, 2]
+        # guard
         x0 = R_00 + R_11
         x1 = R_22 + x0
         x2 = -R_22
@@ -201,56 +239,63 @@ def quat_from_rotation_matrix(R, out_q):
         x4 = R_00 - R_11
         x5 = R_22 + x4
         x6 = -R_00 + R_11 + R_22
-        x7 = (((x1 >= -x3)) & ((x1 >= -x5)) & ((x1 >= -x6)))
+        x7 = (x1 >= -x3) & (x1 >= -x5) & (x1 >= -x6)
         x8 = -R_12 + R_21
-        x9 = (((x6 <= x3)) & ((x6 <= x5)))
+        x9 = (x6 <= x3) & (x6 <= x5)
         x10 = R_02 - R_20
-        x11 = (x5 <= x3)
+        x11 = x5 <= x3
         x12 = -R_01 + R_10
         x13 = R_01 + R_10
         x14 = R_02 + R_20
         x15 = R_12 + R_21
         n_0 = x12
-        n_0 = (x10) if x11 else n_0
-        n_0 = (x8) if x9 else n_0
-        n_0 = (x1 + 1) if x7 else n_0
+        n_0 = x10 if x11 else n_0
+        n_0 = x8 if x9 else n_0
+        n_0 = x1 + 1 if x7 else n_0
         n_1 = x14
-        n_1 = (x13) if x11 else n_1
-        n_1 = (x2 + x4 + 1) if x9 else n_1
-        n_1 = (x8) if x7 else n_1
+        n_1 = x13 if x11 else n_1
+        n_1 = x2 + x4 + 1 if x9 else n_1
+        n_1 = x8 if x7 else n_1
         n_2 = x15
-        n_2 = (1 - x5) if x11 else n_2
-        n_2 = (x13) if x9 else n_2
-        n_2 = (x10) if x7 else n_2
+        n_2 = 1 - x5 if x11 else n_2
+        n_2 = x13 if x9 else n_2
+        n_2 = x10 if x7 else n_2
         n_3 = 1 - x3
-        n_3 = (x15) if x11 else n_3
-        n_3 = (x14) if x9 else n_3
-        n_3 = (x12) if x7 else n_3
+        n_3 = x15 if x11 else n_3
+        n_3 = x14 if x9 else n_3
+        n_3 = x12 if x7 else n_3
         nv_sq = n_1**2 + n_2**2 + n_3**2
         n_sq = n_0**2 + nv_sq
-        if not (math.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22) and (((n_sq >= 1.0e-280)) & ((n_sq <= 1.0e+290)))):
+        if not (
+            math.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22)
+            and ((n_sq >= 1.0e-280) & (n_sq <= 1.0e290))
+        ):
             _failed += 1
             continue
-        x16 = ((-1) if (n_0 < 0) else (1))/math.sqrt(n_sq)
-        out_q[_i, 0] = n_0*x16
-        out_q[_i, 1] = n_1*x16
-        out_q[_i, 2] = n_2*x16
-        out_q[_i, 3] = n_3*x16
+        # steps and common subexpressions
+        x16 = ((-1) if (n_0 < 0) else (1)) / math.sqrt(n_sq)
+        # outputs
+        out_q[_i, 0] = n_0 * x16
+        out_q[_i, 1] = n_1 * x16
+        out_q[_i, 2] = n_2 * x16
+        out_q[_i, 3] = n_3 * x16
     return _failed
 
 
 def rotvec_from_rotation_matrix(R, out_r):
-    """Rotation vector (angle in [0, pi]) of an active R from the column of K of the largest pivot. Notes eq. (2.91)-(2.96).
+    """Rotation vector (angle in [0, pi]) of an active R from the column of K of the largest pivot.
+    Notes eq. (2.91)-(2.96).
 
     R : array, shape (..., 3, 3)
     out_r : array, shape (..., 3)
 
     Guard: the sum of the inputs is finite, and (n_sq >= 1.0e-280) & (n_sq <= 1.0e+290)
-    Returns the number of items where the guard fails (0: every output
-    is written; otherwise the outputs are not valid).
+    Returns the number of items where the guard fails (0: every output is written; otherwise the
+    outputs are not valid).
     """
     _failed = 0
     for _i in prange(out_r.shape[0]):
+        # inputs
         R_00 = R[_i, 0, 0]
         R_01 = R[_i, 0, 1]
         R_02 = R[_i, 0, 2]
@@ -260,6 +305,7 @@ def rotvec_from_rotation_matrix(R, out_r):
         R_20 = R[_i, 2, 0]
         R_21 = R[_i, 2, 1]
         R_22 = R[_i, 2, 2]
+        # guard
         x0 = R_00 + R_11
         x1 = R_22 + x0
         x2 = -R_22
@@ -267,48 +313,53 @@ def rotvec_from_rotation_matrix(R, out_r):
         x4 = R_00 - R_11
         x5 = R_22 + x4
         x6 = -R_00 + R_11 + R_22
-        x7 = (((x1 >= -x3)) & ((x1 >= -x5)) & ((x1 >= -x6)))
+        x7 = (x1 >= -x3) & (x1 >= -x5) & (x1 >= -x6)
         x8 = -R_12 + R_21
-        x9 = (((x6 <= x3)) & ((x6 <= x5)))
+        x9 = (x6 <= x3) & (x6 <= x5)
         x10 = R_02 - R_20
-        x11 = (x5 <= x3)
+        x11 = x5 <= x3
         x12 = -R_01 + R_10
         x13 = R_01 + R_10
         x14 = R_02 + R_20
         x15 = R_12 + R_21
         n_0 = x12
-        n_0 = (x10) if x11 else n_0
-        n_0 = (x8) if x9 else n_0
-        n_0 = (x1 + 1) if x7 else n_0
+        n_0 = x10 if x11 else n_0
+        n_0 = x8 if x9 else n_0
+        n_0 = x1 + 1 if x7 else n_0
         n_1 = x14
-        n_1 = (x13) if x11 else n_1
-        n_1 = (x2 + x4 + 1) if x9 else n_1
-        n_1 = (x8) if x7 else n_1
+        n_1 = x13 if x11 else n_1
+        n_1 = x2 + x4 + 1 if x9 else n_1
+        n_1 = x8 if x7 else n_1
         n_2 = x15
-        n_2 = (1 - x5) if x11 else n_2
-        n_2 = (x13) if x9 else n_2
-        n_2 = (x10) if x7 else n_2
+        n_2 = 1 - x5 if x11 else n_2
+        n_2 = x13 if x9 else n_2
+        n_2 = x10 if x7 else n_2
         n_3 = 1 - x3
-        n_3 = (x15) if x11 else n_3
-        n_3 = (x14) if x9 else n_3
-        n_3 = (x12) if x7 else n_3
+        n_3 = x15 if x11 else n_3
+        n_3 = x14 if x9 else n_3
+        n_3 = x12 if x7 else n_3
         nv_sq = n_1**2 + n_2**2 + n_3**2
         n_sq = n_0**2 + nv_sq
-        if not (math.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22) and (((n_sq >= 1.0e-280)) & ((n_sq <= 1.0e+290)))):
+        if not (
+            math.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22)
+            and ((n_sq >= 1.0e-280) & (n_sq <= 1.0e290))
+        ):
             _failed += 1
             continue
+        # steps and common subexpressions
         x16 = abs(n_0)
-        x17 = (nv_sq > 0)
+        x17 = nv_sq > 0
         nv = math.sqrt(nv_sq)
         h = math.atan2(nv, x16)
         f_num = 1
-        f_num = (h) if x17 else f_num
+        f_num = h if x17 else f_num
         f_den = x16
-        f_den = (nv) if x17 else f_den
-        x18 = 2*f_num*((-1) if (n_0 < 0) else (1))/f_den
-        out_r[_i, 0] = n_1*x18
-        out_r[_i, 1] = n_2*x18
-        out_r[_i, 2] = n_3*x18
+        f_den = nv if x17 else f_den
+        x18 = 2 * f_num * ((-1) if (n_0 < 0) else (1)) / f_den
+        # outputs
+        out_r[_i, 0] = n_1 * x18
+        out_r[_i, 1] = n_2 * x18
+        out_r[_i, 2] = n_3 * x18
     return _failed
 
 
@@ -320,11 +371,12 @@ def quat_from_dcm_and_det(C, out_q, out_d):
     out_d : array, shape (...)
 
     Guard: the sum of the inputs is finite, and (n_sq >= 1.0e-280) & (n_sq <= 1.0e+290)
-    Returns the number of items where the guard fails (0: every output
-    is written; otherwise the outputs are not valid).
+    Returns the number of items where the guard fails (0: every output is written; otherwise the
+    outputs are not valid).
     """
     _failed = 0
     for _i in prange(out_q.shape[0]):
+        # inputs
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]
@@ -334,6 +386,7 @@ def quat_from_dcm_and_det(C, out_q, out_d):
         C_20 = C[_i, 2, 0]
         C_21 = C[_i, 2, 1]
         C_22 = C[_i, 2, 2]
+        # guard
         x0 = C_00 + C_11
         x1 = C_22 + x0
         x2 = -C_22
@@ -341,59 +394,70 @@ def quat_from_dcm_and_det(C, out_q, out_d):
         x4 = C_00 - C_11
         x5 = C_22 + x4
         x6 = -C_00 + C_11 + C_22
-        x7 = (((x1 >= -x3)) & ((x1 >= -x5)) & ((x1 >= -x6)))
+        x7 = (x1 >= -x3) & (x1 >= -x5) & (x1 >= -x6)
         x8 = C_12 - C_21
-        x9 = (((x6 <= x3)) & ((x6 <= x5)))
+        x9 = (x6 <= x3) & (x6 <= x5)
         x10 = -C_02 + C_20
-        x11 = (x5 <= x3)
+        x11 = x5 <= x3
         x12 = C_01 - C_10
         x13 = C_01 + C_10
         x14 = C_02 + C_20
         x15 = C_12 + C_21
         n_0 = x12
-        n_0 = (x10) if x11 else n_0
-        n_0 = (x8) if x9 else n_0
-        n_0 = (x1 + 1) if x7 else n_0
+        n_0 = x10 if x11 else n_0
+        n_0 = x8 if x9 else n_0
+        n_0 = x1 + 1 if x7 else n_0
         n_1 = x14
-        n_1 = (x13) if x11 else n_1
-        n_1 = (x2 + x4 + 1) if x9 else n_1
-        n_1 = (x8) if x7 else n_1
+        n_1 = x13 if x11 else n_1
+        n_1 = x2 + x4 + 1 if x9 else n_1
+        n_1 = x8 if x7 else n_1
         n_2 = x15
-        n_2 = (1 - x5) if x11 else n_2
-        n_2 = (x13) if x9 else n_2
-        n_2 = (x10) if x7 else n_2
+        n_2 = 1 - x5 if x11 else n_2
+        n_2 = x13 if x9 else n_2
+        n_2 = x10 if x7 else n_2
         n_3 = 1 - x3
-        n_3 = (x15) if x11 else n_3
-        n_3 = (x14) if x9 else n_3
-        n_3 = (x12) if x7 else n_3
+        n_3 = x15 if x11 else n_3
+        n_3 = x14 if x9 else n_3
+        n_3 = x12 if x7 else n_3
         nv_sq = n_1**2 + n_2**2 + n_3**2
         n_sq = n_0**2 + nv_sq
-        if not (math.isfinite(C_00 + C_01 + C_02 + C_10 + C_11 + C_12 + C_20 + C_21 + C_22) and (((n_sq >= 1.0e-280)) & ((n_sq <= 1.0e+290)))):
+        if not (
+            math.isfinite(C_00 + C_01 + C_02 + C_10 + C_11 + C_12 + C_20 + C_21 + C_22)
+            and ((n_sq >= 1.0e-280) & (n_sq <= 1.0e290))
+        ):
             _failed += 1
             continue
-        x16 = ((-1) if (n_0 < 0) else (1))/math.sqrt(n_sq)
-        det_C = C_20*(C_01*C_12 - C_02*C_11) + C_21*(-C_00*C_12 + C_02*C_10) + C_22*(C_00*C_11 - C_01*C_10)
-        out_q[_i, 0] = n_0*x16
-        out_q[_i, 1] = n_1*x16
-        out_q[_i, 2] = n_2*x16
-        out_q[_i, 3] = n_3*x16
+        # steps and common subexpressions
+        x16 = ((-1) if (n_0 < 0) else (1)) / math.sqrt(n_sq)
+        det_C = (
+            C_20 * (C_01 * C_12 - C_02 * C_11)
+            + C_21 * (-C_00 * C_12 + C_02 * C_10)
+            + C_22 * (C_00 * C_11 - C_01 * C_10)
+        )
+        # outputs
+        out_q[_i, 0] = n_0 * x16
+        out_q[_i, 1] = n_1 * x16
+        out_q[_i, 2] = n_2 * x16
+        out_q[_i, 3] = n_3 * x16
         out_d[_i] = det_C
     return _failed
 
 
 def quat_from_rotation_matrix_and_det(R, out_q, out_d):
-    """quat_from_rotation_matrix, and det R for the window (ep-det-window). Notes eq. (2.18), (2.91)-(2.96).
+    """quat_from_rotation_matrix, and det R for the window (ep-det-window). Notes eq. (2.18),
+    (2.91)-(2.96).
 
     R : array, shape (..., 3, 3)
     out_q : array, shape (..., 4)
     out_d : array, shape (...)
 
     Guard: the sum of the inputs is finite, and (n_sq >= 1.0e-280) & (n_sq <= 1.0e+290)
-    Returns the number of items where the guard fails (0: every output
-    is written; otherwise the outputs are not valid).
+    Returns the number of items where the guard fails (0: every output is written; otherwise the
+    outputs are not valid).
     """
     _failed = 0
     for _i in prange(out_q.shape[0]):
+        # inputs
         R_00 = R[_i, 0, 0]
         R_01 = R[_i, 0, 1]
         R_02 = R[_i, 0, 2]
@@ -403,6 +467,7 @@ def quat_from_rotation_matrix_and_det(R, out_q, out_d):
         R_20 = R[_i, 2, 0]
         R_21 = R[_i, 2, 1]
         R_22 = R[_i, 2, 2]
+        # guard
         x0 = R_00 + R_11
         x1 = R_22 + x0
         x2 = -R_22
@@ -410,59 +475,70 @@ def quat_from_rotation_matrix_and_det(R, out_q, out_d):
         x4 = R_00 - R_11
         x5 = R_22 + x4
         x6 = -R_00 + R_11 + R_22
-        x7 = (((x1 >= -x3)) & ((x1 >= -x5)) & ((x1 >= -x6)))
+        x7 = (x1 >= -x3) & (x1 >= -x5) & (x1 >= -x6)
         x8 = -R_12 + R_21
-        x9 = (((x6 <= x3)) & ((x6 <= x5)))
+        x9 = (x6 <= x3) & (x6 <= x5)
         x10 = R_02 - R_20
-        x11 = (x5 <= x3)
+        x11 = x5 <= x3
         x12 = -R_01 + R_10
         x13 = R_01 + R_10
         x14 = R_02 + R_20
         x15 = R_12 + R_21
         n_0 = x12
-        n_0 = (x10) if x11 else n_0
-        n_0 = (x8) if x9 else n_0
-        n_0 = (x1 + 1) if x7 else n_0
+        n_0 = x10 if x11 else n_0
+        n_0 = x8 if x9 else n_0
+        n_0 = x1 + 1 if x7 else n_0
         n_1 = x14
-        n_1 = (x13) if x11 else n_1
-        n_1 = (x2 + x4 + 1) if x9 else n_1
-        n_1 = (x8) if x7 else n_1
+        n_1 = x13 if x11 else n_1
+        n_1 = x2 + x4 + 1 if x9 else n_1
+        n_1 = x8 if x7 else n_1
         n_2 = x15
-        n_2 = (1 - x5) if x11 else n_2
-        n_2 = (x13) if x9 else n_2
-        n_2 = (x10) if x7 else n_2
+        n_2 = 1 - x5 if x11 else n_2
+        n_2 = x13 if x9 else n_2
+        n_2 = x10 if x7 else n_2
         n_3 = 1 - x3
-        n_3 = (x15) if x11 else n_3
-        n_3 = (x14) if x9 else n_3
-        n_3 = (x12) if x7 else n_3
+        n_3 = x15 if x11 else n_3
+        n_3 = x14 if x9 else n_3
+        n_3 = x12 if x7 else n_3
         nv_sq = n_1**2 + n_2**2 + n_3**2
         n_sq = n_0**2 + nv_sq
-        if not (math.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22) and (((n_sq >= 1.0e-280)) & ((n_sq <= 1.0e+290)))):
+        if not (
+            math.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22)
+            and ((n_sq >= 1.0e-280) & (n_sq <= 1.0e290))
+        ):
             _failed += 1
             continue
-        x16 = ((-1) if (n_0 < 0) else (1))/math.sqrt(n_sq)
-        det_C = R_20*(R_01*R_12 - R_02*R_11) + R_21*(-R_00*R_12 + R_02*R_10) + R_22*(R_00*R_11 - R_01*R_10)
-        out_q[_i, 0] = n_0*x16
-        out_q[_i, 1] = n_1*x16
-        out_q[_i, 2] = n_2*x16
-        out_q[_i, 3] = n_3*x16
+        # steps and common subexpressions
+        x16 = ((-1) if (n_0 < 0) else (1)) / math.sqrt(n_sq)
+        det_C = (
+            R_20 * (R_01 * R_12 - R_02 * R_11)
+            + R_21 * (-R_00 * R_12 + R_02 * R_10)
+            + R_22 * (R_00 * R_11 - R_01 * R_10)
+        )
+        # outputs
+        out_q[_i, 0] = n_0 * x16
+        out_q[_i, 1] = n_1 * x16
+        out_q[_i, 2] = n_2 * x16
+        out_q[_i, 3] = n_3 * x16
         out_d[_i] = det_C
     return _failed
 
 
 def rotvec_from_rotation_matrix_and_det(R, out_r, out_d):
-    """rotvec_from_rotation_matrix, and det R for the window (ep-det-window). Notes eq. (2.18), (2.91)-(2.96).
+    """rotvec_from_rotation_matrix, and det R for the window (ep-det-window). Notes eq. (2.18),
+    (2.91)-(2.96).
 
     R : array, shape (..., 3, 3)
     out_r : array, shape (..., 3)
     out_d : array, shape (...)
 
     Guard: the sum of the inputs is finite, and (n_sq >= 1.0e-280) & (n_sq <= 1.0e+290)
-    Returns the number of items where the guard fails (0: every output
-    is written; otherwise the outputs are not valid).
+    Returns the number of items where the guard fails (0: every output is written; otherwise the
+    outputs are not valid).
     """
     _failed = 0
     for _i in prange(out_r.shape[0]):
+        # inputs
         R_00 = R[_i, 0, 0]
         R_01 = R[_i, 0, 1]
         R_02 = R[_i, 0, 2]
@@ -472,6 +548,7 @@ def rotvec_from_rotation_matrix_and_det(R, out_r, out_d):
         R_20 = R[_i, 2, 0]
         R_21 = R[_i, 2, 1]
         R_22 = R[_i, 2, 2]
+        # guard
         x0 = R_00 + R_11
         x1 = R_22 + x0
         x2 = -R_22
@@ -479,49 +556,58 @@ def rotvec_from_rotation_matrix_and_det(R, out_r, out_d):
         x4 = R_00 - R_11
         x5 = R_22 + x4
         x6 = -R_00 + R_11 + R_22
-        x7 = (((x1 >= -x3)) & ((x1 >= -x5)) & ((x1 >= -x6)))
+        x7 = (x1 >= -x3) & (x1 >= -x5) & (x1 >= -x6)
         x8 = -R_12 + R_21
-        x9 = (((x6 <= x3)) & ((x6 <= x5)))
+        x9 = (x6 <= x3) & (x6 <= x5)
         x10 = R_02 - R_20
-        x11 = (x5 <= x3)
+        x11 = x5 <= x3
         x12 = -R_01 + R_10
         x13 = R_01 + R_10
         x14 = R_02 + R_20
         x15 = R_12 + R_21
         n_0 = x12
-        n_0 = (x10) if x11 else n_0
-        n_0 = (x8) if x9 else n_0
-        n_0 = (x1 + 1) if x7 else n_0
+        n_0 = x10 if x11 else n_0
+        n_0 = x8 if x9 else n_0
+        n_0 = x1 + 1 if x7 else n_0
         n_1 = x14
-        n_1 = (x13) if x11 else n_1
-        n_1 = (x2 + x4 + 1) if x9 else n_1
-        n_1 = (x8) if x7 else n_1
+        n_1 = x13 if x11 else n_1
+        n_1 = x2 + x4 + 1 if x9 else n_1
+        n_1 = x8 if x7 else n_1
         n_2 = x15
-        n_2 = (1 - x5) if x11 else n_2
-        n_2 = (x13) if x9 else n_2
-        n_2 = (x10) if x7 else n_2
+        n_2 = 1 - x5 if x11 else n_2
+        n_2 = x13 if x9 else n_2
+        n_2 = x10 if x7 else n_2
         n_3 = 1 - x3
-        n_3 = (x15) if x11 else n_3
-        n_3 = (x14) if x9 else n_3
-        n_3 = (x12) if x7 else n_3
+        n_3 = x15 if x11 else n_3
+        n_3 = x14 if x9 else n_3
+        n_3 = x12 if x7 else n_3
         nv_sq = n_1**2 + n_2**2 + n_3**2
         n_sq = n_0**2 + nv_sq
-        if not (math.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22) and (((n_sq >= 1.0e-280)) & ((n_sq <= 1.0e+290)))):
+        if not (
+            math.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22)
+            and ((n_sq >= 1.0e-280) & (n_sq <= 1.0e290))
+        ):
             _failed += 1
             continue
+        # steps and common subexpressions
         x16 = abs(n_0)
-        x17 = (nv_sq > 0)
+        x17 = nv_sq > 0
         nv = math.sqrt(nv_sq)
         h = math.atan2(nv, x16)
         f_num = 1
-        f_num = (h) if x17 else f_num
+        f_num = h if x17 else f_num
         f_den = x16
-        f_den = (nv) if x17 else f_den
-        x18 = 2*f_num*((-1) if (n_0 < 0) else (1))/f_den
-        det_C = R_20*(R_01*R_12 - R_02*R_11) + R_21*(-R_00*R_12 + R_02*R_10) + R_22*(R_00*R_11 - R_01*R_10)
-        out_r[_i, 0] = n_1*x18
-        out_r[_i, 1] = n_2*x18
-        out_r[_i, 2] = n_3*x18
+        f_den = nv if x17 else f_den
+        x18 = 2 * f_num * ((-1) if (n_0 < 0) else (1)) / f_den
+        det_C = (
+            R_20 * (R_01 * R_12 - R_02 * R_11)
+            + R_21 * (-R_00 * R_12 + R_02 * R_10)
+            + R_22 * (R_00 * R_11 - R_01 * R_10)
+        )
+        # outputs
+        out_r[_i, 0] = n_1 * x18
+        out_r[_i, 1] = n_2 * x18
+        out_r[_i, 2] = n_3 * x18
         out_d[_i] = det_C
     return _failed
 
@@ -533,19 +619,16 @@ def quat_from_dcm_pivots(C, out_t):
     out_t : array, shape (..., 4)
     """
     for _i in prange(out_t.shape[0]):
+        # inputs
         C_00 = C[_i, 0, 0]
-        C_01 = C[_i, 0, 1]
-        C_02 = C[_i, 0, 2]
-        C_10 = C[_i, 1, 0]
         C_11 = C[_i, 1, 1]
-        C_12 = C[_i, 1, 2]
-        C_20 = C[_i, 2, 0]
-        C_21 = C[_i, 2, 1]
         C_22 = C[_i, 2, 2]
+        # common subexpressions
         x0 = C_00 + 1
         x1 = -C_11
         x2 = -C_22
         x3 = C_00 - 1
+        # outputs
         out_t[_i, 0] = C_11 + C_22 + x0
         out_t[_i, 1] = x0 + x1 + x2
         out_t[_i, 2] = -C_22 - x1 - x3
@@ -560,6 +643,7 @@ def quat_from_dcm_branch0(C, out_q):
     out_q : array, shape (..., 4)
     """
     for _i in prange(out_q.shape[0]):
+        # inputs
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]
@@ -569,12 +653,14 @@ def quat_from_dcm_branch0(C, out_q):
         C_20 = C[_i, 2, 0]
         C_21 = C[_i, 2, 1]
         C_22 = C[_i, 2, 2]
+        # common subexpressions
         x0 = math.sqrt(C_00 + C_11 + C_22 + 1)
-        x1 = (1/2)/x0
-        out_q[_i, 0] = (1/2)*x0
-        out_q[_i, 1] = x1*(C_12 - C_21)
-        out_q[_i, 2] = x1*(-C_02 + C_20)
-        out_q[_i, 3] = x1*(C_01 - C_10)
+        x1 = (1 / 2) / x0
+        # outputs
+        out_q[_i, 0] = (1 / 2) * x0
+        out_q[_i, 1] = x1 * (C_12 - C_21)
+        out_q[_i, 2] = x1 * (-C_02 + C_20)
+        out_q[_i, 3] = x1 * (C_01 - C_10)
     return out_q
 
 
@@ -585,6 +671,7 @@ def quat_from_dcm_branch1(C, out_q):
     out_q : array, shape (..., 4)
     """
     for _i in prange(out_q.shape[0]):
+        # inputs
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]
@@ -594,14 +681,16 @@ def quat_from_dcm_branch1(C, out_q):
         C_20 = C[_i, 2, 0]
         C_21 = C[_i, 2, 1]
         C_22 = C[_i, 2, 2]
+        # common subexpressions
         x0 = C_12 - C_21
         x1 = math.sqrt(C_00 - C_11 - C_22 + 1)
-        x2 = (1/2)*((-1) if (x0 < 0) else (1))
-        x3 = x2/x1
-        out_q[_i, 0] = x0*x3
-        out_q[_i, 1] = x1*x2
-        out_q[_i, 2] = x3*(C_01 + C_10)
-        out_q[_i, 3] = x3*(C_02 + C_20)
+        x2 = (1 / 2) * ((-1) if (x0 < 0) else (1))
+        x3 = x2 / x1
+        # outputs
+        out_q[_i, 0] = x0 * x3
+        out_q[_i, 1] = x1 * x2
+        out_q[_i, 2] = x3 * (C_01 + C_10)
+        out_q[_i, 3] = x3 * (C_02 + C_20)
     return out_q
 
 
@@ -612,6 +701,7 @@ def quat_from_dcm_branch2(C, out_q):
     out_q : array, shape (..., 4)
     """
     for _i in prange(out_q.shape[0]):
+        # inputs
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]
@@ -621,14 +711,16 @@ def quat_from_dcm_branch2(C, out_q):
         C_20 = C[_i, 2, 0]
         C_21 = C[_i, 2, 1]
         C_22 = C[_i, 2, 2]
+        # common subexpressions
         x0 = C_02 - C_20
         x1 = math.sqrt(-C_00 + C_11 - C_22 + 1)
-        x2 = (1/2)*((-1) if (x0 > 0) else (1))
-        x3 = x2/x1
-        out_q[_i, 0] = -x0*x3
-        out_q[_i, 1] = x3*(C_01 + C_10)
-        out_q[_i, 2] = x1*x2
-        out_q[_i, 3] = x3*(C_12 + C_21)
+        x2 = (1 / 2) * ((-1) if (x0 > 0) else (1))
+        x3 = x2 / x1
+        # outputs
+        out_q[_i, 0] = -x0 * x3
+        out_q[_i, 1] = x3 * (C_01 + C_10)
+        out_q[_i, 2] = x1 * x2
+        out_q[_i, 3] = x3 * (C_12 + C_21)
     return out_q
 
 
@@ -639,6 +731,7 @@ def quat_from_dcm_branch3(C, out_q):
     out_q : array, shape (..., 4)
     """
     for _i in prange(out_q.shape[0]):
+        # inputs
         C_00 = C[_i, 0, 0]
         C_01 = C[_i, 0, 1]
         C_02 = C[_i, 0, 2]
@@ -648,12 +741,14 @@ def quat_from_dcm_branch3(C, out_q):
         C_20 = C[_i, 2, 0]
         C_21 = C[_i, 2, 1]
         C_22 = C[_i, 2, 2]
+        # common subexpressions
         x0 = C_01 - C_10
         x1 = math.sqrt(-C_00 - C_11 + C_22 + 1)
-        x2 = (1/2)*((-1) if (x0 < 0) else (1))
-        x3 = x2/x1
-        out_q[_i, 0] = x0*x3
-        out_q[_i, 1] = x3*(C_02 + C_20)
-        out_q[_i, 2] = x3*(C_12 + C_21)
-        out_q[_i, 3] = x1*x2
+        x2 = (1 / 2) * ((-1) if (x0 < 0) else (1))
+        x3 = x2 / x1
+        # outputs
+        out_q[_i, 0] = x0 * x3
+        out_q[_i, 1] = x3 * (C_02 + C_20)
+        out_q[_i, 2] = x3 * (C_12 + C_21)
+        out_q[_i, 3] = x1 * x2
     return out_q

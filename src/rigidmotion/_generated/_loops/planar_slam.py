@@ -2,14 +2,15 @@
 # Regenerate with `make export` after changing the notebook.
 """Planar SLAM: body-frame odometry and range-bearing observation (notes §1.4). Loop variant.
 
-The kernels of ``rigidmotion._generated.planar_slam``, derived in book/slam_problem.ipynb, printed from
-the same common-subexpression-eliminated scalar expressions as loops over a flattened
-batch: every argument has its batch flattened into the first axis, all of the same
-length, followed by the trailing dimensions given in the docstrings.
-:mod:`rigidmotion._backend` flattens and broadcasts the arguments, and compiles these
-functions with ``numba.njit(cache=True, error_model="numpy")`` when numba is installed,
-and for large batches also with ``parallel=True`` and ``prange`` bound to ``numba.prange``:
-every item is independent of the others, so the items may be spread over threads.
+The kernels of ``rigidmotion._generated.planar_slam``, derived in book/slam_problem.ipynb, printed
+from the same common-subexpression-eliminated scalar expressions as loops over a flattened batch:
+every argument has its batch flattened into the first axis, all of the same length, followed by the
+trailing dimensions given in the ``signature`` of its numpy twin
+(``rigidmotion._generated.planar_slam.<kernel>.signature``). :mod:`rigidmotion._backend` flattens
+and broadcasts the arguments, and compiles these functions with ``numba.njit(cache=True,
+error_model="numpy")`` when numba is installed, and for large batches also with ``parallel=True``
+and ``prange`` bound to ``numba.prange``: every item is independent of the others, so the items may
+be spread over threads.
 """
 
 import math
@@ -20,30 +21,35 @@ __all__ = ["planar_motion", "planar_motion_jacobians", "range_bearing", "range_b
 
 
 def planar_motion(x, u, out_x_next):
-    """Pose after a body-frame odometry step u, heading wrapped by atan2. Notes eq. (1.1), (1.3)-(1.5).
+    """Pose after a body-frame odometry step u, heading wrapped by atan2. Notes eq. (1.1),
+    (1.3)-(1.5).
 
     x : array, shape (..., 3)
     u : array, shape (..., 3)
     out_x_next : array, shape (..., 3)
     """
     for _i in prange(out_x_next.shape[0]):
+        # inputs
         x_0 = x[_i, 0]
         x_1 = x[_i, 1]
         x_2 = x[_i, 2]
         u_0 = u[_i, 0]
         u_1 = u[_i, 1]
         u_2 = u[_i, 2]
+        # common subexpressions
         x0 = math.cos(x_2)
         x1 = math.sin(x_2)
         x2 = u_2 + x_2
-        out_x_next[_i, 0] = u_0*x0 - u_1*x1 + x_0
-        out_x_next[_i, 1] = u_0*x1 + u_1*x0 + x_1
+        # outputs
+        out_x_next[_i, 0] = u_0 * x0 - u_1 * x1 + x_0
+        out_x_next[_i, 1] = u_0 * x1 + u_1 * x0 + x_1
         out_x_next[_i, 2] = math.atan2(math.sin(x2), math.cos(x2))
     return out_x_next
 
 
 def planar_motion_jacobians(x, u, out_F, out_G):
-    """Jacobians F = df/dx and G = df/du of the body-frame motion model. Notes eq. (1.1), (1.3)-(1.5).
+    """Jacobians F = df/dx and G = df/du of the body-frame motion model. Notes eq. (1.1),
+    (1.3)-(1.5).
 
     x : array, shape (..., 3)
     u : array, shape (..., 3)
@@ -51,20 +57,20 @@ def planar_motion_jacobians(x, u, out_F, out_G):
     out_G : array, shape (..., 3, 3)
     """
     for _i in prange(out_F.shape[0]):
-        x_0 = x[_i, 0]
-        x_1 = x[_i, 1]
+        # inputs
         x_2 = x[_i, 2]
         u_0 = u[_i, 0]
         u_1 = u[_i, 1]
-        u_2 = u[_i, 2]
+        # common subexpressions
         x0 = math.sin(x_2)
         x1 = math.cos(x_2)
+        # outputs
         out_F[_i, 0, 0] = 1
         out_F[_i, 0, 1] = 0
-        out_F[_i, 0, 2] = -u_0*x0 - u_1*x1
+        out_F[_i, 0, 2] = -u_0 * x0 - u_1 * x1
         out_F[_i, 1, 0] = 0
         out_F[_i, 1, 1] = 1
-        out_F[_i, 1, 2] = u_0*x1 - u_1*x0
+        out_F[_i, 1, 2] = u_0 * x1 - u_1 * x0
         out_F[_i, 2, 0] = 0
         out_F[_i, 2, 1] = 0
         out_F[_i, 2, 2] = 1
@@ -81,29 +87,34 @@ def planar_motion_jacobians(x, u, out_F, out_G):
 
 
 def range_bearing(x, y, out_z):
-    """Range and heading-relative bearing (atan2) of landmark y seen from pose x. Notes eq. (1.2), (1.6)-(1.7).
+    """Range and heading-relative bearing (atan2) of landmark y seen from pose x. Notes eq. (1.2),
+    (1.6)-(1.7).
 
     x : array, shape (..., 3)
     y : array, shape (..., 2)
     out_z : array, shape (..., 2)
     """
     for _i in prange(out_z.shape[0]):
+        # inputs
         x_0 = x[_i, 0]
         x_1 = x[_i, 1]
         x_2 = x[_i, 2]
         y_0 = y[_i, 0]
         y_1 = y[_i, 1]
+        # common subexpressions
         x0 = -x_0 + y_0
         x1 = -x_1 + y_1
         x2 = math.sin(x_2)
         x3 = math.cos(x_2)
+        # outputs
         out_z[_i, 0] = math.sqrt(x0**2 + x1**2)
-        out_z[_i, 1] = math.atan2(-x0*x2 + x1*x3, x0*x3 + x1*x2)
+        out_z[_i, 1] = math.atan2(-x0 * x2 + x1 * x3, x0 * x3 + x1 * x2)
     return out_z
 
 
 def range_bearing_jacobians(x, y, out_H_x, out_H_y):
-    """Jacobians H_x = dh/dx and H_y = dh/dy of the range-bearing model. Notes eq. (1.2), (1.6)-(1.7).
+    """Jacobians H_x = dh/dx and H_y = dh/dy of the range-bearing model. Notes eq. (1.2),
+    (1.6)-(1.7).
 
     x : array, shape (..., 3)
     y : array, shape (..., 2)
@@ -111,20 +122,22 @@ def range_bearing_jacobians(x, y, out_H_x, out_H_y):
     out_H_y : array, shape (..., 2, 2)
     """
     for _i in prange(out_H_x.shape[0]):
+        # inputs
         x_0 = x[_i, 0]
         x_1 = x[_i, 1]
-        x_2 = x[_i, 2]
         y_0 = y[_i, 0]
         y_1 = y[_i, 1]
+        # common subexpressions
         x0 = -x_0 + y_0
         x1 = -x_1 + y_1
         x2 = x0**2 + x1**2
-        x3 = 1/math.sqrt(x2)
-        x4 = x0*x3
-        x5 = x1*x3
-        x6 = 1/x2
-        x7 = x1*x6
-        x8 = x0*x6
+        x3 = 1 / math.sqrt(x2)
+        x4 = x0 * x3
+        x5 = x1 * x3
+        x6 = 1 / x2
+        x7 = x1 * x6
+        x8 = x0 * x6
+        # outputs
         out_H_x[_i, 0, 0] = -x4
         out_H_x[_i, 0, 1] = -x5
         out_H_x[_i, 0, 2] = 0

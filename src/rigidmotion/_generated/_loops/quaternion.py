@@ -2,31 +2,41 @@
 # Regenerate with `make export` after changing the notebook.
 """Quaternions and their product (notes §2.5.1-2.5.2). Loop variant.
 
-The kernels of ``rigidmotion._generated.quaternion``, derived in book/quaternions.ipynb, printed from
-the same common-subexpression-eliminated scalar expressions as loops over a flattened
-batch: every argument has its batch flattened into the first axis, all of the same
-length, followed by the trailing dimensions given in the docstrings.
-:mod:`rigidmotion._backend` flattens and broadcasts the arguments, and compiles these
-functions with ``numba.njit(cache=True, error_model="numpy")`` when numba is installed,
-and for large batches also with ``parallel=True`` and ``prange`` bound to ``numba.prange``:
-every item is independent of the others, so the items may be spread over threads.
+The kernels of ``rigidmotion._generated.quaternion``, derived in book/quaternions.ipynb, printed
+from the same common-subexpression-eliminated scalar expressions as loops over a flattened batch:
+every argument has its batch flattened into the first axis, all of the same length, followed by the
+trailing dimensions given in the ``signature`` of its numpy twin
+(``rigidmotion._generated.quaternion.<kernel>.signature``). :mod:`rigidmotion._backend` flattens and
+broadcasts the arguments, and compiles these functions with ``numba.njit(cache=True,
+error_model="numpy")`` when numba is installed, and for large batches also with ``parallel=True``
+and ``prange`` bound to ``numba.prange``: every item is independent of the others, so the items may
+be spread over threads.
 """
 
 import math
 
 prange = range
 
-__all__ = ["quat_mul", "quat_mul_checked", "quat_conj", "quat_norm", "quat_inv", "quat_left", "quat_right"]
+__all__ = [
+    "quat_mul",
+    "quat_mul_checked",
+    "quat_conj",
+    "quat_norm",
+    "quat_inv",
+    "quat_left",
+    "quat_right",
+]
 
 
 def quat_mul(p, q, out_pq):
-    """Hamilton product pq of two quaternions [w, x, y, z]. Notes eq. (2.58), (2.62).
+    """Hamilton product pq of two quaternions [w, x, y, z]. Notes eq. (2.58), corrected, (2.62).
 
     p : array, shape (..., 4)
     q : array, shape (..., 4)
     out_pq : array, shape (..., 4)
     """
     for _i in prange(out_pq.shape[0]):
+        # inputs
         p_0 = p[_i, 0]
         p_1 = p[_i, 1]
         p_2 = p[_i, 2]
@@ -35,26 +45,30 @@ def quat_mul(p, q, out_pq):
         q_1 = q[_i, 1]
         q_2 = q[_i, 2]
         q_3 = q[_i, 3]
-        out_pq[_i, 0] = p_0*q_0 - p_1*q_1 - p_2*q_2 - p_3*q_3
-        out_pq[_i, 1] = p_0*q_1 + p_1*q_0 + p_2*q_3 - p_3*q_2
-        out_pq[_i, 2] = p_0*q_2 - p_1*q_3 + p_2*q_0 + p_3*q_1
-        out_pq[_i, 3] = p_0*q_3 + p_1*q_2 - p_2*q_1 + p_3*q_0
+        # outputs
+        out_pq[_i, 0] = p_0 * q_0 - p_1 * q_1 - p_2 * q_2 - p_3 * q_3
+        out_pq[_i, 1] = p_0 * q_1 + p_1 * q_0 + p_2 * q_3 - p_3 * q_2
+        out_pq[_i, 2] = p_0 * q_2 - p_1 * q_3 + p_2 * q_0 + p_3 * q_1
+        out_pq[_i, 3] = p_0 * q_3 + p_1 * q_2 - p_2 * q_1 + p_3 * q_0
     return out_pq
 
 
 def quat_mul_checked(p, q, out_pq):
-    """Hamilton product pq of two quaternions, refusing items whose product could overflow (or with a NaN or an infinity). Notes eq. (2.58), (2.62).
+    """Hamilton product pq of two quaternions, refusing items whose product could overflow (or with
+    a NaN or an infinity). Notes eq. (2.58), corrected, (2.62).
 
     p : array, shape (..., 4)
     q : array, shape (..., 4)
     out_pq : array, shape (..., 4)
 
-    Guard: (p_0**2 + p_1**2 + p_2**2 + p_3**2 <= 1.0e+300) & (q_0**2 + q_1**2 + q_2**2 + q_3**2 <= 1.0e+300) (false for a NaN or an infinity in any input)
-    Returns the number of items where the guard fails (0: every output
-    is written; otherwise the outputs are not valid).
+    Guard: (p_0**2 + p_1**2 + p_2**2 + p_3**2 <= 1.0e+300) & (q_0**2 + q_1**2 + q_2**2 + q_3**2 <=
+    1.0e+300) (false for a NaN or an infinity in any input)
+    Returns the number of items where the guard fails (0: every output is written; otherwise the
+    outputs are not valid).
     """
     _failed = 0
     for _i in prange(out_pq.shape[0]):
+        # inputs
         p_0 = p[_i, 0]
         p_1 = p[_i, 1]
         p_2 = p[_i, 2]
@@ -63,27 +77,34 @@ def quat_mul_checked(p, q, out_pq):
         q_1 = q[_i, 1]
         q_2 = q[_i, 2]
         q_3 = q[_i, 3]
-        if not (((p_0**2 + p_1**2 + p_2**2 + p_3**2 <= 1.0e+300)) & ((q_0**2 + q_1**2 + q_2**2 + q_3**2 <= 1.0e+300))):
+        # guard
+        if not (
+            (p_0**2 + p_1**2 + p_2**2 + p_3**2 <= 1.0e300)
+            & (q_0**2 + q_1**2 + q_2**2 + q_3**2 <= 1.0e300)
+        ):
             _failed += 1
             continue
-        out_pq[_i, 0] = p_0*q_0 - p_1*q_1 - p_2*q_2 - p_3*q_3
-        out_pq[_i, 1] = p_0*q_1 + p_1*q_0 + p_2*q_3 - p_3*q_2
-        out_pq[_i, 2] = p_0*q_2 - p_1*q_3 + p_2*q_0 + p_3*q_1
-        out_pq[_i, 3] = p_0*q_3 + p_1*q_2 - p_2*q_1 + p_3*q_0
+        # outputs
+        out_pq[_i, 0] = p_0 * q_0 - p_1 * q_1 - p_2 * q_2 - p_3 * q_3
+        out_pq[_i, 1] = p_0 * q_1 + p_1 * q_0 + p_2 * q_3 - p_3 * q_2
+        out_pq[_i, 2] = p_0 * q_2 - p_1 * q_3 + p_2 * q_0 + p_3 * q_1
+        out_pq[_i, 3] = p_0 * q_3 + p_1 * q_2 - p_2 * q_1 + p_3 * q_0
     return _failed
 
 
 def quat_conj(q, out_q_conj):
-    """Conjugate q* = [s, -v] of a quaternion. Notes eq. (2.64)-(2.65).
+    """Conjugate q* = [s, -v] of a quaternion. Notes eq. (2.64), corrected, (2.65).
 
     q : array, shape (..., 4)
     out_q_conj : array, shape (..., 4)
     """
     for _i in prange(out_q_conj.shape[0]):
+        # inputs
         q_0 = q[_i, 0]
         q_1 = q[_i, 1]
         q_2 = q[_i, 2]
         q_3 = q[_i, 3]
+        # outputs
         out_q_conj[_i, 0] = q_0
         out_q_conj[_i, 1] = -q_1
         out_q_conj[_i, 2] = -q_2
@@ -98,10 +119,12 @@ def quat_norm(q, out_norm):
     out_norm : array, shape (...)
     """
     for _i in prange(out_norm.shape[0]):
+        # inputs
         q_0 = q[_i, 0]
         q_1 = q[_i, 1]
         q_2 = q[_i, 2]
         q_3 = q[_i, 3]
+        # outputs
         out_norm[_i] = math.sqrt(q_0**2 + q_1**2 + q_2**2 + q_3**2)
     return out_norm
 
@@ -113,15 +136,18 @@ def quat_inv(q, out_q_inv):
     out_q_inv : array, shape (..., 4)
     """
     for _i in prange(out_q_inv.shape[0]):
+        # inputs
         q_0 = q[_i, 0]
         q_1 = q[_i, 1]
         q_2 = q[_i, 2]
         q_3 = q[_i, 3]
-        x0 = 1/(q_0**2 + q_1**2 + q_2**2 + q_3**2)
-        out_q_inv[_i, 0] = q_0*x0
-        out_q_inv[_i, 1] = -q_1*x0
-        out_q_inv[_i, 2] = -q_2*x0
-        out_q_inv[_i, 3] = -q_3*x0
+        # common subexpressions
+        x0 = 1 / (q_0**2 + q_1**2 + q_2**2 + q_3**2)
+        # outputs
+        out_q_inv[_i, 0] = q_0 * x0
+        out_q_inv[_i, 1] = -q_1 * x0
+        out_q_inv[_i, 2] = -q_2 * x0
+        out_q_inv[_i, 3] = -q_3 * x0
     return out_q_inv
 
 
@@ -132,13 +158,16 @@ def quat_left(q, out_L):
     out_L : array, shape (..., 4, 4)
     """
     for _i in prange(out_L.shape[0]):
+        # inputs
         q_0 = q[_i, 0]
         q_1 = q[_i, 1]
         q_2 = q[_i, 2]
         q_3 = q[_i, 3]
+        # common subexpressions
         x0 = -q_1
         x1 = -q_2
         x2 = -q_3
+        # outputs
         out_L[_i, 0, 0] = q_0
         out_L[_i, 0, 1] = x0
         out_L[_i, 0, 2] = x1
@@ -165,13 +194,16 @@ def quat_right(q, out_R):
     out_R : array, shape (..., 4, 4)
     """
     for _i in prange(out_R.shape[0]):
+        # inputs
         q_0 = q[_i, 0]
         q_1 = q[_i, 1]
         q_2 = q[_i, 2]
         q_3 = q[_i, 3]
+        # common subexpressions
         x0 = -q_1
         x1 = -q_2
         x2 = -q_3
+        # outputs
         out_R[_i, 0, 0] = q_0
         out_R[_i, 0, 1] = x0
         out_R[_i, 0, 2] = x1

@@ -3,16 +3,15 @@
 """Euclidean transforms in homogeneous coordinates (notes §2.6). Loop variant.
 
 The kernels of ``rigidmotion._generated.transforms``, derived in book/transforms.ipynb, printed from
-the same common-subexpression-eliminated scalar expressions as loops over a flattened
-batch: every argument has its batch flattened into the first axis, all of the same
-length, followed by the trailing dimensions given in the docstrings.
-:mod:`rigidmotion._backend` flattens and broadcasts the arguments, and compiles these
-functions with ``numba.njit(cache=True, error_model="numpy")`` when numba is installed,
-and for large batches also with ``parallel=True`` and ``prange`` bound to ``numba.prange``:
-every item is independent of the others, so the items may be spread over threads.
+the same common-subexpression-eliminated scalar expressions as loops over a flattened batch: every
+argument has its batch flattened into the first axis, all of the same length, followed by the
+trailing dimensions given in the ``signature`` of its numpy twin
+(``rigidmotion._generated.transforms.<kernel>.signature``). :mod:`rigidmotion._backend` flattens and
+broadcasts the arguments, and compiles these functions with ``numba.njit(cache=True,
+error_model="numpy")`` when numba is installed, and for large batches also with ``parallel=True``
+and ``prange`` bound to ``numba.prange``: every item is independent of the others, so the items may
+be spread over threads.
 """
-
-import math
 
 prange = range
 
@@ -20,13 +19,15 @@ __all__ = ["transform", "transform_inv", "transform_point"]
 
 
 def transform(R, t, out_T):
-    """Homogeneous matrix T = [[R, t], [0^T, 1]] of the transform a' = R a + t. Notes eq. (2.100)-(2.102).
+    """Homogeneous matrix T = [[R, t], [0^T, 1]] of the transform a' = R a + t. Notes eq.
+    (2.100)-(2.102).
 
     R : array, shape (..., 3, 3)
     t : array, shape (..., 3)
     out_T : array, shape (..., 4, 4)
     """
     for _i in prange(out_T.shape[0]):
+        # inputs
         R_00 = R[_i, 0, 0]
         R_01 = R[_i, 0, 1]
         R_02 = R[_i, 0, 2]
@@ -39,6 +40,7 @@ def transform(R, t, out_T):
         t_0 = t[_i, 0]
         t_1 = t[_i, 1]
         t_2 = t[_i, 2]
+        # outputs
         out_T[_i, 0, 0] = R_00
         out_T[_i, 0, 1] = R_01
         out_T[_i, 0, 2] = R_02
@@ -59,13 +61,15 @@ def transform(R, t, out_T):
 
 
 def transform_inv(R, t, out_T_inv):
-    """Inverse [[R^T, -R^T t], [0^T, 1]] of the transform with rotation R and translation t. Notes eq. (2.104).
+    """Inverse [[R^T, -R^T t], [0^T, 1]] of the transform with rotation R and translation t. Notes
+    eq. (2.104).
 
     R : array, shape (..., 3, 3)
     t : array, shape (..., 3)
     out_T_inv : array, shape (..., 4, 4)
     """
     for _i in prange(out_T_inv.shape[0]):
+        # inputs
         R_00 = R[_i, 0, 0]
         R_01 = R[_i, 0, 1]
         R_02 = R[_i, 0, 2]
@@ -78,18 +82,19 @@ def transform_inv(R, t, out_T_inv):
         t_0 = t[_i, 0]
         t_1 = t[_i, 1]
         t_2 = t[_i, 2]
+        # outputs
         out_T_inv[_i, 0, 0] = R_00
         out_T_inv[_i, 0, 1] = R_10
         out_T_inv[_i, 0, 2] = R_20
-        out_T_inv[_i, 0, 3] = -R_00*t_0 - R_10*t_1 - R_20*t_2
+        out_T_inv[_i, 0, 3] = -R_00 * t_0 - R_10 * t_1 - R_20 * t_2
         out_T_inv[_i, 1, 0] = R_01
         out_T_inv[_i, 1, 1] = R_11
         out_T_inv[_i, 1, 2] = R_21
-        out_T_inv[_i, 1, 3] = -R_01*t_0 - R_11*t_1 - R_21*t_2
+        out_T_inv[_i, 1, 3] = -R_01 * t_0 - R_11 * t_1 - R_21 * t_2
         out_T_inv[_i, 2, 0] = R_02
         out_T_inv[_i, 2, 1] = R_12
         out_T_inv[_i, 2, 2] = R_22
-        out_T_inv[_i, 2, 3] = -R_02*t_0 - R_12*t_1 - R_22*t_2
+        out_T_inv[_i, 2, 3] = -R_02 * t_0 - R_12 * t_1 - R_22 * t_2
         out_T_inv[_i, 3, 0] = 0
         out_T_inv[_i, 3, 1] = 0
         out_T_inv[_i, 3, 2] = 0
@@ -106,6 +111,7 @@ def transform_point(R, t, p, out_q):
     out_q : array, shape (..., 3)
     """
     for _i in prange(out_q.shape[0]):
+        # inputs
         R_00 = R[_i, 0, 0]
         R_01 = R[_i, 0, 1]
         R_02 = R[_i, 0, 2]
@@ -121,7 +127,8 @@ def transform_point(R, t, p, out_q):
         p_0 = p[_i, 0]
         p_1 = p[_i, 1]
         p_2 = p[_i, 2]
-        out_q[_i, 0] = R_00*p_0 + R_01*p_1 + R_02*p_2 + t_0
-        out_q[_i, 1] = R_10*p_0 + R_11*p_1 + R_12*p_2 + t_1
-        out_q[_i, 2] = R_20*p_0 + R_21*p_1 + R_22*p_2 + t_2
+        # outputs
+        out_q[_i, 0] = R_00 * p_0 + R_01 * p_1 + R_02 * p_2 + t_0
+        out_q[_i, 1] = R_10 * p_0 + R_11 * p_1 + R_12 * p_2 + t_1
+        out_q[_i, 2] = R_20 * p_0 + R_21 * p_1 + R_22 * p_2 + t_2
     return out_q

@@ -2,17 +2,16 @@
 # Regenerate with `make export` after changing the notebook.
 """Vectors and the cross-product matrix (notes §2.1). Loop variant.
 
-The kernels of ``rigidmotion._generated.vectors``, derived in book/vectors.ipynb, printed from
-the same common-subexpression-eliminated scalar expressions as loops over a flattened
-batch: every argument has its batch flattened into the first axis, all of the same
-length, followed by the trailing dimensions given in the docstrings.
-:mod:`rigidmotion._backend` flattens and broadcasts the arguments, and compiles these
-functions with ``numba.njit(cache=True, error_model="numpy")`` when numba is installed,
-and for large batches also with ``parallel=True`` and ``prange`` bound to ``numba.prange``:
-every item is independent of the others, so the items may be spread over threads.
+The kernels of ``rigidmotion._generated.vectors``, derived in book/vectors.ipynb, printed from the
+same common-subexpression-eliminated scalar expressions as loops over a flattened batch: every
+argument has its batch flattened into the first axis, all of the same length, followed by the
+trailing dimensions given in the ``signature`` of its numpy twin
+(``rigidmotion._generated.vectors.<kernel>.signature``). :mod:`rigidmotion._backend` flattens and
+broadcasts the arguments, and compiles these functions with ``numba.njit(cache=True,
+error_model="numpy")`` when numba is installed, and for large batches also with ``parallel=True``
+and ``prange`` bound to ``numba.prange``: every item is independent of the others, so the items may
+be spread over threads.
 """
-
-import math
 
 prange = range
 
@@ -26,9 +25,11 @@ def skew(u, out_S):
     out_S : array, shape (..., 3, 3)
     """
     for _i in prange(out_S.shape[0]):
+        # inputs
         u_0 = u[_i, 0]
         u_1 = u[_i, 1]
         u_2 = u[_i, 2]
+        # outputs
         out_S[_i, 0, 0] = 0
         out_S[_i, 0, 1] = -u_2
         out_S[_i, 0, 2] = u_1
@@ -42,22 +43,22 @@ def skew(u, out_S):
 
 
 def vee(S, out_u):
-    """Vector of the skew-symmetric part (S - S^T)/2 of S; the inverse of skew. Notes eq. (2.5)-(2.6).
+    """Vector of the skew-symmetric part (S - S^T)/2 of S; the inverse of skew. Notes eq.
+    (2.5)-(2.6).
 
     S : array, shape (..., 3, 3)
     out_u : array, shape (..., 3)
     """
     for _i in prange(out_u.shape[0]):
-        S_00 = S[_i, 0, 0]
+        # inputs
         S_01 = S[_i, 0, 1]
         S_02 = S[_i, 0, 2]
         S_10 = S[_i, 1, 0]
-        S_11 = S[_i, 1, 1]
         S_12 = S[_i, 1, 2]
         S_20 = S[_i, 2, 0]
         S_21 = S[_i, 2, 1]
-        S_22 = S[_i, 2, 2]
-        out_u[_i, 0] = -1/2*S_12 + (1/2)*S_21
-        out_u[_i, 1] = (1/2)*S_02 - 1/2*S_20
-        out_u[_i, 2] = -1/2*S_01 + (1/2)*S_10
+        # outputs
+        out_u[_i, 0] = -1 / 2 * S_12 + (1 / 2) * S_21
+        out_u[_i, 1] = (1 / 2) * S_02 - 1 / 2 * S_20
+        out_u[_i, 2] = -1 / 2 * S_01 + (1 / 2) * S_10
     return out_u
