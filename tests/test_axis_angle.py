@@ -277,6 +277,9 @@ def test_the_kernel_gets_a_unit_axis(monkeypatch):
             out[...] = 0.0
             return out
 
+    # A stand-in is called like the kernel it replaces: it carries that kernel's signature.
+    Spy.rotation_matrix_from_axis_angle.signature = (
+        aa._gen.rotation_matrix_from_axis_angle.signature)
     monkeypatch.setattr(aa, "_gen", Spy)
     aa.rotation_matrix_from_axis_angle([[3.0, 0.0, 4.0], [0.0, 0.0, 0.0]], [0.5, 0.0])
     np.testing.assert_allclose(seen["e"], [[0.6, 0.0, 0.8], [1.0, 0.0, 0.0]])

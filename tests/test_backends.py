@@ -395,11 +395,11 @@ def test_the_drift_check_covers_the_loop_files(tmp_path, monkeypatch):
 
     monkeypatch.setenv("RIGIDMOTION_GENERATED_DIR", str(tmp_path))
     monkeypatch.setenv("RIGIDMOTION_EXPORT", "1")
-    assert module().export() == "src/rigidmotion/_generated/demo.py: 1 kernels written"
+    assert module().export() == "src/rigidmotion/_generated/demo.py: 1 kernels, as derived here"
     loop_file = tmp_path / "_loops" / "demo.py"
     assert "for _i in prange(out_b.shape[0]):" in loop_file.read_text()
     monkeypatch.delenv("RIGIDMOTION_EXPORT")
-    assert module().export().endswith("1 kernels match the committed file")
+    assert module().export() == "src/rigidmotion/_generated/demo.py: 1 kernels, as derived here"
     loop_file.write_text(loop_file.read_text().replace("math.cos(t)", "-math.cos(t)"))
     with pytest.raises(codegen.GeneratedCodeDrift, match=r"_generated/_loops/demo\.py differs"):
         module().export()

@@ -156,6 +156,8 @@ def _mutants(source):
 def _load(source, name):
     module = types.ModuleType(name)
     exec(compile(source, name, "exec"), module.__dict__)
+    for kernel in module.__all__:   # a mutant of the numpy code has no compiled twin
+        getattr(module, kernel).loop = None
     return module
 
 

@@ -80,6 +80,8 @@ def test_battery_catches_every_sign_flip(monkeypatch):
     for line, source in _mutants(GENERATED.read_text(encoding="utf-8")):
         mutant = types.ModuleType(f"mutant_{line}")
         exec(compile(source, mutant.__name__, "exec"), mutant.__dict__)
+        for kernel in mutant.__all__:   # a mutant of the numpy code has no compiled twin
+            getattr(mutant, kernel).loop = None
         monkeypatch.setattr(tf_module, "_gen", mutant)
         tried += 1
         try:

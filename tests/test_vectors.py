@@ -207,6 +207,9 @@ def test_wrappers_call_the_generated_kernels(monkeypatch):
             calls.append(("vee", S.shape, out_u.shape, out_u.dtype))
             return out_u
 
+    # Stand-ins are called like the kernels they replace: they carry those kernels' signatures.
+    Fake.skew.signature = vectors._gen.skew.signature
+    Fake.vee.signature = vectors._gen.vee.signature
     monkeypatch.setattr(vectors, "_gen", Fake)
     skew(np.zeros((4, 3)))
     vee(np.zeros((2, 5, 3, 3)))

@@ -43,9 +43,8 @@ import types
 
 import numpy as np
 
-__all__ = ["CHUNK", "PARALLEL", "apart", "available", "backend", "check_out", "chunks",
-           "copy_back", "flat", "flat_out", "run", "run_guarded", "set_backend", "unit_axes",
-           "unit_rows", "using", "warm_up"]
+__all__ = ["CHUNK", "PARALLEL", "available", "backend", "run", "run_guarded", "set_backend",
+           "using", "warm_up"]
 
 #: Items per chunk on the numpy path. A chunk of one 3x3 matrix per item is 576 kB; with the
 #: kernel's temporaries it stays within a 1-2 MB L2 cache.
@@ -123,35 +122,40 @@ def using(name: str):
 def _spec(kernel):
     """Trailing (per-item) dimensions of each argument, the number of inputs, and a guard flag.
 
-    Read once per kernel from the ``signature`` that the code generator attaches to it (see
-    :mod:`rigidmotion.codegen`). ``None`` for a function without one.
+    Read once per kernel from the ``signature`` that the code generator attaches to it, as
+    data (see :mod:`rigidmotion.codegen`). A function without one is not a kernel: a test
+    that stands in for a kernel gives its stand-in the signature of the kernel it replaces.
     """
     try:
         return _specs[kernel]
     except KeyError:
         pass
-    sig = getattr(kernel, "signature", None)
-    spec = None
-    if sig is not None:
-        shapes = (*sig["inputs"].values(), *sig["outputs"].values())
-        spec = (tuple(len(s) for s in shapes), len(sig["inputs"]), bool(sig["guarded"]))
+    try:
+        sig = kernel.signature
+    except AttributeError:
+        raise TypeError(f"{getattr(kernel, '__name__', kernel)!r} is not a generated kernel: "
+                        "it has no signature") from None
+    shapes = (*sig["inputs"].values(), *sig["outputs"].values())
+    spec = (tuple(len(s) for s in shapes), len(sig["inputs"]), bool(sig["guarded"]))
     _specs[kernel] = spec
     return spec
 
 
 def _loop_variant(kernel):
-    """The loop variant of a kernel of ``rigidmotion._generated`` (None for any other)."""
+    """The loop variant of a kernel: its ``loop`` attribute, emitted beside it as data.
+
+    ``None`` for a kernel without a loop twin (a mutant of the numpy variant in the tests,
+    say), which then runs on the numpy path on either backend.
+    """
     try:
         return _loops[kernel]
     except KeyError:
         pass
+    variant = getattr(kernel, "loop", None)
     module = getattr(kernel, "__module__", "") or ""
-    variant = None
-    if module.startswith(_PACKAGE) and module.count(".") == 2:
-        try:
-            loops = importlib.import_module(f"{_PACKAGE}_loops.{module[len(_PACKAGE):]}")
-        except ModuleNotFoundError:  # not generated yet (the notebook that exports it runs)
-            loops = None
+    if variant is None and not hasattr(kernel, "loop") and module.startswith(_PACKAGE):
+        # TRANSITION: files generated before the loop twin was emitted as data
+        loops = importlib.import_module(f"{_PACKAGE}_loops.{module[len(_PACKAGE):]}")
         variant = getattr(loops, kernel.__name__, None)
     _loops[kernel] = variant
     return variant
@@ -266,10 +270,7 @@ def run(kernel, *args):
     The outputs are preallocated float64 arrays of shape ``batch + item_shape``; the inputs'
     batch dimensions broadcast to ``batch``.
     """
-    spec = _spec(kernel)
-    if spec is None:  # not a generated kernel (a test's stand-in): call it as it is
-        return kernel(*args)
-    dims, n_in, _ = spec
+    dims, n_in, _ = _spec(kernel)
     _evaluate(kernel, args, dims, n_in, False)
     outs = args[n_in:]
     return outs[0] if len(outs) == 1 else tuple(outs)
@@ -282,7 +283,7 @@ def run_guarded(kernel, *args) -> int:
     stop at the first chunk that fails), and the caller takes its path that is valid
     everywhere, or raises.
     """
-    dims, n_in, guarded = _spec(kernel) or ((), 0, False)
+    dims, n_in, guarded = _spec(kernel)
     if not guarded:
         raise TypeError(f"{getattr(kernel, '__name__', kernel)!r} is not a guarded kernel")
     return _evaluate(kernel, args, dims, n_in, True)
@@ -396,66 +397,6 @@ def _run_loop(loop, ins, outs, batch, n, dims, n_in):
     return returned
 
 
-def check_out(out, shape: tuple[int, ...], func: str, name: str = "out") -> np.ndarray:
-    """Return a fresh float64 array of ``shape``, or ``out`` after checking it fits.
-
-    Raises
-    ------
-    ValueError
-        If ``out`` is not a writeable float64 ndarray of exactly ``shape``.
-    """
-    if out is None:
-        return np.empty(shape)
-    if not isinstance(out, np.ndarray):
-        raise ValueError(f"{func}: argument '{name}' must be a numpy array, got "
-                         f"{type(out).__name__}")
-    if out.dtype != np.float64:
-        raise ValueError(f"{func}: argument '{name}' must have dtype float64, got {out.dtype}")
-    if out.shape != tuple(shape):
-        raise ValueError(f"{func}: argument '{name}' must have shape {tuple(shape)}, got "
-                         f"shape {out.shape}")
-    if not out.flags.writeable:
-        raise ValueError(f"{func}: argument '{name}' is read-only")
-    return out
-
-
-def apart(outs, *arrays):
-    """``arrays``, each copied first if it may share memory with ``outs`` (an array or a tuple).
-
-    A public function that takes ``out=`` calls this right after :func:`check_out`: the
-    kernels write outputs while they read inputs, chunk by chunk, and a refused batch is read
-    again after the first pass has written, so an output that overlaps an input (the same
-    array, or a view at an offset) would be read after it is overwritten. As with numpy's
-    ufuncs, the result is then what it would be without the overlap. Returns a tuple.
-    """
-    outs = outs if isinstance(outs, tuple) else (outs,)
-    return tuple(np.array(a) if any(np.may_share_memory(o, a) for o in outs) else a
-                 for a in arrays)
-
-
-def chunks(n: int):
-    """Slices that cover ``range(n)`` in pieces of at most :data:`CHUNK` items."""
-    return [slice(start, min(start + CHUNK, n)) for start in range(0, n, CHUNK)] or [slice(0, 0)]
-
-
-def flat_out(out: np.ndarray, trailing: int) -> np.ndarray:
-    """``out`` as ``(n, *item)`` to write into: a view, or a new buffer if ``out`` is strided.
-
-    After writing, :func:`copy_back` puts a buffer's contents into ``out``.
-    """
-    item = out.shape[out.ndim - trailing:]
-    if out.flags.c_contiguous:
-        return out.reshape((-1,) + item)
-    return np.empty((math.prod(out.shape[:out.ndim - trailing]),) + item)
-
-
-def copy_back(flat: np.ndarray, out: np.ndarray) -> np.ndarray:
-    """Copy ``flat`` into ``out`` unless it is already a view of it; return ``out``."""
-    if not out.flags.c_contiguous:
-        out[...] = flat.reshape(out.shape)
-    return out
-
-
 def warm_up() -> int:
     """Compile (or load from numba's cache) every kernel now, serial and parallel; return how
     many kernels.
@@ -481,85 +422,3 @@ def warm_up() -> int:
                     kernel, *(np.full((n, *s), 0.5) for s in shapes))
             count += 1
     return count
-
-
-def _sum_of_squares(x: np.ndarray) -> np.ndarray:
-    """``((x_0^2 + x_1^2) + x_2^2) + ...`` of each row, summed in this order.
-
-    The same order as the single-row path of :func:`unit_rows`, so that an item gives the
-    same bits alone and within a batch.
-    """
-    total = x[:, 0] * x[:, 0]
-    for k in range(1, x.shape[1]):
-        total += x[:, k] * x[:, k]
-    return total
-
-
-def unit_rows(x: np.ndarray):
-    """Rows of ``x`` (n, k) divided by their Euclidean norms, and the mask of zero rows.
-
-    Returns ``(unit, zero)``; ``zero`` is None when no row is zero, otherwise the rows it marks
-    are left as zeros in ``unit``. A row whose squared norm lies within [1e-280, 1e290] (all
-    but extreme inputs) is divided by the square root of its sum of squares: a component whose
-    square underflows is then below the rounding of the sum. Any other row is first divided by
-    its largest magnitude, so the sum of squares can neither underflow nor overflow. A single
-    row takes a plain-Python path with the same operations in the same order (numpy's per-call
-    overhead dominates there).
-    """
-    with np.errstate(**ERRSTATE):
-        return _unit_rows(x)
-
-
-def _unit_rows(x: np.ndarray):
-    if x.shape[0] == 1:
-        row = x[0].tolist()
-        n2 = 0.0
-        for k, c in enumerate(row):
-            n2 = c * c if k == 0 else n2 + c * c
-        if not 1e-280 <= n2 <= 1e290:
-            scale = max(map(abs, row))
-            if scale == 0.0:
-                return np.zeros_like(x), np.ones(1, dtype=bool)
-            row = [c / scale for c in row]
-            for k, c in enumerate(row):
-                n2 = c * c if k == 0 else n2 + c * c
-        norm = math.sqrt(n2)
-        return np.array([[c / norm for c in row]]), None
-    n2 = _sum_of_squares(x)            # rows whose sum over- or underflows are redone below
-    extreme = (n2 < 1e-280) | (n2 > 1e290)
-    if not extreme.any():
-        return x / np.sqrt(n2)[:, None], None
-    items = np.flatnonzero(extreme)
-    scale = np.max(np.abs(x[items]), axis=-1)
-    zero_items = scale == 0.0
-    scale[zero_items] = 1.0
-    scaled = x[items] / scale[:, None]
-    n2[items] = _sum_of_squares(scaled)
-    n2[items[zero_items]] = 1.0
-    x = x.copy()
-    x[items] = scaled
-    zero = None
-    if zero_items.any():
-        zero = np.zeros(x.shape[0], dtype=bool)
-        zero[items[zero_items]] = True
-    return x / np.sqrt(n2)[:, None], zero
-
-
-_X_AXIS = np.array([1.0, 0.0, 0.0])
-
-
-def unit_axes(axis, angle):
-    """Unit axes of one chunk ``axis`` (n, 3), and how many are zero with a non-zero angle.
-
-    A zero axis is accepted only with a zero angle (the rotation is then the identity whatever
-    the axis) and is replaced by ``[1, 0, 0]``. Dividing by the largest component before taking
-    the norm keeps the sum of squares from overflowing (|axis| ~ 1e200) or underflowing
-    (|axis| ~ 1e-200) on the way to the unit vector. Returns None for the axes if any is bad.
-    """
-    unit, zero = unit_rows(axis)
-    if zero is not None:
-        bad = int(np.count_nonzero(zero & (angle != 0.0)))
-        if bad:
-            return None, bad
-        unit[zero] = _X_AXIS
-    return unit, 0

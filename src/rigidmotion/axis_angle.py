@@ -7,40 +7,19 @@ Derived in ``book/axis_angle.ipynb`` from notes §2.4, eq. (2.26)–(2.41); rota
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
-from rigidmotion import _backend
+from rigidmotion import _runner
 from rigidmotion._generated import axis_angle as _gen
-from rigidmotion._validate import as_array, batch_shape, own_errstate, require_nonzero
-from rigidmotion.dcm import _normalised_for_conversion, _prepared_chunks
+from rigidmotion._validate import as_array, batch_shape, own_errstate
+from rigidmotion.dcm import _normalised_for_conversion, _not_a_rotation
+from rigidmotion.numerics import X_AXIS, norm_rows, unit_axes
 
 __all__ = ["axis_angle_from_dcm", "dcm_from_axis_angle", "rotation_matrix_from_axis_angle",
            "rotation_matrix_from_rotvec"]
 
 
-def _norm(v):
-    """Euclidean norm of the rows of ``v`` (n, 3) without overflow or underflow.
-
-    ``sqrt(v_1^2 + v_2^2 + v_3^2)`` where the sum of squares lies within [1e-280, 1e290], where
-    a component whose square underflows is below the rounding of the sum; ``hypot`` (which
-    squares nothing) for the other rows: ``np.linalg.norm`` would underflow for components
-    below ~1e-154 and overflow above ~1e154.
-    """
-    with np.errstate(over="ignore", under="ignore"):   # such rows are redone below
-        n2 = v[:, 0] * v[:, 0] + v[:, 1] * v[:, 1] + v[:, 2] * v[:, 2]
-    norm = np.sqrt(n2)
-    extreme = (n2 < 1e-280) | (n2 > 1e290)
-    if extreme.any():
-        e = v[extreme]
-        with np.errstate(over="ignore"):   # a norm above ~1.8e308 is inf (see the callers)
-            norm[extreme] = np.hypot(np.hypot(e[:, 0], e[:, 1]), e[:, 2])
-    return norm
-
-
-_X_AXIS = np.array([1.0, 0.0, 0.0])
-_ZERO_AXIS = "zero norm and a non-zero angle"
+_ZERO_AXIS = "argument 'axis' has {count} item(s) with zero norm and a non-zero angle"
 
 
 def _matrix_of_axis_angle(kernel, axis, angle, out, func):
@@ -50,20 +29,17 @@ def _matrix_of_axis_angle(kernel, axis, angle, out, func):
     shape = angle.shape
     if axis.shape[:-1] != shape:  # (equal batch shapes need no broadcasting)
         shape = batch_shape(func, axis=(axis, 1), angle=(angle, 0))
-    out = _backend.check_out(out, shape + (3, 3), func)
-    axis, angle = _backend.apart(out, axis, angle)
-    n = math.prod(shape)
-    flat_axis, flat_angle = _backend.flat(axis, shape, n, 1), _backend.flat(angle, shape, n, 0)
-    flat = _backend.flat_out(out, 2)
-    bad = 0
-    for part in _backend.chunks(n):
-        unit, count = _backend.unit_axes(flat_axis[part], flat_angle[part])
-        bad += count
-        if not bad:
-            _backend.run(kernel, unit, flat_angle[part], flat[part])
-    if bad:
-        require_nonzero(np.zeros(bad), "axis", func, _ZERO_AXIS)
-    return _backend.copy_back(flat, out)
+    out = _runner.check_out(out, shape + (3, 3), func)
+    (axis, angle) = _runner.apart(out, axis, angle)
+
+    def careful(axis, angle, out):
+        unit, bad = unit_axes(axis, angle)
+        if bad:
+            return {_ZERO_AXIS: bad}
+        _runner.call(kernel, unit, angle, out)
+        return None
+
+    return _runner.chunked(func, {"axis": (axis, 1), "angle": (angle, 0)}, (out, 2), careful)
 
 
 @own_errstate
@@ -191,28 +167,26 @@ def rotation_matrix_from_rotvec(r, *, out=None):
     func = "rotation_matrix_from_rotvec"
     r = as_array(r, "r", func, (3,), finite=False)   # the guarded kernel checks NaN and inf
     shape = r.shape[:-1]
-    out = _backend.check_out(out, shape + (3, 3), func)
-    (r,) = _backend.apart(out, r)
+    out = _runner.check_out(out, shape + (3, 3), func)
     # One pass: norm, guard and closed form in one kernel. It refuses a batch only if some
-    # |r|^2 exceeds 1e290 (it would overflow); then the angle comes from an overflow-free norm
-    # and the axis/angle kernel does the work.
-    if not _backend.run_guarded(_gen.rotation_matrix_from_rotvec, r, out):
-        return out
-    r = as_array(r, "r", func, (3,))           # refused: raises for a NaN or an infinity
-    flat_r = r.reshape((-1, 3))
-    flat = _backend.flat_out(out, 2)
-    for part in _backend.chunks(flat_r.shape[0]):
-        rp = flat_r[part]
-        angle = _norm(rp)
-        huge = np.flatnonzero(np.isinf(angle))
-        if huge.size:
-            # |r| overflows: the angle 2 h with h = |r / 2| (a float), taken mod 2 pi through
-            # the exactly reduced sine and cosine of h.
-            h = _norm(rp[huge] * 0.5)
-            angle[huge] = 2.0 * np.arctan2(np.sin(h), np.cos(h))
-        axis, _ = _backend.unit_axes(rp, angle)  # r = 0 only at angle 0: [1, 0, 0] there
-        _backend.run(_gen.rotation_matrix_from_axis_angle, axis, angle, flat[part])
-    return _backend.copy_back(flat, out)
+    # |r|^2 exceeds SQUARES_MAX (it would overflow); then the angle comes from an
+    # overflow-free norm and the axis/angle kernel does the work.
+    return _runner.one_pass(func, _gen.rotation_matrix_from_rotvec, {"r": r}, out,
+                            _matrix_of_rotvec_carefully)
+
+
+def _matrix_of_rotvec_carefully(r, out):
+    """The careful path of :func:`rotation_matrix_from_rotvec` on one chunk."""
+    angle = norm_rows(r)
+    huge = np.flatnonzero(np.isinf(angle))
+    if huge.size:
+        # |r| overflows: the angle 2 h with h = |r / 2| (a float), taken mod 2 pi through
+        # the exactly reduced sine and cosine of h.
+        h = norm_rows(r[huge] * 0.5)
+        angle[huge] = 2.0 * np.arctan2(np.sin(h), np.cos(h))
+    axis, _ = unit_axes(r, angle)  # r = 0 only at angle 0: [1, 0, 0] there
+    _runner.call(_gen.rotation_matrix_from_axis_angle, axis, angle, out)
+    return None
 
 
 @own_errstate
@@ -375,22 +349,22 @@ def axis_angle_from_dcm(C, *, out=None, assume_valid=False):
     else:
         if not (isinstance(out, tuple) and len(out) == 2):
             raise ValueError(f"{func}: argument 'out' must be a tuple of two arrays (axis, angle)")
-        out_axis = _backend.check_out(out[0], shape + (3,), func, "out[0]")
-        out_angle = _backend.check_out(out[1], shape, func, "out[1]")
-        (C,) = _backend.apart((out_axis, out_angle), C)
-    flat_C = C.reshape((-1, 3, 3))
-    flat_axis, flat_angle = _backend.flat_out(out_axis, 1), _backend.flat_out(out_angle, 0)
-    if assume_valid:
-        chunks = [(part, flat_C[part]) for part in _backend.chunks(flat_C.shape[0])]
-    else:
-        chunks = _prepared_chunks(flat_C, func, "C", True)   # raises for det <= 0
-    for part, P in chunks:
-        axis, angle = flat_axis[part], flat_angle[part]
+        out_axis = _runner.check_out(out[0], shape + (3,), func, "out[0]")
+        out_angle = _runner.check_out(out[1], shape, func, "out[1]")
+        (C,) = _runner.apart((out_axis, out_angle), C)
+
+    def careful(C, axis, angle):
+        if not assume_valid:
+            C, bad = _normalised_for_conversion(C, True)
+            if bad:
+                return {_not_a_rotation("C"): bad}
         with np.errstate(over="ignore", invalid="ignore"):   # huge entries: redone below
-            _axis_angle_chunk(P, axis, angle)
+            _axis_angle_chunk(C, axis, angle)
         if assume_valid and not (np.isfinite(angle).all() and np.isfinite(axis).all()):
-            _axis_angle_chunk(_normalised_for_conversion(P, False)[0], axis, angle)
-    return _backend.copy_back(flat_axis, out_axis), _backend.copy_back(flat_angle, out_angle)
+            _axis_angle_chunk(_normalised_for_conversion(C, False)[0], axis, angle)
+        return None
+
+    return _runner.chunked(func, {"C": (C, 2)}, ((out_axis, 1), (out_angle, 0)), careful)
 
 
 def _axis_angle_chunk(C, axis, angle):
@@ -399,9 +373,9 @@ def _axis_angle_chunk(C, axis, angle):
     w = np.empty((n, 3))             # sin(Phi) e                     (2.37)
     c = np.empty(n)                  # cos(Phi)                       (2.36)
     B = np.empty((n, 3, 3))          # (1 - cos(Phi)) e e^T           (2.38) at Phi = pi
-    _backend.run(_gen.axis_angle_terms, C, w, c, B)
+    _runner.call(_gen.axis_angle_terms, C, w, c, B)
 
-    s = _norm(w)                     # sin(Phi) >= 0, since Phi is taken in [0, pi]
+    s = norm_rows(w)                     # sin(Phi) >= 0, since Phi is taken in [0, pi]
     # The angle from both its sine and its cosine. arccos(c) alone is ill-conditioned at
     # c = +-1: d(arccos c)/dc = -1/sin(Phi), so a rounding error of 1e-16 in c becomes an
     # error of ~1e-8 in Phi near 0 and pi (cos(1e-8) rounds to exactly 1.0). atan2 uses the
@@ -415,7 +389,7 @@ def _axis_angle_chunk(C, axis, angle):
     # Phi = 0 exactly (s = 0, cos Phi >= 0): C = E_3 and every axis is right (notes: tr C = 3),
     # take [1, 0, 0].
     np.divide(w, s[..., None], out=axis, where=(s != 0.0)[..., None])
-    axis[s == 0.0] = _X_AXIS
+    axis[s == 0.0] = X_AXIS
 
     # Candidate 2, for cos Phi < 0 only (evaluated on those items alone), from
     # B = (1 - cos Phi) e e^T: its column k is (1 - cos Phi) e_k e. Take the column of the
@@ -433,6 +407,6 @@ def _axis_angle_chunk(C, axis, angle):
         Bi, wi = B[items], w[items]
         k = np.argmax(np.diagonal(Bi, axis1=-2, axis2=-1), axis=-1)
         col = np.take_along_axis(Bi, k[:, None, None], axis=-1)[..., 0]
-        from_b = col / _norm(col)[..., None]
+        from_b = col / norm_rows(col)[..., None]
         from_b[np.einsum("...i,...i->...", from_b, wi) < 0.0] *= -1.0
         axis[items] = from_b

@@ -9,9 +9,10 @@ import numbers
 
 import numpy as np
 
-from rigidmotion import _backend
+from rigidmotion import _runner
 from rigidmotion._generated import dcm as _gen
 from rigidmotion._validate import as_array, own_errstate
+from rigidmotion.numerics import exponent_of_largest
 
 __all__ = ["ROTATION_ATOL", "dcm_constraints", "is_rotation_matrix"]
 
@@ -89,7 +90,7 @@ def dcm_constraints(C):
     C = as_array(C, "C", "dcm_constraints", (3, 3))
     out = np.empty(C.shape[:-2] + (6,))
     with np.errstate(over="ignore", invalid="ignore"):   # checked just below
-        _backend.run(_gen.dcm_constraints, C, out)
+        _runner.call(_gen.dcm_constraints, C, out)
     if not np.isfinite(out).all():
         count = int(np.count_nonzero(~np.isfinite(out).all(axis=-1)))
         raise ValueError(f"dcm_constraints: argument 'C' has {count} item(s) whose residuals "
@@ -130,8 +131,8 @@ def _rotation_test(C: np.ndarray, atol: float):
     big = np.max(np.abs(C), axis=(-2, -1)) > 2.0
     if big.any():
         C = np.where(big[..., None, None], 0.0, C)
-    r = _backend.run(_gen.dcm_constraints, C, np.empty(batch + (6,)))
-    d = _backend.run(_gen.dcm_det, C, np.empty(batch))
+    r = _runner.call(_gen.dcm_constraints, C, np.empty(batch + (6,)))
+    d = _runner.call(_gen.dcm_det, C, np.empty(batch))
     residual = np.max(np.abs(r), axis=-1)
     residual = np.where(big, np.inf, residual)
     return (residual <= atol) & (d > 0.0), residual
@@ -175,16 +176,16 @@ def _normalised_for_conversion(M: np.ndarray, check: bool):
     if not n:
         return M, 0
     with np.errstate(over="ignore", invalid="ignore", under="ignore"):
-        d = _backend.run(_gen.dcm_det, M, np.empty(n))
+        d = _runner.call(_gen.dcm_det, M, np.empty(n))
         far = ~(np.abs(d - 1.0) <= DET_WINDOW)
     items = np.flatnonzero(far | (np.max(np.abs(M), axis=(-2, -1)) > _LARGE_ENTRY))
     if not items.size:
         return M, 0
     sub = M[items]
-    _, e = np.frexp(np.max(np.abs(sub), axis=(-2, -1)))   # largest = f 2**e, 0.5 <= f < 1
+    e = exponent_of_largest(sub, axes=(-2, -1))   # largest = f 2**e, 0.5 <= f < 1
     with np.errstate(under="ignore"):
         S = np.ldexp(sub, -e[:, None, None])
-        dS = _backend.run(_gen.dcm_det, S, np.empty(items.size))   # |dS| <= 6
+        dS = _runner.call(_gen.dcm_det, S, np.empty(items.size))   # |dS| <= 6
     bad = int(np.count_nonzero(~(dS > 0.0)))
     if bad and check:
         return None, bad
@@ -195,24 +196,11 @@ def _normalised_for_conversion(M: np.ndarray, check: bool):
     return P, 0
 
 
-def _prepared_chunks(M: np.ndarray, func: str, name: str, check: bool):
-    """:func:`_normalised_for_conversion` of every chunk of ``M`` (n, 3, 3): a list of pairs
-    ``(slice, prepared chunk)``.
-
-    With ``check``, raises ValueError naming ``func`` and ``name`` (and counting the items of
-    the whole batch) if any item has a determinant that is not positive.
-    """
-    prepared, bad = [], 0
-    for part in _backend.chunks(M.shape[0]):
-        P, count = _normalised_for_conversion(M[part], check)
-        bad += count
-        prepared.append((part, P))
-    if bad:
-        raise ValueError(
-            f"{func}: argument '{name}' has {bad} item(s) with determinant <= 0 (a reflection "
-            "or a singular matrix is not a rotation; a determinant below ~1e-308 times the "
-            "cube of the largest entry counts as 0)")
-    return prepared
+def _not_a_rotation(name: str) -> str:
+    """The problem (see :mod:`rigidmotion._runner`) of a matrix with ``det <= 0``."""
+    return (f"argument '{name}' has {{count}} item(s) with determinant <= 0 (a reflection or a "
+            "singular matrix is not a rotation; a determinant below ~1e-308 times the cube of "
+            "the largest entry counts as 0)")
 
 
 @own_errstate

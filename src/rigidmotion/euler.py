@@ -24,7 +24,7 @@ import warnings
 
 import numpy as np
 
-from rigidmotion import _backend
+from rigidmotion import _runner
 from rigidmotion._generated import euler as _gen
 from rigidmotion._validate import as_array, own_errstate
 from rigidmotion.dcm import ROTATION_ATOL, _require_rotation
@@ -77,7 +77,7 @@ def _check_seq(seq, func: str) -> str:
 def _elementary(kernel, angle, func: str):
     angle = as_array(angle, "angle", func, ())
     out = np.empty(angle.shape + (3, 3))
-    return _backend.run(kernel, angle, out)
+    return _runner.call(kernel, angle, out)
 
 
 @own_errstate
@@ -271,7 +271,7 @@ def dcm_from_euler(angles, seq):
     angles = as_array(angles, "angles", func, (3,))
     out = np.empty(angles.shape[:-1] + (3, 3))
     # Look the kernel up at call time, through the module object (tests may swap it).
-    return _backend.run(getattr(_gen, "dcm_from_euler_" + seq), angles, out)
+    return _runner.call(getattr(_gen, "dcm_from_euler_" + seq), angles, out)
 
 
 @own_errstate
@@ -362,7 +362,7 @@ def euler_from_dcm(C, seq, warn=True):
     first_locked = np.empty(batch)
     # The kernel evaluates both branches: the regular angles, and the first angle of the
     # locked decomposition (third angle = 0), read from the row of the middle axis.
-    _backend.run(getattr(_gen, "euler_from_dcm_" + seq), C, angles, first_locked)
+    _runner.call(getattr(_gen, "euler_from_dcm_" + seq), C, angles, first_locked)
 
     # Branch choice. The regular first and third angles are arctan2(f sin a, f cos a) with
     # f = sin(a2) (proper) or cos(a2) (Tait–Bryan); at the singular middle angle f = 0 and both

@@ -10,27 +10,31 @@ from __future__ import annotations
 
 import numpy as np
 
-from rigidmotion import _backend
+from rigidmotion import _runner
 from rigidmotion._generated import euler_parameters as _gen
-from rigidmotion._validate import as_array, own_errstate, require_nonzero
-from rigidmotion.dcm import DET_WINDOW, _prepared_chunks
+from rigidmotion._validate import as_array, own_errstate
+from rigidmotion.dcm import DET_WINDOW, _normalised_for_conversion, _not_a_rotation
+from rigidmotion.numerics import unit_rows
 
 __all__ = ["dcm_from_quat", "quat_from_dcm", "quat_from_rotation_matrix",
            "rotation_matrix_from_quat", "rotvec_from_rotation_matrix"]
 
-# The four branches of (2.92)-(2.95), in the order of the pivots 4 q_0^2, ..., 4 q_3^2.
-_BRANCHES = ("quat_from_dcm_branch0", "quat_from_dcm_branch1", "quat_from_dcm_branch2",
-             "quat_from_dcm_branch3")
+def _branches():
+    """The kernels of the four branches of (2.92)-(2.95), in the order of the pivots
+    4 q_0^2, ..., 4 q_3^2."""
+    return (_gen.quat_from_dcm_branch0, _gen.quat_from_dcm_branch1,
+            _gen.quat_from_dcm_branch2, _gen.quat_from_dcm_branch3)
 
 
-_ZERO_Q = "zero norm (a rotation needs a non-zero quaternion)"
+_ZERO_Q = "argument 'q' has {count} item(s) with zero norm (a rotation needs a non-zero quaternion)"
 
 
 def _matrix_of_quat(kernel, q, out, func):
     """Validate ``q`` (..., 4) and evaluate the normalising ``kernel`` (eq. ep-R-fused).
 
     One guarded pass: the kernel divides by ``q.q`` inside the closed form. If any item has
-    ``q.q`` outside [1e-280, 1e290] (zero, tiny or huge quaternions), the careful path runs
+    ``q.q`` outside [``SQUARES_MIN``, ``SQUARES_MAX``] of :mod:`rigidmotion.numerics` (zero, tiny
+    or huge quaternions), the careful path runs
     instead, chunk by chunk: each chunk is normalised (dividing by the largest magnitude first
     where the sum of squares could underflow or overflow) and the same kernel, whose guard the
     unit rows pass, turns it into matrices; a zero quaternion raises.
@@ -38,22 +42,16 @@ def _matrix_of_quat(kernel, q, out, func):
     # NaN and infinity are checked by the guarded kernel in its one pass over the data; only
     # if it refuses an item is ``q`` checked again here, which raises for them.
     q = as_array(q, "q", func, (4,), finite=False)
-    out = _backend.check_out(out, q.shape[:-1] + (3, 3), func)
-    (q,) = _backend.apart(out, q)
-    if not _backend.run_guarded(kernel, q, out):
-        return out
-    as_array(q, "q", func, (4,))
-    flat_q = q.reshape((-1, 4))
-    flat = _backend.flat_out(out, 2)
-    zeros = 0
-    for part in _backend.chunks(flat_q.shape[0]):
-        unit, zero = _backend.unit_rows(flat_q[part])
-        zeros += 0 if zero is None else int(np.count_nonzero(zero))
-        if not zeros:
-            _backend.run_guarded(kernel, unit, flat[part])   # |unit| = 1: inside the guard
-    if zeros:
-        require_nonzero(np.zeros(zeros), "q", func, _ZERO_Q)
-    return _backend.copy_back(flat, out)
+    out = _runner.check_out(out, q.shape[:-1] + (3, 3), func)
+
+    def careful(q, out):
+        unit, zero = unit_rows(q)
+        if zero is not None:
+            return {_ZERO_Q: int(np.count_nonzero(zero))}
+        _runner.attempt(kernel, unit, out)   # |unit| = 1: inside the guard
+        return None
+
+    return _runner.one_pass(func, kernel, {"q": q}, out, careful)
 
 
 @own_errstate
@@ -287,18 +285,19 @@ def _in_window(d: np.ndarray) -> bool:
     return d.size == 0 or bool(d.min() >= 1.0 - DET_WINDOW and d.max() <= 1.0 + DET_WINDOW)
 
 
-def _fast_path(name, M, out, check) -> bool:
-    """One pass of the kernel ``name`` (its ``_and_det`` variant with ``check``); True if it
-    is done.
-
-    False if the guard refused an item or (with ``check``) a determinant lies outside the
-    window: the caller then takes its careful path.
-    """
-    # looked up at call time through the module object (tests may swap it)
+def _one_pass(func, name, kernels, M, out, check, careful):
+    """:func:`rigidmotion._runner.one_pass` of a conversion: ``kernels`` is the pair (kernel,
+    the same with the determinant); with ``check`` the second runs, and its determinants must
+    lie within ``DET_WINDOW`` of 1."""
     if not check:
-        return not _backend.run_guarded(getattr(_gen, name), M, out)
-    d = np.empty(M.shape[:-2])
-    return not _backend.run_guarded(getattr(_gen, name + "_and_det"), M, out, d) and _in_window(d)
+        return _runner.one_pass(func, kernels[0], {name: M}, out, careful)
+    return _runner.one_pass(func, kernels[1], {name: M}, out, careful, accept=_in_window)
+
+
+def _prepared(P, check, name):
+    """A chunk of matrices prepared for a conversion, or the problem of its ``det <= 0``."""
+    P, bad = _normalised_for_conversion(P, check)
+    return P, ({_not_a_rotation(name): bad} if bad else None)
 
 
 def _quat_of_matrix(M, out, assume_valid, func, name, active):
@@ -308,18 +307,18 @@ def _quat_of_matrix(M, out, assume_valid, func, name, active):
     """
     check = not _check_bool(assume_valid, "assume_valid", func)
     M = as_array(M, name, func, (3, 3), finite=False)   # the kernel checks NaN and inf
-    out = _backend.check_out(out, M.shape[:-2] + (4,), func)
-    (M,) = _backend.apart(out, M)
-    name_of_kernel = "quat_from_rotation_matrix" if active else "quat_from_dcm"
-    if _fast_path(name_of_kernel, M, out, check):
-        return out
-    kernel = getattr(_gen, name_of_kernel)
-    as_array(M, name, func, (3, 3))                    # raises for NaN, inf
-    flat = _backend.flat_out(out, 1)
-    for part, P in _prepared_chunks(M.reshape((-1, 3, 3)), func, name, check):
-        if _backend.run_guarded(kernel, P, flat[part]):
-            _quat_from_dcm_chunk(np.swapaxes(P, -1, -2) if active else P, flat[part])
-    return _backend.copy_back(flat, out)
+    out = _runner.check_out(out, M.shape[:-2] + (4,), func)
+    kernels = ((_gen.quat_from_rotation_matrix, _gen.quat_from_rotation_matrix_and_det)
+               if active else (_gen.quat_from_dcm, _gen.quat_from_dcm_and_det))
+    kernel = kernels[0]
+
+    def careful(M, q):
+        P, problem = _prepared(M, check, name)
+        if problem is None and _runner.attempt(kernel, P, q):
+            _quat_from_dcm_chunk(np.swapaxes(P, -1, -2) if active else P, q)
+        return problem
+
+    return _one_pass(func, name, kernels, M, out, check, careful)
 
 
 def _quat_by_branches(C, out):
@@ -329,11 +328,7 @@ def _quat_by_branches(C, out):
     a normalisation; valid for every finite matrix whose pivots do not overflow (the public
     functions call it only on matrices rescaled by ``rigidmotion.dcm``, entries below 1e108).
     """
-    flat_C = C.reshape((-1, 3, 3))
-    flat = _backend.flat_out(out, 1)
-    for part in _backend.chunks(flat_C.shape[0]):
-        _quat_from_dcm_chunk(flat_C[part], flat[part])
-    return _backend.copy_back(flat, out)
+    return _runner.chunked("quat_from_dcm", {"C": (C, 2)}, (out, 1), _quat_from_dcm_chunk)
 
 
 @own_errstate
@@ -456,34 +451,34 @@ def rotvec_from_rotation_matrix(R, *, out=None, assume_valid=False):
     func = "rotvec_from_rotation_matrix"
     check = not _check_bool(assume_valid, "assume_valid", func)
     R = as_array(R, "R", func, (3, 3), finite=False)
-    out = _backend.check_out(out, R.shape[:-2] + (3,), func)
-    (R,) = _backend.apart(out, R)
-    if _fast_path("rotvec_from_rotation_matrix", R, out, check):
-        return out
+    out = _runner.check_out(out, R.shape[:-2] + (3,), func)
     kernel = _gen.rotvec_from_rotation_matrix
-    as_array(R, "R", func, (3, 3))                     # raises for NaN, inf
-    # Refused: the matrices rescaled (or refused, for det <= 0), then the kernel again; where
-    # it still refuses (huge entries), the unit quaternion by the branch path and its matrix,
-    # which the kernel accepts: a rotation matrix built from q has the same rotation vector.
-    flat = _backend.flat_out(out, 1)
-    for part, P in _prepared_chunks(R.reshape((-1, 3, 3)), func, "R", check):
-        if _backend.run_guarded(kernel, P, flat[part]):
+
+    def careful(R, r):
+        # The matrices rescaled (or refused, for det <= 0), then the kernel again; where it
+        # still refuses (huge entries), the unit quaternion by the branch path and its matrix,
+        # which the kernel accepts: a rotation matrix built from q has the same rotation vector.
+        P, problem = _prepared(R, check, "R")
+        if problem is None and _runner.attempt(kernel, P, r):
             q = np.empty((P.shape[0], 4))
             _quat_from_dcm_chunk(np.swapaxes(P, -1, -2), q)
-            failed = _backend.run_guarded(kernel, rotation_matrix_from_quat(q), flat[part])
+            failed = _runner.attempt(kernel, rotation_matrix_from_quat(q), r)
             assert not failed, "a matrix of a unit quaternion is inside the guard"
-    return _backend.copy_back(flat, out)
+        return problem
+
+    kernels = (kernel, _gen.rotvec_from_rotation_matrix_and_det)
+    return _one_pass(func, "R", kernels, R, out, check, careful)
 
 
 def _quat_from_dcm_chunk(C, q):
     """Shepperd's method on one chunk: matrices ``C`` (n, 3, 3) into quaternions ``q`` (n, 4)."""
     n = C.shape[0]
-    pivots = _backend.run(_gen.quat_from_dcm_pivots, C, np.empty((n, 4)))
+    pivots = _runner.call(_gen.quat_from_dcm_pivots, C, np.empty((n, 4)))
     choice = np.argmax(pivots, axis=-1)
     # One vectorised call per formula on the items that use it (at most four calls, never a
     # loop over items). The other formulas are not evaluated, so their singularities cannot
     # produce warnings or NaNs.
-    for branch, name in enumerate(_BRANCHES):
+    for branch, kernel in enumerate(_branches()):
         if n == 1:
             items = slice(None) if choice[0] == branch else None
         else:
@@ -493,7 +488,7 @@ def _quat_from_dcm_chunk(C, q):
                 items = slice(None)
         if items is not None:
             sub = C[items]
-            q[items] = _backend.run(getattr(_gen, name), sub, np.empty((sub.shape[0], 4)))
+            q[items] = _runner.call(kernel, sub, np.empty((sub.shape[0], 4)))
     # For a rotation matrix the norm is already 1 to rounding; for any other matrix this makes
     # the result a unit quaternion (without overflow or underflow of the sum of squares).
-    q[...] = _backend.unit_rows(q)[0]
+    q[...] = unit_rows(q)[0]

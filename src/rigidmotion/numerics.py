@@ -73,16 +73,19 @@ def norm_rows(x: np.ndarray) -> np.ndarray:
     """Euclidean norms of the rows of ``x`` (n, k), without overflow or underflow.
 
     ``sqrt`` of the sum of squares where it lies within [:data:`SQUARES_MIN`,
-    :data:`SQUARES_MAX`]; other rows are scaled by :func:`exponent_of_largest` first and the
-    norm scaled back (an infinity exactly where the norm exceeds the float64 range).
+    :data:`SQUARES_MAX`]; for the other rows ``hypot``, which squares nothing (an infinity
+    exactly where the norm exceeds the float64 range).
     """
     with np.errstate(**_QUIET):
         n2 = sum_of_squares(x)
         norm = np.sqrt(n2)
         extreme = _extreme(n2)
         if extreme.any():
-            e = exponent_of_largest(x[extreme])
-            norm[extreme] = np.ldexp(np.sqrt(sum_of_squares(np.ldexp(x[extreme], -e[:, None]))), e)
+            rows = x[extreme]
+            total = np.abs(rows[:, 0])
+            for k in range(1, x.shape[1]):
+                total = np.hypot(total, rows[:, k])
+            norm[extreme] = total
     return norm
 
 

@@ -45,9 +45,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from rigidmotion import _backend
+from rigidmotion import _runner
 from rigidmotion._generated import planar_slam as _gen
 from rigidmotion._validate import as_array, batch_shape, own_errstate, require_nonzero
+from rigidmotion.numerics import exponent_of_largest
 
 __all__ = [
     "planar_motion",
@@ -78,10 +79,7 @@ def _exponent(*components: np.ndarray) -> np.ndarray:
     where the true result exceeds the float64 range): the squares and sums can then neither
     overflow nor underflow on the way to a result that is representable.
     """
-    largest = np.abs(components[0])
-    for c in components[1:]:
-        largest = np.maximum(largest, np.abs(c))
-    return np.frexp(largest)[1]
+    return exponent_of_largest(np.stack(components, axis=-1))
 
 
 def _reduced_angle(angle: np.ndarray) -> np.ndarray:
@@ -178,7 +176,7 @@ def planar_motion(x, u):
     u[..., 2] = _reduced_angle(u[..., 2])
     out = np.empty(shape + (3,))
     with np.errstate(all="ignore"):  # items that overflow are redone below
-        _backend.run(_gen.planar_motion, x, u, out)
+        _runner.call(_gen.planar_motion, x, u, out)
     if _overflow_count(out[..., :2], 1):
         # A sum overflowed on the way: evaluate the positions and steps scaled by a power of
         # two (the heading is unchanged), and scale the positions back.
@@ -186,7 +184,7 @@ def planar_motion(x, u):
         with np.errstate(all="ignore"):   # scaling may under- or overflow: checked below
             x[..., :2] = np.ldexp(x[..., :2], -exponent)
             u[..., :2] = np.ldexp(u[..., :2], -exponent)
-            _backend.run(_gen.planar_motion, x, u, out)
+            _runner.call(_gen.planar_motion, x, u, out)
             out[..., :2] = np.ldexp(out[..., :2], exponent)
         bad = _overflow_count(out[..., :2], 1)
         if bad:
@@ -261,7 +259,7 @@ def planar_motion_jacobians(x, u):
     out_F = np.empty(shape + (3, 3))
     out_G = np.empty(shape + (3, 3))
     with np.errstate(all="ignore"):  # items that overflow are redone below
-        _backend.run(_gen.planar_motion_jacobians, x, u, out_F, out_G)
+        _runner.call(_gen.planar_motion_jacobians, x, u, out_F, out_G)
     if _overflow_count(out_F[..., :2, 2], 1):
         # dF/dtheta is the step rotated by the heading; a sum overflowed on the way: evaluate it
         # on the step scaled by a power of two and scale back.
@@ -269,7 +267,7 @@ def planar_motion_jacobians(x, u):
         us = np.array(u)
         with np.errstate(all="ignore"):   # scaling may under- or overflow: checked below
             us[..., :2] = np.ldexp(u[..., :2], -exponent)
-            _backend.run(_gen.planar_motion_jacobians, x, us, out_F, out_G)
+            _runner.call(_gen.planar_motion_jacobians, x, us, out_F, out_G)
             out_F[..., :2, 2] = np.ldexp(out_F[..., :2, 2], exponent)
         bad = _overflow_count(out_F[..., :2, 2], 1)
         if bad:
@@ -376,7 +374,7 @@ def range_bearing(x, y):
     pose, landmark, exponent = _landmark_offset(x, y, "range_bearing")
     out = np.empty(pose.shape[:-1] + (2,))
     with np.errstate(all="ignore"):   # a tiny component's products may underflow
-        _backend.run(_gen.range_bearing, pose, landmark, out)
+        _runner.call(_gen.range_bearing, pose, landmark, out)
     with np.errstate(all="ignore"):   # an overflow is checked below
         out[..., 0] = np.ldexp(out[..., 0], exponent)
     bad = _overflow_count(out[..., 0], 0)
@@ -453,7 +451,7 @@ def range_bearing_jacobians(x, y):
     out_H_x = np.empty(shape + (2, 3))
     out_H_y = np.empty(shape + (2, 2))
     with np.errstate(all="ignore"):   # a tiny component's products may underflow
-        _backend.run(_gen.range_bearing_jacobians, pose, landmark, out_H_x, out_H_y)
+        _runner.call(_gen.range_bearing_jacobians, pose, landmark, out_H_x, out_H_y)
     # Row 0 (d / r) does not depend on the scale; row 1 (d / r^2, and the -1) scales by 2^-e.
     exponent = -exponent[..., None]
     with np.errstate(all="ignore"):   # an overflow is checked below; underflow rounds

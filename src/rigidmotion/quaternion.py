@@ -17,9 +17,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from rigidmotion import _backend
+from rigidmotion import _runner
 from rigidmotion._generated import quaternion as _gen
 from rigidmotion._validate import as_array, batch_shape, own_errstate, require_nonzero
+from rigidmotion.numerics import exponent_of_largest
 
 __all__ = ["quat_conj", "quat_inv", "quat_left", "quat_mul", "quat_norm", "quat_right"]
 
@@ -36,8 +37,7 @@ def _exponents(q: np.ndarray) -> np.ndarray:
     below the rounding of the result); scaling back rounds once, and gives an infinity exactly
     where the true result exceeds the float64 range. A zero quaternion gets ``e = 0``.
     """
-    _, exponent = np.frexp(np.max(np.abs(q), axis=-1))
-    return exponent
+    return exponent_of_largest(q)
 
 
 def _overflowed(result: np.ndarray, item_ndim: int) -> int:
@@ -106,24 +106,23 @@ def quat_mul(p, q, *, out=None):
     shape = q.shape[:-1]
     if p.shape[:-1] != shape:  # (equal batch shapes need no broadcasting)
         shape = batch_shape("quat_mul", p=(p, 1), q=(q, 1))
-    out = _backend.check_out(out, shape + (4,), "quat_mul")
-    p, q = _backend.apart(out, p, q)
-    # The guard refuses an item whose p.p or q.q exceeds 1e300 (so that no partial sum of the
-    # products can overflow), or is NaN or infinite (a NaN or an infinity in the item).
-    if _backend.run_guarded(_gen.quat_mul_checked, p, q, out):
-        as_array(p, "p", "quat_mul", (4,))   # raises for a NaN or an infinity
-        as_array(q, "q", "quat_mul", (4,))
-        e_p, e_q = _exponents(p), _exponents(q)
-        with np.errstate(all="ignore"):   # scaled inputs may underflow; the result is checked
-            _backend.run(_gen.quat_mul, np.ldexp(p, -e_p[..., None]),
-                         np.ldexp(q, -e_q[..., None]), out)
-            np.ldexp(out, (e_p + e_q)[..., None], out=out)
-        bad = _overflowed(out, 1)
-        if bad:
-            raise ValueError(f"quat_mul: the product of arguments 'p' and 'q' overflows in {bad} "
-                             "item(s): a component of p q exceeds the float64 range (about "
-                             "1.8e308)")
-    return out
+    out = _runner.check_out(out, shape + (4,), "quat_mul")
+    # The guard refuses an item whose p.p or q.q exceeds PRODUCT_SQUARES_MAX (so that no
+    # partial sum of the products can overflow), or is NaN or infinite.
+    return _runner.one_pass("quat_mul", _gen.quat_mul_checked, {"p": p, "q": q}, out,
+                            _multiply_scaled)
+
+
+def _multiply_scaled(p, q, out):
+    """The careful path of :func:`quat_mul` on one chunk: the product of ``p`` and ``q``
+    scaled by powers of two (see :func:`_exponents`), scaled back."""
+    e_p, e_q = _exponents(p), _exponents(q)
+    with np.errstate(all="ignore"):   # scaled inputs may underflow; the result is checked
+        _runner.call(_gen.quat_mul, np.ldexp(p, -e_p[..., None]), np.ldexp(q, -e_q[..., None]),
+                     out)
+        np.ldexp(out, (e_p + e_q)[..., None], out=out)
+    return {"the product of arguments 'p' and 'q' overflows in {count} item(s): a component of "
+            "p q exceeds the float64 range (about 1.8e308)": _overflowed(out, 1)}
 
 
 @own_errstate
@@ -161,7 +160,7 @@ def quat_conj(q):
     """
     q = as_array(q, "q", "quat_conj", (4,))
     out = np.empty(q.shape)
-    return _backend.run(_gen.quat_conj, q, out)
+    return _runner.call(_gen.quat_conj, q, out)
 
 
 @own_errstate
@@ -206,7 +205,7 @@ def quat_norm(q):
     exponent = _exponents(q)
     out = np.empty(q.shape[:-1])
     with np.errstate(all="ignore"):   # scaled inputs may underflow; the result is checked
-        _backend.run(_gen.quat_norm, np.ldexp(q, -exponent[..., None]), out)
+        _runner.call(_gen.quat_norm, np.ldexp(q, -exponent[..., None]), out)
         np.ldexp(out, exponent, out=out)
     bad = _overflowed(out, 0)
     if bad:
@@ -262,7 +261,7 @@ def quat_inv(q):
     exponent = _exponents(q)[..., None]
     out = np.empty(q.shape)
     with np.errstate(all="ignore"):   # scaled inputs may underflow; the result is checked
-        _backend.run(_gen.quat_inv, np.ldexp(q, -exponent), out)
+        _runner.call(_gen.quat_inv, np.ldexp(q, -exponent), out)
         np.ldexp(out, -exponent, out=out)
     bad = _overflowed(out, 1)
     if bad:
@@ -317,7 +316,7 @@ def quat_left(q):
     """
     q = as_array(q, "q", "quat_left", (4,))
     out = np.empty(q.shape + (4,))
-    return _backend.run(_gen.quat_left, q, out)
+    return _runner.call(_gen.quat_left, q, out)
 
 
 @own_errstate
@@ -365,4 +364,4 @@ def quat_right(q):
     """
     q = as_array(q, "q", "quat_right", (4,))
     out = np.empty(q.shape + (4,))
-    return _backend.run(_gen.quat_right, q, out)
+    return _runner.call(_gen.quat_right, q, out)

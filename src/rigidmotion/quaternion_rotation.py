@@ -18,17 +18,18 @@ before anything is squared.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
-from rigidmotion import _backend
+from rigidmotion import _runner
 from rigidmotion._generated import quaternion_rotation as _gen
 from rigidmotion._validate import as_array, batch_shape, own_errstate, require_nonzero
+from rigidmotion.numerics import X_AXIS, exponent_of_largest, unit_axes, unit_rows
 
 __all__ = ["axis_angle_from_quat", "quat_from_axis_angle", "quat_rotate"]
 
-_X_AXIS = np.array([1.0, 0.0, 0.0])
+_ZERO_Q = "argument 'q' has {count} item(s) with zero norm (it defines no rotation)"
+_OVERFLOW = ("the rotated vector overflows in {count} item(s): a component of the rotation of "
+             "argument 'v' exceeds the float64 range (about 1.8e308)")
 
 
 @own_errstate
@@ -84,16 +85,20 @@ def quat_from_axis_angle(axis, angle):
     axis = as_array(axis, "axis", func, (3,))
     angle = as_array(angle, "angle", func, ())
     shape = batch_shape(func, axis=(axis, 1), angle=(angle, 0))
-    n = math.prod(shape)
+    out = np.empty(shape + (4,))
     # A zero axis comes only with a zero angle, where sin(angle/2) = 0 makes any axis give the
     # identity; unit_axes puts [1, 0, 0] in its place.
-    unit, bad = _backend.unit_axes(_backend.flat(axis, shape, n, 1),
-                                   _backend.flat(angle, shape, n, 0))
+    return _runner.chunked(func, {"axis": (axis, 1), "angle": (angle, 0)}, (out, 1),
+                           _quat_of_axis_angle)
+
+
+def _quat_of_axis_angle(axis, angle, out):
+    """The careful path of :func:`quat_from_axis_angle` on one chunk: unit axes, then q."""
+    unit, bad = unit_axes(axis, angle)
     if bad:
-        require_nonzero(np.zeros(bad), "axis", func, "zero norm and a non-zero angle")
-    out = np.empty(shape + (4,))
-    return _backend.run(_gen.quat_from_axis_angle, unit.reshape(shape + (3,)),
-                        np.broadcast_to(angle, shape), out)
+        return {"argument 'axis' has {count} item(s) with zero norm and a non-zero angle": bad}
+    _runner.call(_gen.quat_from_axis_angle, unit, angle, out)
+    return None
 
 
 @own_errstate
@@ -175,13 +180,13 @@ def axis_angle_from_quat(q):
         q = np.ldexp(q, -exponent[..., None])
         axis = np.empty(q.shape[:-1] + (3,))
         angle = np.empty(q.shape[:-1])
-        _backend.run(_gen.axis_angle_from_quat, q, axis, angle)  # 0/0 at the identity
+        _runner.call(_gen.axis_angle_from_quat, q, axis, angle)  # 0/0 at the identity
         tiny = np.isinf(q[..., 0])
         if tiny.any():
             _, e_w = np.frexp(w[tiny])
             size = np.sqrt(np.sum(q[tiny][..., 1:] ** 2, axis=-1))  # in [0.5, 2)
             angle[tiny] = np.ldexp(2.0 * size / np.ldexp(w[tiny], -e_w), exponent[tiny] - e_w)
-    return np.where(identity[..., None], _X_AXIS, axis), angle
+    return np.where(identity[..., None], X_AXIS, axis), angle
 
 
 @own_errstate
@@ -254,41 +259,27 @@ def quat_rotate(q, v, *, out=None):
     shape = v.shape[:-1]
     if q.shape[:-1] != shape:  # (equal batch shapes need no broadcasting)
         shape = batch_shape(func, q=(q, 1), v=(v, 1))
-    out = _backend.check_out(out, shape + (3,), func)
-    q, v = _backend.apart(out, q, v)
+    out = _runner.check_out(out, shape + (3,), func)
     # One pass: q.q, v.v, the guard and the normalised closed form in one kernel. It refuses
-    # the batch only if some q.q lies outside [1e-280, 1e290] (zero, or extreme magnitudes),
-    # some v.v exceeds 1e290 (a partial result could overflow), or some v.v is below 1e-280
-    # while q.q is not within [1/4, 4] (the products could underflow by more than the
-    # rounding of the result), or an input is NaN or infinite.
-    if not _backend.run_guarded(_gen.quat_rotate, q, v, out):
-        return out
-    q = as_array(q, "q", func, (4,))   # refused: raises for a NaN or an infinity
-    v = as_array(v, "v", func, (3,))
-    n = math.prod(shape)
-    flat_q = _backend.flat(q, shape, n, 1)
-    flat_v = _backend.flat(v, shape, n, 1)
-    flat = _backend.flat_out(out, 1)
-    zeros = overflows = 0
-    for part in _backend.chunks(n):
-        # Normalise one chunk of quaternions (rescaling extreme ones), scale each vector by a
-        # power of two that brings its largest component into [0.5, 1) (exact), rotate, and
-        # scale back (one rounding; an infinity exactly where the true component overflows).
-        unit, zero = _backend.unit_rows(flat_q[part])
-        zeros += 0 if zero is None else int(np.count_nonzero(zero))
-        if zeros:
-            continue
-        _, exponent = np.frexp(np.max(np.abs(flat_v[part]), axis=-1))
-        exponent = exponent[:, None]
-        chunk = flat[part]
-        with np.errstate(all="ignore"):   # scaling may under- or overflow: checked below
-            _backend.run(_gen.quat_rotate_unit, unit, np.ldexp(flat_v[part], -exponent), chunk)
-            np.ldexp(chunk, exponent, out=chunk)
-        overflows += int(np.count_nonzero(~np.isfinite(chunk).all(axis=-1)))
-    if zeros:
-        require_nonzero(np.zeros(zeros), "q", func, "zero norm (it defines no rotation)")
-    if overflows:
-        raise ValueError(f"{func}: the rotated vector overflows in {overflows} item(s): a "
-                         "component of the rotation of argument 'v' exceeds the float64 range "
-                         "(about 1.8e308)")
-    return _backend.copy_back(flat, out)
+    # the batch only if some q.q lies outside [SQUARES_MIN, SQUARES_MAX] (zero, or extreme
+    # magnitudes), some v.v exceeds SQUARES_MAX (a partial result could overflow), or some v.v
+    # is below SQUARES_MIN while q.q is not within [1/4, 4] (the products could underflow by
+    # more than the rounding of the result), or an input is NaN or infinite.
+    return _runner.one_pass(func, _gen.quat_rotate, {"q": q, "v": v}, out, _rotate_carefully)
+
+
+def _rotate_carefully(q, v, out):
+    """The careful path of :func:`quat_rotate` on one chunk.
+
+    Normalise the quaternions (rescaling extreme ones), scale each vector by the power of two
+    that brings its largest component into [0.5, 1) (exact), rotate, and scale back (one
+    rounding; an infinity exactly where the true component overflows).
+    """
+    unit, zero = unit_rows(q)
+    if zero is not None:
+        return {_ZERO_Q: int(np.count_nonzero(zero))}
+    exponent = exponent_of_largest(v)[:, None]
+    with np.errstate(all="ignore"):   # scaling may under- or overflow: checked below
+        _runner.call(_gen.quat_rotate_unit, unit, np.ldexp(v, -exponent), out)
+        np.ldexp(out, exponent, out=out)
+    return {_OVERFLOW: int(np.count_nonzero(~np.isfinite(out).all(axis=-1)))}

@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from rigidmotion import _backend
+from rigidmotion import _runner
 from rigidmotion._generated import transforms as _gen
 from rigidmotion._validate import as_array, batch_shape, own_errstate
 from rigidmotion.dcm import ROTATION_ATOL, _check_atol, _require_rotation
@@ -137,7 +137,7 @@ def transform(R, t, *, check=True, atol=ROTATION_ATOL):
     if check:
         _require_rotation(R, "transform", "R", atol, "be")
     out = np.empty(shape + (4, 4))
-    return _backend.run(_gen.transform, R, t, out)
+    return _runner.call(_gen.transform, R, t, out)
 
 
 @own_errstate
@@ -207,7 +207,7 @@ def transform_inv(T, *, check=True, atol=ROTATION_ATOL):
         _require_rotation(R, "transform_inv", "T", atol, "have as upper-left 3x3 block")
     out = np.empty(T.shape)
     with np.errstate(over="ignore", invalid="ignore"):   # checked just below
-        _backend.run(_gen.transform_inv, R, t, out)
+        _runner.call(_gen.transform_inv, R, t, out)
     return _require_finite_result(out, "transform_inv", "the translation -R^T t")
 
 
@@ -272,5 +272,5 @@ def transform_point(T, p, *, atol=ROTATION_ATOL):
     _require_last_row(T, "T", "transform_point", atol)
     out = np.empty(shape + (3,))
     with np.errstate(over="ignore", invalid="ignore"):   # checked just below
-        _backend.run(_gen.transform_point, T[..., :3, :3], T[..., :3, 3], p, out)
+        _runner.call(_gen.transform_point, T[..., :3, :3], T[..., :3, 3], p, out)
     return _require_finite_result(out, "transform_point", "R p + t")

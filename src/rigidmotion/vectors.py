@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from rigidmotion import _backend
+from rigidmotion import _runner
 from rigidmotion._generated import vectors as _gen
 from rigidmotion._validate import as_array, own_errstate
 
@@ -66,7 +66,7 @@ def skew(u):
     """
     u = as_array(u, "u", "skew", (3,))
     out = np.empty(u.shape + (3,))
-    return _backend.run(_gen.skew, u, out)
+    return _runner.call(_gen.skew, u, out)
 
 
 @own_errstate
@@ -118,4 +118,4 @@ def vee(S):
     """
     S = as_array(S, "S", "vee", (3, 3))
     out = np.empty(S.shape[:-1])
-    return _backend.run(_gen.vee, S, out)
+    return _runner.call(_gen.vee, S, out)

@@ -1,0 +1,195 @@
+"""How a public function calls its kernels: outputs, aliasing, the one pass and the refusal.
+
+Every public function validates its arguments (:mod:`rigidmotion._validate`), allocates or
+checks its outputs with :func:`check_out`, and then makes one call here:
+
+:func:`call`
+    an unguarded kernel: it is valid for every validated input.
+:func:`one_pass`
+    a *guarded* kernel (see :mod:`rigidmotion.codegen`): one pass over the data that also
+    checks the inputs for NaN and infinity and for magnitudes where the closed form could
+    over- or underflow. If it refuses an item, the inputs are validated again strictly
+    (which raises for NaN and infinity, naming the argument), and the function's *careful
+    path* runs chunk by chunk. The careful path is the one thing a wrapper supplies.
+:func:`chunked`
+    the careful path alone, for a function that has no one-pass kernel.
+
+A careful path is a function ``careful(*inputs, *outputs)`` of one chunk: each argument is
+flattened to ``(n, *item)`` with at most :data:`CHUNK` items, and it writes the outputs of
+those items. It returns ``None``, or a dict ``{problem: count}`` that says how many items of
+the chunk it could not compute and why, e.g. ``{"argument 'q' has {count} item(s) with zero
+norm": 2}``. The counts are summed over the batch and the first problem raises a
+``ValueError`` that starts with the function's name (the outputs are then unspecified).
+
+Outputs behave like numpy's ``out=``: an input that overlaps an output (the same array, or a
+view at an offset) is copied first (:func:`apart`), so the result is what it would be
+without the overlap, and a strided ``out`` is written through a contiguous buffer.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from rigidmotion import _backend
+from rigidmotion._validate import as_array
+
+__all__ = ["CHUNK", "apart", "attempt", "call", "check_out", "chunked", "one_pass"]
+
+#: Items per chunk of a careful path (the numpy path of a kernel chunks the same way).
+CHUNK = _backend.CHUNK
+
+
+def check_out(out, shape: tuple[int, ...], func: str, name: str = "out") -> np.ndarray:
+    """Return a fresh float64 array of ``shape``, or ``out`` after checking it fits.
+
+    Raises
+    ------
+    ValueError
+        If ``out`` is not a writeable float64 ndarray of exactly ``shape``.
+    """
+    if out is None:
+        return np.empty(shape)
+    if not isinstance(out, np.ndarray):
+        raise ValueError(f"{func}: argument '{name}' must be a numpy array, got "
+                         f"{type(out).__name__}")
+    if out.dtype != np.float64:
+        raise ValueError(f"{func}: argument '{name}' must have dtype float64, got {out.dtype}")
+    if out.shape != tuple(shape):
+        raise ValueError(f"{func}: argument '{name}' must have shape {tuple(shape)}, got "
+                         f"shape {out.shape}")
+    if not out.flags.writeable:
+        raise ValueError(f"{func}: argument '{name}' is read-only")
+    return out
+
+
+def apart(outs, *arrays) -> tuple:
+    """``arrays``, each copied first if it may share memory with ``outs`` (an array or a tuple).
+
+    The kernels write outputs while they read inputs, chunk by chunk, and a refused batch is
+    read again after the first pass has written: an output that overlaps an input would be
+    read after it is overwritten. As with numpy's ufuncs, the result is then what it would be
+    without the overlap.
+    """
+    outs = outs if isinstance(outs, tuple) else (outs,)
+    return tuple(np.array(a) if any(np.may_share_memory(o, a) for o in outs) else a
+                 for a in arrays)
+
+
+def call(kernel, *args):
+    """Evaluate the unguarded ``kernel(*inputs, *outputs)``; return the output(s).
+
+    The outputs are float64 arrays of shape ``batch + item``; the inputs' batch dimensions
+    broadcast to ``batch``. An output that overlaps an input is handled (see :func:`apart`).
+    """
+    return _backend.run(kernel, *args)
+
+
+def attempt(kernel, *args) -> int:
+    """Evaluate the guarded ``kernel(*inputs, *outputs)`` once; how many items it refused.
+
+    For a careful path that calls a guarded kernel on a chunk it has prepared (0: done).
+    """
+    return _backend.run_guarded(kernel, *args)
+
+
+def _flat(a: np.ndarray, batch: tuple[int, ...], n: int, trailing: int) -> np.ndarray:
+    """``a`` broadcast to ``batch`` and reshaped to ``(n, *item)`` (a view if possible)."""
+    item = a.shape[a.ndim - trailing:]
+    if a.shape[:a.ndim - trailing] != batch:
+        a = np.broadcast_to(a, batch + item)
+    return a.reshape((n,) + item)
+
+
+def _flat_out(out: np.ndarray, trailing: int) -> np.ndarray:
+    """``out`` as ``(n, *item)``: a view, or a new buffer if ``out`` is strided."""
+    item = out.shape[out.ndim - trailing:]
+    if out.flags.c_contiguous:
+        return out.reshape((-1,) + item)
+    return np.empty((math.prod(out.shape[:out.ndim - trailing]),) + item)
+
+
+def _as_tuple(out) -> tuple:
+    return out if isinstance(out, tuple) else (out,)
+
+
+def chunked(func: str, inputs: dict, out, careful):
+    """Run ``careful`` chunk by chunk over a batch; return ``out``.
+
+    Parameters
+    ----------
+    func : str
+        The public function's name, for the error message.
+    inputs : dict of str to (ndarray, int)
+        Argument name -> (validated array, number of trailing item dimensions). The batch
+        dimensions broadcast to those of the outputs.
+    out : (ndarray, int) or tuple of them
+        The output and its number of trailing item dimensions; a tuple of such pairs for
+        several outputs (all of the same batch shape).
+    careful : callable
+        ``careful(*inputs, *outputs)`` of one chunk (see the module docstring).
+    """
+    pairs = out if isinstance(out[0], tuple) else (out,)
+    first, t0 = pairs[0]
+    batch = first.shape[:first.ndim - t0]
+    n = math.prod(batch)
+    flat_ins = [_flat(a, batch, n, t) for a, t in inputs.values()]
+    flat_outs = [_flat_out(o, t) for o, t in pairs]
+    problems: dict = {}
+    for start in range(0, n, CHUNK) if n else (0,):
+        part = slice(start, min(start + CHUNK, n))
+        found = careful(*(a[part] for a in flat_ins), *(o[part] for o in flat_outs))
+        for problem, count in (found or {}).items():
+            problems[problem] = problems.get(problem, 0) + count
+    for problem, count in problems.items():
+        if count:
+            raise ValueError(f"{func}: " + problem.format(count=count))
+    for (o, _), f in zip(pairs, flat_outs, strict=True):
+        if not o.flags.c_contiguous:
+            o[...] = f.reshape(o.shape)
+    return tuple(o for o, _ in pairs) if len(pairs) > 1 else first
+
+
+def one_pass(func: str, kernel, inputs: dict, out, careful, *, accept=None):
+    """The guarded ``kernel`` in one pass; where it refuses, strict validation and ``careful``.
+
+    Parameters
+    ----------
+    func : str
+        The public function's name, for the error messages.
+    kernel : generated kernel
+        A guarded kernel whose inputs are ``inputs`` (in this order) and whose first outputs
+        are ``out``. Its ``signature`` gives every argument's item dimensions.
+    inputs : dict of str to ndarray
+        Argument name -> the array as validated *without* the finiteness check (the guard
+        checks NaN and infinity in the same pass). Names are those of the public function.
+    out : ndarray or tuple of ndarray
+        The checked output(s) (see :func:`check_out`); returned.
+    careful : callable
+        The careful path of one chunk (see the module docstring), valid for every finite input.
+    accept : callable, optional
+        For a kernel with more outputs than ``out`` (a determinant, say): the runner allocates
+        them, and ``accept(*extra)`` says whether the one pass may stand. If not, the careful
+        path runs as for a refusal.
+    """
+    outs = _as_tuple(out)
+    names = list(inputs)
+    arrays = apart(outs, *inputs.values())
+    sig = kernel.signature
+    item_in = [len(s) for s in sig["inputs"].values()]
+    item_out = [len(s) for s in sig["outputs"].values()]
+    if len(item_in) != len(arrays):
+        raise TypeError(f"{func}: kernel {kernel.__name__} takes {len(item_in)} inputs, "
+                        f"given {len(arrays)}")
+    batch = outs[0].shape[:outs[0].ndim - item_out[0]]
+    extra = tuple(np.empty(batch + tuple(s)) for s in list(sig["outputs"].values())[len(outs):])
+    refused = _backend.run_guarded(kernel, *arrays, *outs, *extra)
+    if not refused and (accept is None or accept(*extra)):
+        return out
+    # Refused: strict validation first (raises for NaN and infinity, naming the argument).
+    for name, a, t in zip(names, arrays, item_in, strict=True):
+        as_array(a, name, func, a.shape[a.ndim - t:])
+    chunked(func, {name: (a, t) for name, a, t in zip(names, arrays, item_in, strict=True)},
+            tuple(zip(outs, item_out, strict=False)), careful)
+    return out
