@@ -10,6 +10,9 @@ float64 accuracy.
 
 from __future__ import annotations
 
+import ast
+import pathlib
+
 import numpy as np
 import pytest
 import reference as ref
@@ -29,6 +32,15 @@ def rotations():
     s = np.sqrt(np.sum(q[:, 1:] ** 2, axis=-1))
     r = q[:, 1:] * (2 * np.arctan2(s, q[:, 0]) / s)[:, None]
     return q, r
+
+
+def test_the_references_import_numpy_only():
+    tree = ast.parse(pathlib.Path(ref.__file__).read_text(encoding="utf-8"))
+    imported = {alias.name.split(".")[0] for node in ast.walk(tree)
+                if isinstance(node, ast.Import) for alias in node.names}
+    imported |= {node.module.split(".")[0] for node in ast.walk(tree)
+                 if isinstance(node, ast.ImportFrom) and node.module}
+    assert imported == {"__future__", "numpy"}
 
 
 def test_references_are_in_longdouble(rotations):
