@@ -1,8 +1,8 @@
 """Figures of the chapter "Euler parameters and the direction cosine matrix".
 
-The four formulas that recover a quaternion from a direction cosine matrix, (2.92)-(2.95) of
-the notes, each divide by one component; these helpers show the four pivots along a rotation
-and the accuracy of each formula as its pivot goes to zero.
+The four formulas that recover a quaternion from a direction cosine matrix, notes
+(2.92)-(2.95), each divide by one component; these helpers show the four pivots along a
+rotation and the accuracy of each formula as its pivot goes to zero.
 """
 
 from __future__ import annotations
@@ -34,7 +34,7 @@ def plot_pivots(angle, pivots, ax=None):
     best = np.argmax(pivots, axis=-1)
     for i in range(4):
         ax.plot(np.degrees(angle), pivots[:, i], color=_COLORS[i], lw=2,
-                label=f"$4q_{i}^2$ (formula (2.9{i + 2}))")
+                label=f"$4q_{i}^2$ (notes (2.9{i + 2}))")
         ax.fill_between(np.degrees(angle), 0, 4.05, where=best == i, color=_COLORS[i],
                         alpha=0.12, step="mid", lw=0)
     ax.axhline(1.0, color="black", lw=1, ls="--", label="1, a lower bound of the largest pivot")
@@ -110,9 +110,9 @@ def plot_branch_accuracy(sizes, errors, chosen, samples=200, ax=None, floor=1e-1
     eps = np.finfo(float).eps
     for i in range(4):
         ax.loglog(sizes, np.maximum(errors[i], floor), color=_COLORS[i], lw=2, marker="o",
-                  ms=3, label=f"formula (2.9{i + 2}), pivot $q_{i}$")
+                  ms=3, label=f"notes (2.9{i + 2}), pivot $q_{i}$")
     ax.loglog(sizes, np.maximum(np.nanmax(chosen, axis=0), floor), color="black", lw=2.5,
-              label="largest pivot (2.96), all four families")
+              label="largest pivot, notes (2.96), all four families")
     ax.loglog(sizes, eps / sizes**2, color="gray", ls="--", lw=1.5,
               label="$\\varepsilon / q_i^2$")
     ax.set_xlabel("size of the pivot component $|q_i|$", fontsize=_FONT)
