@@ -23,6 +23,9 @@ venv: $(STAMP)
 
 $(STAMP): requirements.txt requirements-sophus.txt pyproject.toml
 	$(PYTHON) -c 'import sys; assert sys.version_info[:2] >= (3, 11), "Python 3.11 or newer is required, found " + sys.version'
+	# A new environment each time the pins change: a package dropped from requirements.txt
+	# must not linger in a developer's environment and pass where a fresh clone fails.
+	rm -rf $(VENV) $(VENV)-sophus
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade "$(PIP_PIN)"
 	$(BIN)/python -m pip install --quiet -r requirements.txt
@@ -38,6 +41,7 @@ book: $(STAMP)
 
 lint: $(STAMP)
 	$(BIN)/ruff check .
+	$(BIN)/ruff format --check src/rigidmotion/_generated
 
 unit: $(STAMP)
 	$(BIN)/pytest tests
@@ -47,11 +51,11 @@ notebooks: $(STAMP)
 
 # The edit-test loop, about 1.5 minutes: lint and the unit tests that are not marked slow.
 quick: $(STAMP)
-	$(BIN)/ruff check .
+	$(MAKE) lint
 	$(BIN)/pytest tests -m "not slow" -q
 
 test: $(STAMP)
-	$(BIN)/ruff check .
+	$(MAKE) lint
 	$(BIN)/pytest
 	$(MAKE) portability
 	$(MAKE) unit-without-numba
@@ -122,13 +126,13 @@ chromium:
 	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null; \
 	  else echo "The browser check needs Debian's chromium: sudo apt-get install chromium"; exit 1; fi; }
 
-# Re-run every notebook top to bottom and let each one write its generated module, then run
-# it again so that the stored output of its export cell is the drift check passing.
-# Also refreshes the stored outputs that nbval compares against. One notebook: NB=book/x.ipynb
+# Re-run every notebook top to bottom, once: each chapter writes its generated modules, loads
+# what it wrote, and only then tests it, so its stored outputs are those of the new code.
+# tools/execute_notebooks.py stores no timings, so an unchanged chapter comes back unchanged.
+# One notebook: NB=book/x.ipynb
 NB ?= book/*.ipynb
 export: $(STAMP)
-	RIGIDMOTION_EXPORT=1 $(BIN)/jupyter execute --inplace $(NB)
-	$(BIN)/jupyter execute --inplace $(NB)
+	RIGIDMOTION_EXPORT=1 $(BIN)/python tools/execute_notebooks.py $(NB)
 
 # The benchmark against the peers (run by hand; timings are never asserted in the tests),
 # once for the default numpy path and once for the compiled (numba) path. It rewrites
@@ -136,7 +140,7 @@ export: $(STAMP)
 bench: $(STAMP)
 	RIGIDMOTION_BACKEND=numpy $(BIN)/python benchmarks/run.py --output benchmarks/results.json
 	RIGIDMOTION_BACKEND=numba $(BIN)/python benchmarks/run.py --output benchmarks/results-numba.json
-	$(BIN)/jupyter execute --inplace book/performance.ipynb
+	$(BIN)/python tools/execute_notebooks.py book/performance.ipynb
 
 clean:
 	rm -rf _build

@@ -74,14 +74,28 @@ def test_chapter_is_in_the_toc(path):
 GENERATING = [p for p in NOTEBOOKS if "GeneratedModule(" in p.read_text(encoding="utf-8")]
 
 
+#: What a chapter uses the package's kernels with: the generated modules, or the public
+#: functions (the figure helpers of ``rigidmotion.figures`` are not derivations under test).
+_USES_KERNELS = re.compile(r"rigidmotion\._generated"
+                           r"|from rigidmotion(\.(?!figures|codegen|numerics)\w+)? import"
+                           r"|import rigidmotion\b(?!\.)")
+
+
 @pytest.mark.parametrize("path", GENERATING, ids=lambda p: p.name)
-def test_a_chapter_that_generates_code_ends_with_the_drift_check(path):
+def test_a_chapter_exports_its_kernels_before_it_tests_them(path):
+    """One pass of ``make export``: the export cell (write, or drift check, then install) comes
+    before the first cell that uses the package's kernels, and its stored output is the status
+    line, the same in both modes."""
     cells = _code_cells(path)
-    sources = "".join("".join(c["source"]) for c in cells)
-    assert ".export()" in sources, f"{path.name} builds a module but never exports it"
-    outputs = "".join("".join(o.get("text", "")) for o in cells[-1].get("outputs", []))
-    assert "match the committed file" in outputs, (
-        f"{path.name}: the stored output of the export cell must be the drift check passing")
+    exports = [i for i, c in enumerate(cells) if ".export()" in "".join(c["source"])]
+    assert exports, f"{path.name} builds a module but never exports it"
+    uses = [i for i, c in enumerate(cells) if _USES_KERNELS.search("".join(c["source"]))]
+    assert not uses or exports[0] < uses[0], (
+        f"{path.name}: code cell {uses[0]} uses the package before the export cell "
+        f"{exports[0]}: the chapter would test the committed kernels, not what it derived")
+    outputs = "".join("".join(o.get("text", "")) for o in cells[exports[0]].get("outputs", []))
+    assert "kernels, as derived here" in outputs, (
+        f"{path.name}: the stored output of the export cell must be its status line")
 
 
 def test_every_generated_module_comes_from_a_stored_notebook():

@@ -1,8 +1,11 @@
 """Run a generated kernel: the numpy module in cache-sized chunks, or its compiled loop.
 
-Every public function validates its arguments, allocates its outputs and then calls
-``_backend.run(_gen.<kernel>, *inputs, *outputs)``. Two variants of each kernel exist, both
-printed by :mod:`rigidmotion.codegen` from the same sympy expressions:
+The dispatch layer. The public functions do not call it directly: they call
+:mod:`rigidmotion._runner`, which owns outputs, aliasing and the recovery from a refused
+batch, and evaluates kernels with :func:`run` and :func:`run_guarded` here. What this module
+knows of a kernel is what the code generator emitted beside it, as data: its ``signature``
+(each argument's item shape, and whether it is guarded) and its ``loop`` twin. Two variants of
+each kernel exist, both printed by :mod:`rigidmotion.codegen` from the same sympy expressions:
 
 ``numpy``
     ``rigidmotion._generated.<module>``: whole-array numpy code. A batch is evaluated in
@@ -12,9 +15,9 @@ printed by :mod:`rigidmotion.codegen` from the same sympy expressions:
     outputs. For at most :data:`SMALL` items the loop variant runs uncompiled instead: a
     Python loop over a few items costs less than numpy's overhead per call.
 ``numba``
-    ``rigidmotion._generated._loops.<module>``: one loop over the flattened batch, compiled
-    by ``numba.njit(cache=True)`` on first use and cached on disk. A batch of at least
-    :data:`PARALLEL` items runs a second compilation of the same loop, with
+    ``kernel.loop``, from ``rigidmotion._generated._loops.<module>``: one loop over the
+    flattened batch, compiled by ``numba.njit(cache=True)`` on first use and cached on disk. A
+    batch of at least :data:`PARALLEL` items runs a second compilation of the same loop, with
     ``parallel=True``, which spreads the items over numba's threads (as many as
     ``numba.get_num_threads()``: ``NUMBA_NUM_THREADS=1`` or ``numba.set_num_threads(1)``
     turns threads off). One parallel kernel runs at a time: a call from a second Python
@@ -27,8 +30,8 @@ printed by :mod:`rigidmotion.codegen` from the same sympy expressions:
 The numba variant is used when numba is installed, unless the environment variable
 ``RIGIDMOTION_BACKEND`` is ``numpy`` (``numba`` forces it, and fails if numba is missing).
 numba is imported lazily, at the first kernel call, so ``import rigidmotion`` never imports
-it. A kernel that does not come from ``rigidmotion._generated`` (the mutants of the test
-suite, swapped in for a module's ``_gen``) always runs as given.
+it. A kernel whose ``loop`` is ``None`` (a mutant of the numpy code in the tests) runs on the
+numpy path on either backend; a function without a ``signature`` is refused.
 """
 
 from __future__ import annotations
@@ -152,11 +155,6 @@ def _loop_variant(kernel):
     except KeyError:
         pass
     variant = getattr(kernel, "loop", None)
-    module = getattr(kernel, "__module__", "") or ""
-    if variant is None and not hasattr(kernel, "loop") and module.startswith(_PACKAGE):
-        # TRANSITION: files generated before the loop twin was emitted as data
-        loops = importlib.import_module(f"{_PACKAGE}_loops.{module[len(_PACKAGE):]}")
-        variant = getattr(loops, kernel.__name__, None)
     _loops[kernel] = variant
     return variant
 

@@ -94,14 +94,6 @@ def attempt(kernel, *args) -> int:
     return _backend.run_guarded(kernel, *args)
 
 
-def _flat(a: np.ndarray, batch: tuple[int, ...], n: int, trailing: int) -> np.ndarray:
-    """``a`` broadcast to ``batch`` and reshaped to ``(n, *item)`` (a view if possible)."""
-    item = a.shape[a.ndim - trailing:]
-    if a.shape[:a.ndim - trailing] != batch:
-        a = np.broadcast_to(a, batch + item)
-    return a.reshape((n,) + item)
-
-
 def _flat_out(out: np.ndarray, trailing: int) -> np.ndarray:
     """``out`` as ``(n, *item)``: a view, or a new buffer if ``out`` is strided."""
     item = out.shape[out.ndim - trailing:]
@@ -134,7 +126,7 @@ def chunked(func: str, inputs: dict, out, careful):
     first, t0 = pairs[0]
     batch = first.shape[:first.ndim - t0]
     n = math.prod(batch)
-    flat_ins = [_flat(a, batch, n, t) for a, t in inputs.values()]
+    flat_ins = [_backend.flat(a, batch, n, t) for a, t in inputs.values()]
     flat_outs = [_flat_out(o, t) for o, t in pairs]
     problems: dict = {}
     for start in range(0, n, CHUNK) if n else (0,):

@@ -12,7 +12,7 @@ import numpy as np
 from rigidmotion import _runner
 from rigidmotion._generated import dcm as _gen
 from rigidmotion._validate import as_array, own_errstate
-from rigidmotion.numerics import exponent_of_largest
+from rigidmotion.numerics import DET_WINDOW, exponent_of_largest
 
 __all__ = ["ROTATION_ATOL", "dcm_constraints", "is_rotation_matrix"]
 
@@ -24,12 +24,6 @@ __all__ = ["ROTATION_ATOL", "dcm_constraints", "is_rotation_matrix"]
 #: six or seven significant digits by about 1e-7; both pass. A matrix that visibly scales,
 #: shears or reflects (entries off by 1e-5 or more, or a negative determinant) does not.
 ROTATION_ATOL = 1e-6
-
-#: The matrix conversions (``quat_from_dcm`` and the others) take a matrix with
-#: ``|det C - 1| <= DET_WINDOW`` as it is, and divide any other matrix of positive determinant by
-#: ``det(C)**(1/3)`` first. The same number is the bound of the guards of the one-pass kernels
-#: of ``book/euler_parameters.ipynb``.
-DET_WINDOW = 2.0**-20
 
 #: Entries above this magnitude always take the rescaling path of the matrix conversions.
 _LARGE_ENTRY = 2.0**64

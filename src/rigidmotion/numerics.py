@@ -22,8 +22,8 @@ import math
 
 import numpy as np
 
-__all__ = ["PRODUCT_SQUARES_MAX", "SQUARES_MAX", "SQUARES_MIN", "X_AXIS", "exponent_of_largest",
-           "norm_rows", "sum_of_squares", "unit_axes", "unit_rows"]
+__all__ = ["DET_WINDOW", "PRODUCT_SQUARES_MAX", "SQUARES_MAX", "SQUARES_MIN", "X_AXIS",
+           "exponent_of_largest", "norm_rows", "sum_of_squares", "unit_axes", "unit_rows"]
 
 #: Smallest sum of squares that a guarded kernel accepts (see the module docstring).
 SQUARES_MIN = 1e-280
@@ -31,6 +31,11 @@ SQUARES_MIN = 1e-280
 SQUARES_MAX = 1e290
 #: Largest ``p.p`` (and ``q.q``) that the guarded quaternion product accepts.
 PRODUCT_SQUARES_MAX = 1e300
+#: The matrix conversions (``quat_from_dcm`` and the others) take a matrix with
+#: ``|det C - 1| <= DET_WINDOW`` as it is, and divide any other matrix of positive determinant by
+#: ``det(C)**(1/3)`` first. The same number bounds the determinant of the one-pass kernels of
+#: ``book/euler_parameters.ipynb``.
+DET_WINDOW = 2.0**-20
 #: The axis returned where a rotation's axis is undefined (the identity), and put in place
 #: of a zero axis that comes with a zero angle.
 X_AXIS = np.array([1.0, 0.0, 0.0])
