@@ -10,6 +10,7 @@ import pathlib
 import shutil
 import subprocess
 import sys
+import types
 
 import nbformat
 import numpy as np
@@ -58,8 +59,54 @@ def test_export_writes_then_matches(tmp_path, monkeypatch):
     assert (tmp_path / "demo.py").exists() and (tmp_path / "_loops" / "demo.py").exists()
     monkeypatch.delenv("RIGIDMOTION_EXPORT")
     checked = _module(tmp_path).export()
-    assert written == "src/rigidmotion/_generated/demo.py: 1 kernels written"
-    assert checked == "src/rigidmotion/_generated/demo.py: 1 kernels match the committed file"
+    # the same line in both modes: a notebook's stored output does not depend on the mode
+    assert written == checked == "src/rigidmotion/_generated/demo.py: 1 kernels, as derived here"
+
+
+def _live_modules(monkeypatch):
+    """Stand-ins for imported ``rigidmotion._generated.demo`` and its loop twin, each with a
+    stale kernel and one that the derivation no longer has."""
+    live = {}
+    for name in ("rigidmotion._generated._loops.demo", "rigidmotion._generated.demo"):
+        module = types.ModuleType(name)
+        exec("__all__ = ['scaled_outer', 'gone']\n"
+             "def scaled_outer(*args):\n    return 'stale'\n"
+             "def gone():\n    pass\n", module.__dict__)
+        monkeypatch.setitem(sys.modules, name, module)
+        live[name] = module
+    return live["rigidmotion._generated.demo"], live["rigidmotion._generated._loops.demo"]
+
+
+@pytest.mark.parametrize("mode", ["write", "check"])
+def test_export_installs_the_derived_kernels_into_the_live_modules(tmp_path, monkeypatch, mode):
+    monkeypatch.setenv("RIGIDMOTION_GENERATED_DIR", str(tmp_path))
+    monkeypatch.setenv("RIGIDMOTION_EXPORT", "1")
+    if mode == "check":
+        _module(tmp_path).export()                    # the committed files, then a check
+        monkeypatch.delenv("RIGIDMOTION_EXPORT")
+    mod, loops = _live_modules(monkeypatch)
+    stale = mod.scaled_outer
+    _module(tmp_path).export()
+    assert sys.modules["rigidmotion._generated.demo"] is mod      # the same module object
+    assert mod.scaled_outer is not stale and not hasattr(mod, "gone")
+    assert not hasattr(loops, "gone")
+    assert mod.scaled_outer.loop is loops.scaled_outer            # the twin as data
+    rng = np.random.default_rng(2)
+    a, t = rng.normal(size=(4, 3)), rng.normal(size=4)
+    for kernel, n in ((mod.scaled_outer, 4), (loops.scaled_outer, 4)):
+        M, norm = kernel(a, t, np.empty((n, 3, 3)), np.empty(n))
+        np.testing.assert_allclose(norm, np.linalg.norm(a, axis=-1) + np.sin(t), rtol=1e-14)
+    # the code runs from the file whose text it is (tracebacks, inspect, numba's cache)
+    assert inspect.getsourcefile(mod.scaled_outer) == str(tmp_path / "demo.py")
+
+
+def test_a_drifted_export_installs_nothing(tmp_path, monkeypatch):
+    monkeypatch.setenv("RIGIDMOTION_GENERATED_DIR", str(tmp_path))
+    monkeypatch.delenv("RIGIDMOTION_EXPORT", raising=False)
+    mod, _ = _live_modules(monkeypatch)
+    with pytest.raises(codegen.GeneratedCodeDrift):
+        _module(tmp_path).export()
+    assert mod.scaled_outer() == "stale"
 
 
 def test_generated_kernel_computes_the_expression_batched(tmp_path, monkeypatch):
@@ -285,3 +332,29 @@ def test_every_kernel_has_sections_signature_and_loop_twin():
                 assert len(result) == len(out) and all(
                     r is o for r, o in zip(result, out, strict=True)), name
     assert kernels >= 60
+
+
+def test_a_public_function_runs_the_code_installed_into_its_generated_module(tmp_path):
+    """What a notebook relies on when it exports before it tests the package: after the
+    installation, ``rigidmotion.skew`` computes what the installed source says."""
+    import rigidmotion as rm
+    from rigidmotion import _backend
+    from rigidmotion.codegen.module import install
+
+    u = np.array([[1.0, 2.0, 3.0]] * 3)
+    before = rm.skew(u)
+    files = [("rigidmotion._generated._loops.vectors", GENERATED / "_loops" / "vectors.py"),
+             ("rigidmotion._generated.vectors", GENERATED / "vectors.py")]
+    flipped = [(name, path.read_text().replace("= -u_2", "= u_2", 1)) for name, path in files]
+    assert all("= -u_2" in path.read_text() for _, path in files)
+    try:
+        # under another file name: a mutant must not enter numba's cache of the real file
+        for name, source in flipped:
+            assert install(name, source, tmp_path / "mutant.py")
+        with _backend.using("numpy"):
+            after = rm.skew(u)
+    finally:
+        for name, path in files:
+            install(name, path.read_text(), path)
+    np.testing.assert_array_equal(after[:, 0, 1], -before[:, 0, 1])
+    np.testing.assert_array_equal(rm.skew(u), before)

@@ -1,7 +1,7 @@
 """A generated module under construction, and its export: written, checked, installed.
 
 A notebook collects its kernels in a :class:`GeneratedModule` and ends with
-:meth:`GeneratedModule.export`.
+:meth:`GeneratedModule.export`, which does three things:
 
 Drift check
 -----------
@@ -14,6 +14,22 @@ module and its loop variant (``_loops/<name>.py``) are written or checked.
 
 ``RIGIDMOTION_GENERATED_DIR`` points the exporter at another directory; the test suite uses
 it to check the drift check itself on a copy of the generated files.
+
+Installation
+------------
+After writing or checking, ``export()`` installs the derived code into the live modules:
+``rigidmotion._generated._loops.<name>`` and then ``rigidmotion._generated.<name>``, each if
+it is already imported (in :data:`sys.modules`), get the kernels they defined removed and
+the new source executed into their namespace. Every public function of the package calls
+its kernel through the module object (``_gen.<kernel>``) at call time, so from then on the
+package runs exactly the code the notebook has just derived, in write mode as in check
+mode. A notebook may therefore export first and test the package afterwards, in one run.
+A module not imported yet needs nothing: importing it reads the file, which now holds the
+same text.
+
+The status line that ``export()`` returns is the same in both modes,
+``src/rigidmotion/_generated/<name>.py: <n> kernels, as derived here``, so the stored output
+of a notebook does not depend on the mode it last ran in.
 
 Signature
 ---------
@@ -30,12 +46,15 @@ from __future__ import annotations
 import difflib
 import os
 import pathlib
+import sys
 
 from rigidmotion.codegen import emit_loop, emit_numpy
 from rigidmotion.codegen.kernel import _Kernel, make_kernel
 
 #: The one command that regenerates every generated module from its notebook.
 REGENERATE_COMMAND = "make export"
+#: The package of the generated modules (and, under it, ``_loops`` of their loop variants).
+PACKAGE = "rigidmotion._generated"
 
 
 class GeneratedCodeDrift(AssertionError):
@@ -48,6 +67,24 @@ def generated_dir() -> pathlib.Path:
     if override:
         return pathlib.Path(override)
     return pathlib.Path(__file__).resolve().parents[1] / "_generated"
+
+
+def install(module_name: str, source: str, path) -> bool:
+    """Execute ``source`` into the live module ``module_name``, if it is imported.
+
+    The names of the module's ``__all__`` (the kernels it defined) are removed first, so
+    that a kernel the derivation no longer has does not survive. The code is compiled with
+    the file's ``path``, whose text it is, so that tracebacks, :mod:`inspect` and numba's
+    cache find it. Returns whether the module was live.
+    """
+    module = sys.modules.get(module_name)
+    if module is None:
+        return False
+    namespace = module.__dict__
+    for name in namespace.get("__all__", ()):
+        namespace.pop(name, None)
+    exec(compile(source, str(path), "exec"), namespace)
+    return True
 
 
 class GeneratedModule:
@@ -124,35 +161,43 @@ class GeneratedModule:
         return generated_dir() / "_loops" / f"{self.name}.py"
 
     def export(self) -> str:
-        """Write the module (under ``make export``) or check it against the committed file.
+        """Write the module (under ``make export``) or check it, then install it.
 
-        Both the numpy module and its loop variant (``_loops/<name>.py``) are written or
-        checked. Returns a one-line status. Raises :class:`GeneratedCodeDrift` with a unified
-        diff when a committed file differs from what the notebook derived.
+        Both the numpy module and its loop variant (``_loops/<name>.py``) are written, with
+        ``RIGIDMOTION_EXPORT=1``, or else checked against the committed files; either way
+        they are then installed into the live modules (see "Installation" in
+        :mod:`rigidmotion.codegen.module`), so the package runs what the notebook derived.
+        Returns a one-line status, the same in both modes. Raises
+        :class:`GeneratedCodeDrift` with a unified diff when a committed file differs from
+        what the notebook derived (nothing is installed then).
         """
         rel = f"src/rigidmotion/_generated/{self.name}.py"
-        files = [(self.path(), rel, self.source()),
-                 (self.loop_path(), f"src/rigidmotion/_generated/_loops/{self.name}.py",
-                  self.loop_source())]
+        loops = f"{PACKAGE}._loops.{self.name}"
+        # The loop variant first: the numpy module imports it (``kernel.loop``).
+        files = [(self.loop_path(), f"src/rigidmotion/_generated/_loops/{self.name}.py",
+                  self.loop_source(), loops),
+                 (self.path(), rel, self.source(), f"{PACKAGE}.{self.name}")]
         if os.environ.get("RIGIDMOTION_EXPORT") == "1":
-            for path, _, new in files:
+            for path, _, new, _ in files:
                 old = path.read_text(encoding="utf-8") if path.exists() else ""
                 if new != old:
                     path.parent.mkdir(parents=True, exist_ok=True)
                     if path.parent.name == "_loops" and not (path.parent / "__init__.py").exists():
                         (path.parent / "__init__.py").write_text("", encoding="utf-8")
                     path.write_text(new, encoding="utf-8")
-            return f"{rel}: {len(self._kernels)} kernels written"
-        for path, name, new in files:
-            old = path.read_text(encoding="utf-8") if path.exists() else ""
-            if new != old:
-                diff = "".join(difflib.unified_diff(
-                    old.splitlines(keepends=True), new.splitlines(keepends=True),
-                    fromfile=f"{name} (committed)",
-                    tofile=f"{name} (derived in {self.notebook})"))
-                raise GeneratedCodeDrift(
-                    f"{name} differs from what {self.notebook} derives.\n"
-                    "If the change to the derivation is intended, regenerate with "
-                    f"`{REGENERATE_COMMAND}` and commit the result.\n"
-                    f"{diff or '(file is missing)'}")
-        return f"{rel}: {len(self._kernels)} kernels match the committed file"
+        else:
+            for path, name, new, _ in files:
+                old = path.read_text(encoding="utf-8") if path.exists() else ""
+                if new != old:
+                    diff = "".join(difflib.unified_diff(
+                        old.splitlines(keepends=True), new.splitlines(keepends=True),
+                        fromfile=f"{name} (committed)",
+                        tofile=f"{name} (derived in {self.notebook})"))
+                    raise GeneratedCodeDrift(
+                        f"{name} differs from what {self.notebook} derives.\n"
+                        "If the change to the derivation is intended, regenerate with "
+                        f"`{REGENERATE_COMMAND}` and commit the result.\n"
+                        f"{diff or '(file is missing)'}")
+        for path, _, new, module_name in files:
+            install(module_name, new, path)
+        return f"{rel}: {len(self._kernels)} kernels, as derived here"
