@@ -131,3 +131,21 @@ def test_the_suite_runs_hypothesis_without_deadlines_and_reproducibly():
                 assert own.deadline is None, f"{path.name}::{name} has a deadline"
                 checked += 1
     assert checked > 20, f"only {checked} property tests found"
+
+
+def test_every_extreme_bound_in_the_generated_code_is_a_named_constant():
+    """The guards of the notebooks are written with the bounds of rigidmotion.numerics, on
+    which the careful paths of the runtime rely: no other extreme number may appear."""
+    from rigidmotion import numerics
+
+    named = {numerics.SQUARES_MIN, numerics.SQUARES_MAX, numerics.PRODUCT_SQUARES_MAX}
+    generated = ROOT / "src/rigidmotion/_generated"
+    found = {}
+    for path in sorted(generated.rglob("*.py")):
+        for literal in re.findall(r"\b\d+(?:\.\d*)?e[-+]?\d+\b", path.read_text(encoding="utf-8")):
+            value = float(literal)
+            if not 1e-100 < abs(value) < 1e100:
+                found.setdefault(value, path.name)
+    assert found, "no guard bound found in the generated code"
+    strays = {v: name for v, name in found.items() if v not in named}
+    assert not strays, f"bounds that are not constants of rigidmotion.numerics: {strays}"
