@@ -76,7 +76,7 @@ dcm_x.loop = _loops.dcm_x
 
 def dcm_y(angle, out_C):
     """Elementary direction cosine matrix C_y(angle): frame turned about its y axis (passive). Notes
-    eq. (2.21).
+    (2.21) prints sin for the (3, 3) entry; it is cos. Notes eq. (2.21), corrected.
 
     angle : array, shape (...)
     out_C : array, shape (..., 3, 3)
@@ -637,8 +637,9 @@ dcm_from_euler_yxz.loop = _loops.dcm_from_euler_yxz
 
 
 def euler_from_dcm_zxz(C, out_angles, out_first_locked):
-    """Regular zxz angles by atan2, and the first angle at gimbal lock with the third set to 0.
-    Notes eq. (2.23), (2.25).
+    """Regular zxz angles by atan2, and the first angle at gimbal lock with the third set to 0
+    (notes (2.23), (2.25) corrected: atan2 for the quadrant; in (2.25) theta and phi swapped back
+    and a sign restored). Notes eq. (2.23), (2.25), corrected.
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
@@ -669,8 +670,9 @@ euler_from_dcm_zxz.loop = _loops.euler_from_dcm_zxz
 
 
 def euler_from_dcm_xyx(C, out_angles, out_first_locked):
-    """Regular xyx angles by atan2, and the first angle at gimbal lock with the third set to 0.
-    Notes eq. (2.23), (2.25).
+    """Regular xyx angles by atan2, and the first angle at gimbal lock with the third set to 0
+    (notes (2.23), (2.25) corrected: atan2 for the quadrant; in (2.25) theta and phi swapped back
+    and a sign restored). Notes eq. (2.23), (2.25), corrected.
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
@@ -701,8 +703,9 @@ euler_from_dcm_xyx.loop = _loops.euler_from_dcm_xyx
 
 
 def euler_from_dcm_yzy(C, out_angles, out_first_locked):
-    """Regular yzy angles by atan2, and the first angle at gimbal lock with the third set to 0.
-    Notes eq. (2.23), (2.25).
+    """Regular yzy angles by atan2, and the first angle at gimbal lock with the third set to 0
+    (notes (2.23), (2.25) corrected: atan2 for the quadrant; in (2.25) theta and phi swapped back
+    and a sign restored). Notes eq. (2.23), (2.25), corrected.
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
@@ -733,8 +736,9 @@ euler_from_dcm_yzy.loop = _loops.euler_from_dcm_yzy
 
 
 def euler_from_dcm_zyz(C, out_angles, out_first_locked):
-    """Regular zyz angles by atan2, and the first angle at gimbal lock with the third set to 0.
-    Notes eq. (2.23), (2.25).
+    """Regular zyz angles by atan2, and the first angle at gimbal lock with the third set to 0
+    (notes (2.23), (2.25) corrected: atan2 for the quadrant; in (2.25) theta and phi swapped back
+    and a sign restored). Notes eq. (2.23), (2.25), corrected.
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
@@ -765,8 +769,9 @@ euler_from_dcm_zyz.loop = _loops.euler_from_dcm_zyz
 
 
 def euler_from_dcm_xzx(C, out_angles, out_first_locked):
-    """Regular xzx angles by atan2, and the first angle at gimbal lock with the third set to 0.
-    Notes eq. (2.23), (2.25).
+    """Regular xzx angles by atan2, and the first angle at gimbal lock with the third set to 0
+    (notes (2.23), (2.25) corrected: atan2 for the quadrant; in (2.25) theta and phi swapped back
+    and a sign restored). Notes eq. (2.23), (2.25), corrected.
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
@@ -797,8 +802,9 @@ euler_from_dcm_xzx.loop = _loops.euler_from_dcm_xzx
 
 
 def euler_from_dcm_yxy(C, out_angles, out_first_locked):
-    """Regular yxy angles by atan2, and the first angle at gimbal lock with the third set to 0.
-    Notes eq. (2.23), (2.25).
+    """Regular yxy angles by atan2, and the first angle at gimbal lock with the third set to 0
+    (notes (2.23), (2.25) corrected: atan2 for the quadrant; in (2.25) theta and phi swapped back
+    and a sign restored). Notes eq. (2.23), (2.25), corrected.
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
@@ -829,8 +835,9 @@ euler_from_dcm_yxy.loop = _loops.euler_from_dcm_yxy
 
 
 def euler_from_dcm_xyz(C, out_angles, out_first_locked):
-    """Regular xyz angles by atan2, and the first angle at gimbal lock with the third set to 0.
-    Notes eq. (2.23), (2.25).
+    """Regular xyz angles by atan2, and the first angle at gimbal lock with the third set to 0
+    (notes (2.23), (2.25) corrected: atan2 for the quadrant; in (2.25) theta and phi swapped back
+    and a sign restored). Notes eq. (2.23), (2.25), corrected.
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
@@ -861,8 +868,9 @@ euler_from_dcm_xyz.loop = _loops.euler_from_dcm_xyz
 
 
 def euler_from_dcm_yzx(C, out_angles, out_first_locked):
-    """Regular yzx angles by atan2, and the first angle at gimbal lock with the third set to 0.
-    Notes eq. (2.23), (2.25).
+    """Regular yzx angles by atan2, and the first angle at gimbal lock with the third set to 0
+    (notes (2.23), (2.25) corrected: atan2 for the quadrant; in (2.25) theta and phi swapped back
+    and a sign restored). Notes eq. (2.23), (2.25), corrected.
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
@@ -893,8 +901,9 @@ euler_from_dcm_yzx.loop = _loops.euler_from_dcm_yzx
 
 
 def euler_from_dcm_zxy(C, out_angles, out_first_locked):
-    """Regular zxy angles by atan2, and the first angle at gimbal lock with the third set to 0.
-    Notes eq. (2.23), (2.25).
+    """Regular zxy angles by atan2, and the first angle at gimbal lock with the third set to 0
+    (notes (2.23), (2.25) corrected: atan2 for the quadrant; in (2.25) theta and phi swapped back
+    and a sign restored). Notes eq. (2.23), (2.25), corrected.
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
@@ -925,8 +934,9 @@ euler_from_dcm_zxy.loop = _loops.euler_from_dcm_zxy
 
 
 def euler_from_dcm_xzy(C, out_angles, out_first_locked):
-    """Regular xzy angles by atan2, and the first angle at gimbal lock with the third set to 0.
-    Notes eq. (2.23), (2.25).
+    """Regular xzy angles by atan2, and the first angle at gimbal lock with the third set to 0
+    (notes (2.23), (2.25) corrected: atan2 for the quadrant; in (2.25) theta and phi swapped back
+    and a sign restored). Notes eq. (2.23), (2.25), corrected.
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
@@ -957,8 +967,9 @@ euler_from_dcm_xzy.loop = _loops.euler_from_dcm_xzy
 
 
 def euler_from_dcm_zyx(C, out_angles, out_first_locked):
-    """Regular zyx angles by atan2, and the first angle at gimbal lock with the third set to 0.
-    Notes eq. (2.23), (2.25).
+    """Regular zyx angles by atan2, and the first angle at gimbal lock with the third set to 0
+    (notes (2.23), (2.25) corrected: atan2 for the quadrant; in (2.25) theta and phi swapped back
+    and a sign restored). Notes eq. (2.23), (2.25), corrected.
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
@@ -989,8 +1000,9 @@ euler_from_dcm_zyx.loop = _loops.euler_from_dcm_zyx
 
 
 def euler_from_dcm_yxz(C, out_angles, out_first_locked):
-    """Regular yxz angles by atan2, and the first angle at gimbal lock with the third set to 0.
-    Notes eq. (2.23), (2.25).
+    """Regular yxz angles by atan2, and the first angle at gimbal lock with the third set to 0
+    (notes (2.23), (2.25) corrected: atan2 for the quadrant; in (2.25) theta and phi swapped back
+    and a sign restored). Notes eq. (2.23), (2.25), corrected.
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)

@@ -76,7 +76,7 @@ def dcm_x(angle_all, out_C):
 
 def dcm_y(angle_all, out_C):
     """Elementary direction cosine matrix C_y(angle): frame turned about its y axis (passive). Notes
-    eq. (2.21).
+    (2.21) prints sin for the (3, 3) entry; it is cos. Notes eq. (2.21), corrected.
 
     angle : array, shape (...)
     out_C : array, shape (..., 3, 3)
@@ -547,8 +547,9 @@ def dcm_from_euler_yxz(angles, out_C):
 
 
 def euler_from_dcm_zxz(C, out_angles, out_first_locked):
-    """Regular zxz angles by atan2, and the first angle at gimbal lock with the third set to 0.
-    Notes eq. (2.23), (2.25).
+    """Regular zxz angles by atan2, and the first angle at gimbal lock with the third set to 0
+    (notes (2.23), (2.25) corrected: atan2 for the quadrant; in (2.25) theta and phi swapped back
+    and a sign restored). Notes eq. (2.23), (2.25), corrected.
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
@@ -572,8 +573,9 @@ def euler_from_dcm_zxz(C, out_angles, out_first_locked):
 
 
 def euler_from_dcm_xyx(C, out_angles, out_first_locked):
-    """Regular xyx angles by atan2, and the first angle at gimbal lock with the third set to 0.
-    Notes eq. (2.23), (2.25).
+    """Regular xyx angles by atan2, and the first angle at gimbal lock with the third set to 0
+    (notes (2.23), (2.25) corrected: atan2 for the quadrant; in (2.25) theta and phi swapped back
+    and a sign restored). Notes eq. (2.23), (2.25), corrected.
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
@@ -597,8 +599,9 @@ def euler_from_dcm_xyx(C, out_angles, out_first_locked):
 
 
 def euler_from_dcm_yzy(C, out_angles, out_first_locked):
-    """Regular yzy angles by atan2, and the first angle at gimbal lock with the third set to 0.
-    Notes eq. (2.23), (2.25).
+    """Regular yzy angles by atan2, and the first angle at gimbal lock with the third set to 0
+    (notes (2.23), (2.25) corrected: atan2 for the quadrant; in (2.25) theta and phi swapped back
+    and a sign restored). Notes eq. (2.23), (2.25), corrected.
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
@@ -622,8 +625,9 @@ def euler_from_dcm_yzy(C, out_angles, out_first_locked):
 
 
 def euler_from_dcm_zyz(C, out_angles, out_first_locked):
-    """Regular zyz angles by atan2, and the first angle at gimbal lock with the third set to 0.
-    Notes eq. (2.23), (2.25).
+    """Regular zyz angles by atan2, and the first angle at gimbal lock with the third set to 0
+    (notes (2.23), (2.25) corrected: atan2 for the quadrant; in (2.25) theta and phi swapped back
+    and a sign restored). Notes eq. (2.23), (2.25), corrected.
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
@@ -647,8 +651,9 @@ def euler_from_dcm_zyz(C, out_angles, out_first_locked):
 
 
 def euler_from_dcm_xzx(C, out_angles, out_first_locked):
-    """Regular xzx angles by atan2, and the first angle at gimbal lock with the third set to 0.
-    Notes eq. (2.23), (2.25).
+    """Regular xzx angles by atan2, and the first angle at gimbal lock with the third set to 0
+    (notes (2.23), (2.25) corrected: atan2 for the quadrant; in (2.25) theta and phi swapped back
+    and a sign restored). Notes eq. (2.23), (2.25), corrected.
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
@@ -672,8 +677,9 @@ def euler_from_dcm_xzx(C, out_angles, out_first_locked):
 
 
 def euler_from_dcm_yxy(C, out_angles, out_first_locked):
-    """Regular yxy angles by atan2, and the first angle at gimbal lock with the third set to 0.
-    Notes eq. (2.23), (2.25).
+    """Regular yxy angles by atan2, and the first angle at gimbal lock with the third set to 0
+    (notes (2.23), (2.25) corrected: atan2 for the quadrant; in (2.25) theta and phi swapped back
+    and a sign restored). Notes eq. (2.23), (2.25), corrected.
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
@@ -697,8 +703,9 @@ def euler_from_dcm_yxy(C, out_angles, out_first_locked):
 
 
 def euler_from_dcm_xyz(C, out_angles, out_first_locked):
-    """Regular xyz angles by atan2, and the first angle at gimbal lock with the third set to 0.
-    Notes eq. (2.23), (2.25).
+    """Regular xyz angles by atan2, and the first angle at gimbal lock with the third set to 0
+    (notes (2.23), (2.25) corrected: atan2 for the quadrant; in (2.25) theta and phi swapped back
+    and a sign restored). Notes eq. (2.23), (2.25), corrected.
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
@@ -722,8 +729,9 @@ def euler_from_dcm_xyz(C, out_angles, out_first_locked):
 
 
 def euler_from_dcm_yzx(C, out_angles, out_first_locked):
-    """Regular yzx angles by atan2, and the first angle at gimbal lock with the third set to 0.
-    Notes eq. (2.23), (2.25).
+    """Regular yzx angles by atan2, and the first angle at gimbal lock with the third set to 0
+    (notes (2.23), (2.25) corrected: atan2 for the quadrant; in (2.25) theta and phi swapped back
+    and a sign restored). Notes eq. (2.23), (2.25), corrected.
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
@@ -747,8 +755,9 @@ def euler_from_dcm_yzx(C, out_angles, out_first_locked):
 
 
 def euler_from_dcm_zxy(C, out_angles, out_first_locked):
-    """Regular zxy angles by atan2, and the first angle at gimbal lock with the third set to 0.
-    Notes eq. (2.23), (2.25).
+    """Regular zxy angles by atan2, and the first angle at gimbal lock with the third set to 0
+    (notes (2.23), (2.25) corrected: atan2 for the quadrant; in (2.25) theta and phi swapped back
+    and a sign restored). Notes eq. (2.23), (2.25), corrected.
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
@@ -772,8 +781,9 @@ def euler_from_dcm_zxy(C, out_angles, out_first_locked):
 
 
 def euler_from_dcm_xzy(C, out_angles, out_first_locked):
-    """Regular xzy angles by atan2, and the first angle at gimbal lock with the third set to 0.
-    Notes eq. (2.23), (2.25).
+    """Regular xzy angles by atan2, and the first angle at gimbal lock with the third set to 0
+    (notes (2.23), (2.25) corrected: atan2 for the quadrant; in (2.25) theta and phi swapped back
+    and a sign restored). Notes eq. (2.23), (2.25), corrected.
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
@@ -797,8 +807,9 @@ def euler_from_dcm_xzy(C, out_angles, out_first_locked):
 
 
 def euler_from_dcm_zyx(C, out_angles, out_first_locked):
-    """Regular zyx angles by atan2, and the first angle at gimbal lock with the third set to 0.
-    Notes eq. (2.23), (2.25).
+    """Regular zyx angles by atan2, and the first angle at gimbal lock with the third set to 0
+    (notes (2.23), (2.25) corrected: atan2 for the quadrant; in (2.25) theta and phi swapped back
+    and a sign restored). Notes eq. (2.23), (2.25), corrected.
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)
@@ -822,8 +833,9 @@ def euler_from_dcm_zyx(C, out_angles, out_first_locked):
 
 
 def euler_from_dcm_yxz(C, out_angles, out_first_locked):
-    """Regular yxz angles by atan2, and the first angle at gimbal lock with the third set to 0.
-    Notes eq. (2.23), (2.25).
+    """Regular yxz angles by atan2, and the first angle at gimbal lock with the third set to 0
+    (notes (2.23), (2.25) corrected: atan2 for the quadrant; in (2.25) theta and phi swapped back
+    and a sign restored). Notes eq. (2.23), (2.25), corrected.
 
     C : array, shape (..., 3, 3)
     out_angles : array, shape (..., 3)

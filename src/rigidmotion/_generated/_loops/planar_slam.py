@@ -87,8 +87,9 @@ def planar_motion_jacobians(x, u, out_F, out_G):
 
 
 def range_bearing(x, y, out_z):
-    """Range and heading-relative bearing (atan2) of landmark y seen from pose x. Notes eq. (1.2),
-    (1.6)-(1.7).
+    """Range and heading-relative bearing (atan2) of landmark y seen from pose x (notes (1.7)
+    corrected: atan2 for the quadrant, relative to the heading). Notes eq. (1.2), (1.6)-(1.7),
+    corrected.
 
     x : array, shape (..., 3)
     y : array, shape (..., 2)
@@ -114,7 +115,7 @@ def range_bearing(x, y, out_z):
 
 def range_bearing_jacobians(x, y, out_H_x, out_H_y):
     """Jacobians H_x = dh/dx and H_y = dh/dy of the range-bearing model. Notes eq. (1.2),
-    (1.6)-(1.7).
+    (1.6)-(1.7), corrected.
 
     x : array, shape (..., 3)
     y : array, shape (..., 2)
