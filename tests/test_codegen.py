@@ -288,7 +288,8 @@ def test_ruff_passes_on_the_generated_files_without_exceptions(command, tmp_path
     """The committed files and a fresh export, under the repository's ruff configuration
     (which has no per-file exception for them)."""
     config = (ROOT / "pyproject.toml").read_text()
-    assert "_generated" not in config.split("[tool.ruff")[1], "a ruff exception for them"
+    ruff_config = config[config.index("[tool.ruff"):]
+    assert "_generated" not in ruff_config, "a ruff exception for the generated files"
     monkeypatch.setenv("RIGIDMOTION_GENERATED_DIR", str(tmp_path))
     monkeypatch.setenv("RIGIDMOTION_EXPORT", "1")
     for module in (_module(tmp_path), _guarded_module(), _steps_module()):
