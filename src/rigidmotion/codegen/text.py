@@ -37,6 +37,9 @@ def section(title: str, lines) -> list[str]:
     return [f"# {title}", *lines] if lines else []
 
 
+_KEEP = "Notes\x00eq.\x00"   # spaces that textwrap does not break at (see docstring)
+
+
 def docstring(paragraphs, width: int) -> list[str]:
     """A docstring of ``paragraphs`` (lists of lines, each wrapped to ``width`` columns, the
     opening quotes included), separated by empty lines."""
@@ -46,8 +49,11 @@ def docstring(paragraphs, width: int) -> list[str]:
             wrapped.append("")
         for line in paragraph:
             opening = '"""' if not wrapped else ""
-            wrapped += textwrap.wrap(line, width, initial_indent=opening, break_long_words=False,
-                                     break_on_hyphens=False) or [opening]
+            # "Notes eq." stays on the line of the equation numbers it introduces
+            line = line.replace("Notes eq. ", _KEEP)
+            wrapped += [w.replace(_KEEP, "Notes eq. ") for w in textwrap.wrap(
+                line, width, initial_indent=opening, break_long_words=False,
+                break_on_hyphens=False) or [opening]]
     return [*wrapped, '"""']
 
 
