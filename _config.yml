@@ -31,11 +31,31 @@ latex:
     targetname: rigidmotion.tex
 
 sphinx:
-  # MathJax is served from the build itself (_static/mathjax), never from a CDN.
-  extra_extensions:
-    - sphinx-mathjax-offline
-    - sphinx_proof
+  # tools/book_assets.py: MathJax served from the build itself (_static/mathjax), never from a
+  # CDN, only the components the pages load; no source maps.
+  local_extensions:
+    book_assets: tools
   config:
+    html_context:
+      # Left empty, the theme's mode is reported as an error in the console of every page.
+      # Light: the figures are drawn on white.
+      default_mode: light
+    # Jupyter Book's default extensions less sphinx_thebe (the book has no live code cells; it
+    # declared its THEBE_JS_URL constant twice on every page, an error in every console), plus
+    # the book's own.
+    extensions:
+      - sphinx_togglebutton
+      - sphinx_copybutton
+      - myst_nb
+      - jupyter_book
+      - sphinx_comments
+      - sphinx_external_toc
+      - sphinx.ext.intersphinx
+      - sphinx_design
+      - sphinx_book_theme
+      - sphinx_proof
+      - sphinxcontrib.bibtex
+      - book_assets
     nitpicky: true
     html_static_path: ["book/_static"]
     html_css_files: ["rigidmotion.css"]
@@ -48,6 +68,10 @@ sphinx:
     html_last_updated_fmt: ""
     suppress_warnings: []
     mathjax3_config:
+      # The components tools/book_assets.py ships (MATHJAX_LOADER there): TeX in, CommonHTML
+      # out, hidden MathML for screen readers; no menu.
+      loader:
+        load: ["input/tex", "output/chtml", "a11y/assistive-mml"]
       tex:
         # An undefined macro is an error (shown as mjx-merror), not silently red text.
         packages: {"[-]": ["noundefined"]}
