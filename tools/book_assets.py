@@ -6,6 +6,9 @@
   and its fonts, and the hidden MathML for screen readers -- not the 24 MB of every combined
   bundle, the SVG output, the speech rule engine and the menu. ``MATHJAX_LOADER`` below is
   what ``_config.yml`` sets as MathJax's ``loader.load``.
+* The theme's Font Awesome script (1.5 MB, every icon of the font) keeps the outlines of the
+  icons the pages and scripts name (``fa-bars``, ``fa-magnifying-glass`` ...) and an empty
+  outline for the other two thousand.
 * Source maps of the theme's scripts and styles (read only by a browser's developer tools)
   are not shipped.
 """
@@ -14,6 +17,7 @@ from __future__ import annotations
 
 import importlib.util
 import pathlib
+import re
 import shutil
 
 # The MathJax components a page loads (the loader resolves their dependencies, ``core``).
@@ -33,6 +37,28 @@ def _mathjax_source() -> pathlib.Path:
     return pathlib.Path(spec.origin).parent / "static" / "mathjax"
 
 
+# One icon of the Font Awesome bundle: name:[width,height,[aliases],"unicode",outline(s)].
+_ICON = re.compile(r'((?:"[a-z0-9-]+"|[a-z0-9_$]+):\[\d+,\d+,\[([^\]]*)\],"[0-9a-f]+",)'
+                   r'("(?:[^"\\]|\\.)*"|\[(?:"(?:[^"\\]|\\.)*",?)*\])\]')
+
+
+def _trim_fontawesome(outdir: pathlib.Path) -> None:
+    script = outdir / "_static" / "scripts" / "fontawesome.js"
+    if not script.is_file():
+        return
+    used: set[str] = set()
+    for path in [*outdir.rglob("*.html"), *(outdir / "_static").rglob("*.js")]:
+        if path != script:
+            used |= set(re.findall(r"fa-([a-z0-9-]+)", path.read_text("utf-8", "replace")))
+
+    def outline(match):
+        name = match.group(1).split(":")[0].strip('"')
+        aliases = set(re.findall(r'"([^"]*)"', match.group(2)))
+        return match.group(0) if name in used or aliases & used else match.group(1) + '""]'
+
+    script.write_text(_ICON.sub(outline, script.read_text("utf-8")), "utf-8")
+
+
 def _copy_assets(app, exc):
     if exc is not None or app.builder.format != "html":
         return
@@ -48,6 +74,7 @@ def _copy_assets(app, exc):
             shutil.copy2(src, dst)
     for source_map in static.rglob("*.map"):
         source_map.unlink()
+    _trim_fontawesome(pathlib.Path(app.outdir))
 
 
 def setup(app):
