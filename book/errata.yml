@@ -105,7 +105,7 @@ errata:
   note: Premise false; the six constraints allow det = -1; +1 needs both frames right-handed.
 - item: (2.21)
   chapter: euler_angles
-  marker: '# notes: (2.21)'
+  marker: '# notes: (2.21), as printed in the notes'
   where: (2.21), C_y entry (3,3)
   printed: C_y(\theta) = \begin{bmatrix} \cos\theta & 0 & -\sin\theta \\ 0 & 1 & 0 \\ \sin\theta & 0 &
     \sin\theta \end{bmatrix}

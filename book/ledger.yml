@@ -154,7 +154,7 @@ ledger:
 - item: (2.21)
   status: erratum
   chapter: euler_angles
-  marker: '# notes: (2.21)'
+  marker: '# notes: (2.21), as printed in the notes'
   note: C_y(theta) has sin(theta) for cos(theta) at (3,3); C_x, C_z right.
 - item: (2.22)
   status: erratum
