@@ -126,6 +126,14 @@ chromium:
 	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null; \
 	  else echo "The browser check needs Debian's chromium: sudo apt-get install chromium"; exit 1; fi; }
 
+# The whole book as one PDF: a single-page build, printed by headless Chromium once MathJax has
+# typeset it (tools/print_pdf.py).
+.PHONY: pdf
+pdf: $(STAMP) chromium
+	rm -rf _build/singlehtml
+	$(BIN)/jupyter-book build . --builder singlehtml --warningiserror --nitpick --keep-going
+	$(BIN)/python tools/print_pdf.py _build/singlehtml _build/pdf/rigidmotion.pdf
+
 # Re-run every notebook top to bottom, once: each chapter writes its generated modules, loads
 # what it wrote, and only then tests it, so its stored outputs are those of the new code.
 # tools/execute_notebooks.py stores no timings, so an unchanged chapter comes back unchanged.
