@@ -23,8 +23,8 @@ __all__ = [
 
 
 def rotation_matrix_from_axis_angle(e, phi, out_R):
-    """Active vector rotation matrix R_ba about the unit axis e by the angle phi. Notes eq.
-    (2.31)-(2.33).
+    """Active vector rotation matrix R_ba about the unit axis e by the angle phi.
+    Notes eq. (2.31)-(2.33).
 
     e : array, shape (..., 3)
     phi : array, shape (...)
@@ -67,8 +67,8 @@ rotation_matrix_from_axis_angle.loop = _loops.rotation_matrix_from_axis_angle
 
 
 def dcm_from_axis_angle(e, phi, out_C):
-    """Passive direction cosine matrix C_ba = R_ba^T for the unit axis e and angle phi. Notes eq.
-    (2.34)-(2.35).
+    """Passive direction cosine matrix C_ba = R_ba^T for the unit axis e and angle phi.
+    Notes eq. (2.34)-(2.35).
 
     e : array, shape (..., 3)
     phi : array, shape (...)
@@ -111,8 +111,8 @@ dcm_from_axis_angle.loop = _loops.dcm_from_axis_angle
 
 
 def axis_angle_terms(C, out_sin_axis, out_cos_angle, out_sym):
-    """sin(Phi) e, cos(Phi) and (1 - cos(Phi)) e e^T of a direction cosine matrix C. Notes eq.
-    (2.36)-(2.38).
+    """sin(Phi) e, cos(Phi) and (1 - cos(Phi)) e e^T of a direction cosine matrix C.
+    Notes eq. (2.36)-(2.38).
 
     C : array, shape (..., 3, 3)
     out_sin_axis : array, shape (..., 3)
@@ -170,8 +170,8 @@ axis_angle_terms.loop = _loops.axis_angle_terms
 
 
 def rotation_matrix_from_rotvec(r, out_R):
-    """Active rotation matrix R_ba of the rotation vector r = Phi e (e = r/|r|, Phi = |r|). Notes
-    eq. (2.31)-(2.33).
+    """Active rotation matrix R_ba of the rotation vector r = Phi e (e = r/|r|, Phi = |r|).
+    Notes eq. (2.31)-(2.33).
 
     r : array, shape (..., 3)
     out_R : array, shape (..., 3, 3)

@@ -46,8 +46,8 @@ dcm_constraints.loop = _loops.dcm_constraints
 
 
 def dcm_det(C, out_d):
-    """The determinant of a direction cosine matrix, the triple product of its rows. Notes eq.
-    (2.18)-(2.19).
+    """The determinant of a direction cosine matrix, the triple product of its rows.
+    Notes eq. (2.18)-(2.19).
 
     C : array, shape (..., 3, 3)
     out_d : array, shape (...)

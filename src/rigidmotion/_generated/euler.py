@@ -46,8 +46,8 @@ __all__ = [
 
 
 def dcm_x(angle, out_C):
-    """Elementary direction cosine matrix C_x(angle): frame turned about its x axis (passive). Notes
-    eq. (2.21).
+    """Elementary direction cosine matrix C_x(angle): frame turned about its x axis (passive).
+    Notes eq. (2.21).
 
     angle : array, shape (...)
     out_C : array, shape (..., 3, 3)
@@ -104,8 +104,8 @@ dcm_y.loop = _loops.dcm_y
 
 
 def dcm_z(angle, out_C):
-    """Elementary direction cosine matrix C_z(angle): frame turned about its z axis (passive). Notes
-    eq. (2.21).
+    """Elementary direction cosine matrix C_z(angle): frame turned about its z axis (passive).
+    Notes eq. (2.21).
 
     angle : array, shape (...)
     out_C : array, shape (..., 3, 3)
@@ -133,8 +133,8 @@ dcm_z.loop = _loops.dcm_z
 
 
 def dcm_from_euler_zxz(angles, out_C):
-    """C_ba = C_z(a3) C_x(a2) C_z(a1), angles in the order applied (moving axes). Notes eq.
-    (2.20)-(2.24).
+    """C_ba = C_z(a3) C_x(a2) C_z(a1), angles in the order applied (moving axes).
+    Notes eq. (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
@@ -175,8 +175,8 @@ dcm_from_euler_zxz.loop = _loops.dcm_from_euler_zxz
 
 
 def dcm_from_euler_xyx(angles, out_C):
-    """C_ba = C_x(a3) C_y(a2) C_x(a1), angles in the order applied (moving axes). Notes eq.
-    (2.20)-(2.24).
+    """C_ba = C_x(a3) C_y(a2) C_x(a1), angles in the order applied (moving axes).
+    Notes eq. (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
@@ -217,8 +217,8 @@ dcm_from_euler_xyx.loop = _loops.dcm_from_euler_xyx
 
 
 def dcm_from_euler_yzy(angles, out_C):
-    """C_ba = C_y(a3) C_z(a2) C_y(a1), angles in the order applied (moving axes). Notes eq.
-    (2.20)-(2.24).
+    """C_ba = C_y(a3) C_z(a2) C_y(a1), angles in the order applied (moving axes).
+    Notes eq. (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
@@ -259,8 +259,8 @@ dcm_from_euler_yzy.loop = _loops.dcm_from_euler_yzy
 
 
 def dcm_from_euler_zyz(angles, out_C):
-    """C_ba = C_z(a3) C_y(a2) C_z(a1), angles in the order applied (moving axes). Notes eq.
-    (2.20)-(2.24).
+    """C_ba = C_z(a3) C_y(a2) C_z(a1), angles in the order applied (moving axes).
+    Notes eq. (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
@@ -301,8 +301,8 @@ dcm_from_euler_zyz.loop = _loops.dcm_from_euler_zyz
 
 
 def dcm_from_euler_xzx(angles, out_C):
-    """C_ba = C_x(a3) C_z(a2) C_x(a1), angles in the order applied (moving axes). Notes eq.
-    (2.20)-(2.24).
+    """C_ba = C_x(a3) C_z(a2) C_x(a1), angles in the order applied (moving axes).
+    Notes eq. (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
@@ -343,8 +343,8 @@ dcm_from_euler_xzx.loop = _loops.dcm_from_euler_xzx
 
 
 def dcm_from_euler_yxy(angles, out_C):
-    """C_ba = C_y(a3) C_x(a2) C_y(a1), angles in the order applied (moving axes). Notes eq.
-    (2.20)-(2.24).
+    """C_ba = C_y(a3) C_x(a2) C_y(a1), angles in the order applied (moving axes).
+    Notes eq. (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
@@ -385,8 +385,8 @@ dcm_from_euler_yxy.loop = _loops.dcm_from_euler_yxy
 
 
 def dcm_from_euler_xyz(angles, out_C):
-    """C_ba = C_z(a3) C_y(a2) C_x(a1), angles in the order applied (moving axes). Notes eq.
-    (2.20)-(2.24).
+    """C_ba = C_z(a3) C_y(a2) C_x(a1), angles in the order applied (moving axes).
+    Notes eq. (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
@@ -427,8 +427,8 @@ dcm_from_euler_xyz.loop = _loops.dcm_from_euler_xyz
 
 
 def dcm_from_euler_yzx(angles, out_C):
-    """C_ba = C_x(a3) C_z(a2) C_y(a1), angles in the order applied (moving axes). Notes eq.
-    (2.20)-(2.24).
+    """C_ba = C_x(a3) C_z(a2) C_y(a1), angles in the order applied (moving axes).
+    Notes eq. (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
@@ -469,8 +469,8 @@ dcm_from_euler_yzx.loop = _loops.dcm_from_euler_yzx
 
 
 def dcm_from_euler_zxy(angles, out_C):
-    """C_ba = C_y(a3) C_x(a2) C_z(a1), angles in the order applied (moving axes). Notes eq.
-    (2.20)-(2.24).
+    """C_ba = C_y(a3) C_x(a2) C_z(a1), angles in the order applied (moving axes).
+    Notes eq. (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
@@ -511,8 +511,8 @@ dcm_from_euler_zxy.loop = _loops.dcm_from_euler_zxy
 
 
 def dcm_from_euler_xzy(angles, out_C):
-    """C_ba = C_y(a3) C_z(a2) C_x(a1), angles in the order applied (moving axes). Notes eq.
-    (2.20)-(2.24).
+    """C_ba = C_y(a3) C_z(a2) C_x(a1), angles in the order applied (moving axes).
+    Notes eq. (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
@@ -553,8 +553,8 @@ dcm_from_euler_xzy.loop = _loops.dcm_from_euler_xzy
 
 
 def dcm_from_euler_zyx(angles, out_C):
-    """C_ba = C_x(a3) C_y(a2) C_z(a1), angles in the order applied (moving axes). Notes eq.
-    (2.20)-(2.24).
+    """C_ba = C_x(a3) C_y(a2) C_z(a1), angles in the order applied (moving axes).
+    Notes eq. (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
@@ -595,8 +595,8 @@ dcm_from_euler_zyx.loop = _loops.dcm_from_euler_zyx
 
 
 def dcm_from_euler_yxz(angles, out_C):
-    """C_ba = C_z(a3) C_x(a2) C_y(a1), angles in the order applied (moving axes). Notes eq.
-    (2.20)-(2.24).
+    """C_ba = C_z(a3) C_x(a2) C_y(a1), angles in the order applied (moving axes).
+    Notes eq. (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)

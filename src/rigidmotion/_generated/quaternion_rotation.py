@@ -19,8 +19,8 @@ __all__ = ["quat_from_axis_angle", "axis_angle_from_quat", "quat_rotate", "quat_
 
 
 def quat_from_axis_angle(axis, angle, out_q):
-    """Unit quaternion [cos(angle/2), sin(angle/2) axis] of a rotation about a unit axis. Notes eq.
-    (2.78).
+    """Unit quaternion [cos(angle/2), sin(angle/2) axis] of a rotation about a unit axis.
+    Notes eq. (2.78).
 
     axis : array, shape (..., 3)
     angle : array, shape (...)
@@ -51,8 +51,8 @@ quat_from_axis_angle.loop = _loops.quat_from_axis_angle
 
 
 def axis_angle_from_quat(q, out_axis, out_angle):
-    """Axis q_v/|q_v| and angle 2 atan2(|q_v|, q_0) of a quaternion with q_0 >= 0. Notes eq.
-    (2.81)-(2.82).
+    """Axis q_v/|q_v| and angle 2 atan2(|q_v|, q_0) of a quaternion with q_0 >= 0.
+    Notes eq. (2.81)-(2.82).
 
     q : array, shape (..., 4)
     out_axis : array, shape (..., 3)
@@ -139,8 +139,8 @@ quat_rotate.loop = _loops.quat_rotate
 
 
 def quat_rotate_unit(q, v, out_v):
-    """Vector part of q v q* for a unit quaternion q, as v + w t + q_v x t, t = 2 q_v x v. Notes eq.
-    (2.78), (2.80).
+    """Vector part of q v q* for a unit quaternion q, as v + w t + q_v x t, t = 2 q_v x v.
+    Notes eq. (2.78), (2.80).
 
     q : array, shape (..., 4)
     v : array, shape (..., 3)

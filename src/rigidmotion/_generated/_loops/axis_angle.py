@@ -26,8 +26,8 @@ __all__ = [
 
 
 def rotation_matrix_from_axis_angle(e, phi_all, out_R):
-    """Active vector rotation matrix R_ba about the unit axis e by the angle phi. Notes eq.
-    (2.31)-(2.33).
+    """Active vector rotation matrix R_ba about the unit axis e by the angle phi.
+    Notes eq. (2.31)-(2.33).
 
     e : array, shape (..., 3)
     phi : array, shape (...)
@@ -63,8 +63,8 @@ def rotation_matrix_from_axis_angle(e, phi_all, out_R):
 
 
 def dcm_from_axis_angle(e, phi_all, out_C):
-    """Passive direction cosine matrix C_ba = R_ba^T for the unit axis e and angle phi. Notes eq.
-    (2.34)-(2.35).
+    """Passive direction cosine matrix C_ba = R_ba^T for the unit axis e and angle phi.
+    Notes eq. (2.34)-(2.35).
 
     e : array, shape (..., 3)
     phi : array, shape (...)
@@ -100,8 +100,8 @@ def dcm_from_axis_angle(e, phi_all, out_C):
 
 
 def axis_angle_terms(C, out_sin_axis, out_cos_angle, out_sym):
-    """sin(Phi) e, cos(Phi) and (1 - cos(Phi)) e e^T of a direction cosine matrix C. Notes eq.
-    (2.36)-(2.38).
+    """sin(Phi) e, cos(Phi) and (1 - cos(Phi)) e e^T of a direction cosine matrix C.
+    Notes eq. (2.36)-(2.38).
 
     C : array, shape (..., 3, 3)
     out_sin_axis : array, shape (..., 3)
@@ -152,8 +152,8 @@ def axis_angle_terms(C, out_sin_axis, out_cos_angle, out_sym):
 
 
 def rotation_matrix_from_rotvec(r, out_R):
-    """Active rotation matrix R_ba of the rotation vector r = Phi e (e = r/|r|, Phi = |r|). Notes
-    eq. (2.31)-(2.33).
+    """Active rotation matrix R_ba of the rotation vector r = Phi e (e = r/|r|, Phi = |r|).
+    Notes eq. (2.31)-(2.33).
 
     r : array, shape (..., 3)
     out_R : array, shape (..., 3, 3)

@@ -49,8 +49,8 @@ __all__ = [
 
 
 def dcm_x(angle_all, out_C):
-    """Elementary direction cosine matrix C_x(angle): frame turned about its x axis (passive). Notes
-    eq. (2.21).
+    """Elementary direction cosine matrix C_x(angle): frame turned about its x axis (passive).
+    Notes eq. (2.21).
 
     angle : array, shape (...)
     out_C : array, shape (..., 3, 3)
@@ -101,8 +101,8 @@ def dcm_y(angle_all, out_C):
 
 
 def dcm_z(angle_all, out_C):
-    """Elementary direction cosine matrix C_z(angle): frame turned about its z axis (passive). Notes
-    eq. (2.21).
+    """Elementary direction cosine matrix C_z(angle): frame turned about its z axis (passive).
+    Notes eq. (2.21).
 
     angle : array, shape (...)
     out_C : array, shape (..., 3, 3)
@@ -127,8 +127,8 @@ def dcm_z(angle_all, out_C):
 
 
 def dcm_from_euler_zxz(angles, out_C):
-    """C_ba = C_z(a3) C_x(a2) C_z(a1), angles in the order applied (moving axes). Notes eq.
-    (2.20)-(2.24).
+    """C_ba = C_z(a3) C_x(a2) C_z(a1), angles in the order applied (moving axes).
+    Notes eq. (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
@@ -162,8 +162,8 @@ def dcm_from_euler_zxz(angles, out_C):
 
 
 def dcm_from_euler_xyx(angles, out_C):
-    """C_ba = C_x(a3) C_y(a2) C_x(a1), angles in the order applied (moving axes). Notes eq.
-    (2.20)-(2.24).
+    """C_ba = C_x(a3) C_y(a2) C_x(a1), angles in the order applied (moving axes).
+    Notes eq. (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
@@ -197,8 +197,8 @@ def dcm_from_euler_xyx(angles, out_C):
 
 
 def dcm_from_euler_yzy(angles, out_C):
-    """C_ba = C_y(a3) C_z(a2) C_y(a1), angles in the order applied (moving axes). Notes eq.
-    (2.20)-(2.24).
+    """C_ba = C_y(a3) C_z(a2) C_y(a1), angles in the order applied (moving axes).
+    Notes eq. (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
@@ -232,8 +232,8 @@ def dcm_from_euler_yzy(angles, out_C):
 
 
 def dcm_from_euler_zyz(angles, out_C):
-    """C_ba = C_z(a3) C_y(a2) C_z(a1), angles in the order applied (moving axes). Notes eq.
-    (2.20)-(2.24).
+    """C_ba = C_z(a3) C_y(a2) C_z(a1), angles in the order applied (moving axes).
+    Notes eq. (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
@@ -267,8 +267,8 @@ def dcm_from_euler_zyz(angles, out_C):
 
 
 def dcm_from_euler_xzx(angles, out_C):
-    """C_ba = C_x(a3) C_z(a2) C_x(a1), angles in the order applied (moving axes). Notes eq.
-    (2.20)-(2.24).
+    """C_ba = C_x(a3) C_z(a2) C_x(a1), angles in the order applied (moving axes).
+    Notes eq. (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
@@ -302,8 +302,8 @@ def dcm_from_euler_xzx(angles, out_C):
 
 
 def dcm_from_euler_yxy(angles, out_C):
-    """C_ba = C_y(a3) C_x(a2) C_y(a1), angles in the order applied (moving axes). Notes eq.
-    (2.20)-(2.24).
+    """C_ba = C_y(a3) C_x(a2) C_y(a1), angles in the order applied (moving axes).
+    Notes eq. (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
@@ -337,8 +337,8 @@ def dcm_from_euler_yxy(angles, out_C):
 
 
 def dcm_from_euler_xyz(angles, out_C):
-    """C_ba = C_z(a3) C_y(a2) C_x(a1), angles in the order applied (moving axes). Notes eq.
-    (2.20)-(2.24).
+    """C_ba = C_z(a3) C_y(a2) C_x(a1), angles in the order applied (moving axes).
+    Notes eq. (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
@@ -372,8 +372,8 @@ def dcm_from_euler_xyz(angles, out_C):
 
 
 def dcm_from_euler_yzx(angles, out_C):
-    """C_ba = C_x(a3) C_z(a2) C_y(a1), angles in the order applied (moving axes). Notes eq.
-    (2.20)-(2.24).
+    """C_ba = C_x(a3) C_z(a2) C_y(a1), angles in the order applied (moving axes).
+    Notes eq. (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
@@ -407,8 +407,8 @@ def dcm_from_euler_yzx(angles, out_C):
 
 
 def dcm_from_euler_zxy(angles, out_C):
-    """C_ba = C_y(a3) C_x(a2) C_z(a1), angles in the order applied (moving axes). Notes eq.
-    (2.20)-(2.24).
+    """C_ba = C_y(a3) C_x(a2) C_z(a1), angles in the order applied (moving axes).
+    Notes eq. (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
@@ -442,8 +442,8 @@ def dcm_from_euler_zxy(angles, out_C):
 
 
 def dcm_from_euler_xzy(angles, out_C):
-    """C_ba = C_y(a3) C_z(a2) C_x(a1), angles in the order applied (moving axes). Notes eq.
-    (2.20)-(2.24).
+    """C_ba = C_y(a3) C_z(a2) C_x(a1), angles in the order applied (moving axes).
+    Notes eq. (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
@@ -477,8 +477,8 @@ def dcm_from_euler_xzy(angles, out_C):
 
 
 def dcm_from_euler_zyx(angles, out_C):
-    """C_ba = C_x(a3) C_y(a2) C_z(a1), angles in the order applied (moving axes). Notes eq.
-    (2.20)-(2.24).
+    """C_ba = C_x(a3) C_y(a2) C_z(a1), angles in the order applied (moving axes).
+    Notes eq. (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
@@ -512,8 +512,8 @@ def dcm_from_euler_zyx(angles, out_C):
 
 
 def dcm_from_euler_yxz(angles, out_C):
-    """C_ba = C_z(a3) C_x(a2) C_y(a1), angles in the order applied (moving axes). Notes eq.
-    (2.20)-(2.24).
+    """C_ba = C_z(a3) C_x(a2) C_y(a1), angles in the order applied (moving axes).
+    Notes eq. (2.20)-(2.24).
 
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)

@@ -35,8 +35,8 @@ __all__ = [
 
 
 def rotation_matrix_from_quat(q, out_R):
-    """Active rotation matrix R_ba(q/|q|) of a non-zero quaternion q = [q0, q1, q2, q3]. Notes eq.
-    (2.86).
+    """Active rotation matrix R_ba(q/|q|) of a non-zero quaternion q = [q0, q1, q2, q3].
+    Notes eq. (2.86).
 
     q : array, shape (..., 4)
     out_R : array, shape (..., 3, 3)
@@ -85,8 +85,8 @@ def rotation_matrix_from_quat(q, out_R):
 
 
 def dcm_from_quat(q, out_C):
-    """Direction cosine matrix C_ba(q/|q|) = R_ba(q/|q|)^T of a non-zero quaternion. Notes eq.
-    (2.87).
+    """Direction cosine matrix C_ba(q/|q|) = R_ba(q/|q|)^T of a non-zero quaternion.
+    Notes eq. (2.87).
 
     q : array, shape (..., 4)
     out_C : array, shape (..., 3, 3)
@@ -135,8 +135,8 @@ def dcm_from_quat(q, out_C):
 
 
 def quat_from_dcm(C, out_q):
-    """Unit quaternion (w >= 0) of C by the column of K(C) of the largest pivot. Notes eq.
-    (2.91)-(2.96).
+    """Unit quaternion (w >= 0) of C by the column of K(C) of the largest pivot.
+    Notes eq. (2.91)-(2.96).
 
     C : array, shape (..., 3, 3)
     out_q : array, shape (..., 4)
@@ -209,8 +209,8 @@ def quat_from_dcm(C, out_q):
 
 
 def quat_from_rotation_matrix(R, out_q):
-    """Unit quaternion (w >= 0) of an active R = C^T by the column of K of the largest pivot. Notes
-    eq. (2.91)-(2.96).
+    """Unit quaternion (w >= 0) of an active R = C^T by the column of K of the largest pivot.
+    Notes eq. (2.91)-(2.96).
 
     R : array, shape (..., 3, 3)
     out_q : array, shape (..., 4)

@@ -19,8 +19,8 @@ __all__ = ["transform", "transform_inv", "transform_point"]
 
 
 def transform(R, t, out_T):
-    """Homogeneous matrix T = [[R, t], [0^T, 1]] of the transform a' = R a + t. Notes eq.
-    (2.100)-(2.102).
+    """Homogeneous matrix T = [[R, t], [0^T, 1]] of the transform a' = R a + t.
+    Notes eq. (2.100)-(2.102).
 
     R : array, shape (..., 3, 3)
     t : array, shape (..., 3)
@@ -61,8 +61,8 @@ def transform(R, t, out_T):
 
 
 def transform_inv(R, t, out_T_inv):
-    """Inverse [[R^T, -R^T t], [0^T, 1]] of the transform with rotation R and translation t. Notes
-    eq. (2.104).
+    """Inverse [[R^T, -R^T t], [0^T, 1]] of the transform with rotation R and translation t.
+    Notes eq. (2.104).
 
     R : array, shape (..., 3, 3)
     t : array, shape (..., 3)

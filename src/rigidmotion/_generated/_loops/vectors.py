@@ -43,8 +43,8 @@ def skew(u, out_S):
 
 
 def vee(S, out_u):
-    """Vector of the skew-symmetric part (S - S^T)/2 of S; the inverse of skew. Notes eq.
-    (2.5)-(2.6).
+    """Vector of the skew-symmetric part (S - S^T)/2 of S; the inverse of skew.
+    Notes eq. (2.5)-(2.6).
 
     S : array, shape (..., 3, 3)
     out_u : array, shape (..., 3)
