@@ -22,7 +22,7 @@ errata:
   corrected: \phi_{k,j} = \operatorname{atan2}\left(y_{2,j} - x_{2,k},\ y_{1,j} - x_{1,k}\right)
   kind: wrong formula
   source: notes
-  note: 'A wrong formula: landmarks behind the robot come out 180 degrees off.'
+  note: Landmarks behind the robot come out 180 degrees off.
 - item: (2.1)
   chapter: vectors
   marker: '# notes: (2.1) -- as printed, against (2.2)'
