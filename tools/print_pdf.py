@@ -87,18 +87,28 @@ def _print(site: pathlib.Path, rel: str, pdf: pathlib.Path, chromium: str) -> in
                     return 1
                 for error in state["errors"]:  # the browser check fails on these
                     print(f"print_pdf: warning: a formula failed to typeset: {error}")
+                print(f"print_pdf: {state['containers']} formulas typeset", flush=True)
                 fitted = browser.evaluate(FIT_JS)
                 result = browser.call(
-                    "Page.printToPDF", session=browser.session, timeout=600, printBackground=True,
+                    "Page.printToPDF", session=browser.session, timeout=1800, printBackground=True,
                     displayHeaderFooter=True, headerTemplate="<span></span>",
                     footerTemplate='<div style="font-size:8px;width:100%;text-align:center">'
                                    '<span class="pageNumber"></span> / '
-                                   '<span class="totalPages"></span></div>', **PAPER)
+                                   '<span class="totalPages"></span></div>',
+                    transferMode="ReturnAsStream", **PAPER)
+                chunks = []
+                while True:  # the PDF, read from its stream a piece at a time
+                    piece = browser.page("IO.read", handle=result["stream"], size=1 << 22)
+                    chunks.append(base64.b64decode(piece["data"]) if piece.get("base64Encoded")
+                                  else piece["data"].encode("latin-1"))
+                    if piece.get("eof"):
+                        break
+                browser.page("IO.close", handle=result["stream"])
             finally:
                 browser.close()
     finally:
         server.shutdown()
-    data = base64.b64decode(result["data"])
+    data = b"".join(chunks)
     pdf.parent.mkdir(parents=True, exist_ok=True)
     pdf.write_bytes(data)
     pages = len(re.findall(rb"/Type\s*/Page[^s]", data))
