@@ -15,6 +15,8 @@ machine that has none). After MathJax has typeset, it reports, page by page:
 * ``image``: an image that did not load, or whose alt text says nothing (empty, a file name or
   a hash);
 * ``caption``: a figure (an image in the text) without a caption;
+* ``title``: a title with nested parentheses (sphinx-proof writes "Definition 4.1 (title)", so
+  a title "Rotations (notes definition 2.3)" shows as "(Rotations (notes definition 2.3))");
 * ``console``: an error in the browser's console (a script error, a resource that failed);
 * ``cjk-tofu``: a Chinese character drawn as a missing-glyph box;
 * ``missing``/``link``: a page, image, script or style sheet the server does not have; an
@@ -265,6 +267,16 @@ DETECT_JS = r"""
       if (!cap || !cap.textContent.trim())
         out.captions.push(clip(alt && !HASHY.test(alt) ? alt : name, 60));
     }
+  }
+  // Titles with nested parentheses: "Definition 4.1 (Elementary rotation matrices (notes ...))",
+  // sphinx-proof's parentheses around a title that has its own.
+  out.titles = [];
+  for (const el of document.querySelectorAll(".admonition-title, h1, h2, h3, h4, figcaption")) {
+    if (!visible(el)) continue;
+    const copy = el.cloneNode(true);
+    for (const c of copy.querySelectorAll("mjx-container, .headerlink")) c.remove();
+    const text = copy.textContent.replace(/\s+/g, " ").trim();
+    if (/\([^()]*\([^()]*\)[^()]*\)/.test(text)) out.titles.push(clip(text, 90));
   }
   // f. CJK characters: collected here, their rendering tested by the caller.
   const cjk = new Map();
@@ -536,6 +548,8 @@ def _page_problems(path, text, page, found, errors):
         yield "code-overflow", block["text"]
     for excerpt in found["images"]:
         yield "image", excerpt
+    for excerpt in found["titles"]:
+        yield "title", f"nested parentheses: {excerpt}"
     for excerpt in found["captions"]:
         yield "caption", f"figure without a caption: {excerpt}"
     for error in errors:
@@ -611,6 +625,8 @@ _CASES = {
                   '0f75000d45208d84eb9b6d30c0011aa79f6ff2dc3557a3c24b416aa29fd1398b.png">'
                   "<figcaption>The angle.</figcaption></figure>", {"image"}),
     "caption": ('<img src="plot.png" alt="A plot of the rotation angle">', {"caption"}),
+    "title": ('<div class="admonition"><p class="admonition-title">Definition 4.1 (Elementary '
+              "rotation matrices (notes definition 2.3))</p></div>", {"title"}),
     "console": ("<script>const TWICE = 1;</script><script>const TWICE = 2;</script>", {"console"}),
     "cjk_tofu": ("<p>{missing_cjk}</p>", {"cjk-tofu"}),
     "math_error": ('<p><span class="math notranslate nohighlight">'
