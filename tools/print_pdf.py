@@ -112,7 +112,8 @@ def _print(site: pathlib.Path, rel: str, pdf: pathlib.Path, chromium: str) -> in
     pdf.parent.mkdir(parents=True, exist_ok=True)
     pdf.write_bytes(data)
     pages = len(re.findall(rb"/Type\s*/Page[^s]", data))
-    missing = sorted(set(handler.missing) - {"/favicon.ico"})
+    # The single-page build has no search index (nor any use for one on paper).
+    missing = sorted(set(handler.missing) - {"/favicon.ico", "/searchindex.js"})
     print(f"{pdf}: {pages} pages, {len(data) / 1e6:.1f} MB, {state['containers']} formulas "
           f"typeset, {fitted} wide display(s) or table(s) shrunk to the page")
     if missing:
