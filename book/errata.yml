@@ -31,8 +31,8 @@ errata:
   corrected: \boldsymbol{u} = u_x \boldsymbol{i} + u_y \boldsymbol{j} + u_z \boldsymbol{k}
   kind: typo
   source: cannot tell
-  note: 'A single glyph differs (s for x); an extraction misreading and a slip of the notes look alike
-    here: cannot tell.'
+  note: 'A single letter differs (s for x). s sits next to x on a keyboard, which leans towards a typing
+    slip, but a misreading of the extraction looks the same: cannot tell.'
 - item: (2.7)
   chapter: vectors
   marker: '# notes: (2.7) -- as printed'
@@ -41,8 +41,8 @@ errata:
   corrected: u^T\boldsymbol{e} \times \boldsymbol{e}^T v = \boldsymbol{e}^T u^\times v
   kind: typo
   source: cannot tell
-  note: 'A single glyph differs (b for v); an extraction misreading and a slip of the notes look alike
-    here: cannot tell.'
+  note: 'A single letter differs (b for v). b sits next to v on a keyboard, which leans towards a typing
+    slip, but a misreading of the extraction looks the same: cannot tell.'
 - item: theorem 2.1
   chapter: vectors
   marker: '# notes: theorem 2.1 -- the step before it, as printed'
