@@ -180,6 +180,8 @@ READY_JS = """(async () => {
 DETECT_JS = r"""
 (() => {
   const out = {rawtex: [], display: [], code: [], images: [], captions: []};
+  // Folded cells (hidden input or output) are opened: what a reader unfolds is checked too.
+  for (const d of document.querySelectorAll("details")) d.open = true;
   const clip = (s, n = 70) => {
     s = s.replace(/\s+/g, " ").trim();
     return s.length > n ? s.slice(0, n - 1) + "…" : s;
