@@ -10,7 +10,8 @@
   icons the pages and scripts name (``fa-bars``, ``fa-magnifying-glass`` ...) and an empty
   outline for the other two thousand.
 * Source maps of the theme's scripts and styles (read only by a browser's developer tools)
-  are not shipped.
+  and its message catalogues (``_static/locales``, read by Sphinx at build time) are not
+  shipped.
 """
 
 from __future__ import annotations
@@ -74,6 +75,8 @@ def _copy_assets(app, exc):
             shutil.copy2(src, dst)
     for source_map in static.rglob("*.map"):
         source_map.unlink()
+    # The theme's message catalogues: read by Sphinx from the theme itself, never by a browser.
+    shutil.rmtree(static / "locales", ignore_errors=True)
     _trim_fontawesome(pathlib.Path(app.outdir))
 
 
