@@ -631,6 +631,8 @@ _CASES = {
               "rotation matrices (notes definition 2.3))</p></div>", {"title"}),
     "console": ("<script>const TWICE = 1;</script><script>const TWICE = 2;</script>", {"console"}),
     "cjk_tofu": ("<p>{missing_cjk}</p>", {"cjk-tofu"}),
+    "untypeset": ('<p><span class="math notranslate nohighlight">x^2 without delimiters</span></p>',
+                  {"math"}),
     "math_error": ('<p><span class="math notranslate nohighlight">'
                    '\\(\\undefinedmacro x\\)</span></p>',
                    {"math"}),
