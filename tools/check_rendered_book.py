@@ -142,8 +142,8 @@ class Browser:
             self.events.append(self._read(deadline))
 
     def evaluate(self, expression: str, timeout: float = 60):
-        result = self.page("Runtime.evaluate", expression=expression, awaitPromise=True,
-                           returnByValue=True, timeout=timeout * 1000)
+        result = self.call("Runtime.evaluate", session=self.session, timeout=timeout,
+                           expression=expression, awaitPromise=True, returnByValue=True)
         if "exceptionDetails" in result:
             details = result["exceptionDetails"]
             raise RuntimeError(details.get("exception", {}).get("description")
@@ -165,15 +165,13 @@ class Browser:
 
 # --- what runs in the page --------------------------------------------------------------------
 
-# Resolves once the page has loaded, MathJax has typeset and the fonts are in (at most 30 s).
+# Resolves once the page has loaded, MathJax has typeset and the fonts are in. No clock decides
+# what is found: a page that never gets there stops the check with an error instead.
 READY_JS = """(async () => {
-  const ready = (async () => {
-    if (document.readyState !== "complete")
-      await new Promise((r) => addEventListener("load", r, {once: true}));
-    if (window.MathJax && MathJax.startup && MathJax.startup.promise) await MathJax.startup.promise;
-    await document.fonts.ready;
-  })();
-  await Promise.race([ready, new Promise((r) => setTimeout(r, 30000))]);
+  if (document.readyState !== "complete")
+    await new Promise((r) => addEventListener("load", r, {once: true}));
+  if (window.MathJax && MathJax.startup && MathJax.startup.promise) await MathJax.startup.promise;
+  await document.fonts.ready;
   return document.readyState;
 })()"""
 
@@ -461,7 +459,10 @@ def _inspect(browser: Browser, url: str, weight: bool) -> tuple[str, dict, list[
     browser.events.clear()
     browser.page("Page.navigate", url=url)
     browser.wait_for("Page.loadEventFired")
-    browser.evaluate(READY_JS, timeout=45)
+    try:
+        browser.evaluate(READY_JS, timeout=300)
+    except TimeoutError as error:
+        raise RuntimeError(f"{url}: MathJax or the fonts never finished (5 minutes)") from error
     dom = browser.evaluate("document.documentElement.outerHTML")
     found = browser.evaluate(DETECT_JS)
     found["tofu"] = browser.evaluate(f"({TOFU_JS})({json.dumps(found.pop('cjkChars'))})")
