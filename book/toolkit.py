@@ -1,12 +1,14 @@
 """The book's symbolic toolkit: the few sympy helpers that several chapters use.
 
-Each helper is *derived* in one chapter, which checks this definition against its own
-derivation, and only then used by the later chapters (which import it from here instead of
-defining it again):
+Each helper but the first is *derived* in one chapter, which checks this definition against
+its own derivation, and only then used by the later chapters (which import it from here
+instead of defining it again). The first, :func:`verify`, derives nothing: it is the book's
+convention for a check, shared by the chapters so that every check fails the same way.
 
 ============================  ==========================================================
 helper                        derived and checked in
 ============================  ==========================================================
+:func:`verify`                none: the book's convention for a check
 :func:`cross_matrix`          ``vectors.ipynb`` (the matrix of ``u x``, notes (2.5))
 :func:`vee`                   ``vectors.ipynb`` (the inverse of the cross-product matrix)
 :func:`quat`, :func:`pure`    ``quaternions.ipynb`` (the pair ``[s, v]``)
@@ -22,10 +24,31 @@ package. This module is part of the book, not of the installed package.
 
 from __future__ import annotations
 
+import sys
+
 import sympy as sp
 
 __all__ = ["conj", "cross_matrix", "on_unit_axis_angle", "on_unit_sphere", "pure", "qmul",
-           "quat", "vee"]
+           "quat", "vee", "verify"]
+
+
+def verify(claim: str, *conditions) -> None:
+    """Check every condition, then print ``claim``, the statement they establish together.
+
+    The book's convention for a check, not a derived result. Each condition is a truth value
+    (a Python ``bool``, or a sympy one such as ``M.is_zero_matrix``) and is taken with
+    ``bool``, so that sympy's undecided ``None`` counts as false. If any is false, the check
+    stops the notebook with an ``AssertionError`` that names the claim and the positions
+    (from 1) of the failing conditions, and the claim is not printed. It raises explicitly
+    rather than with an ``assert`` statement, so that it fails under ``python -O`` too; a
+    call without any condition is refused, since it would check nothing.
+    """
+    if not conditions:
+        raise ValueError(f"{claim}: no condition given, nothing is checked")
+    failed = [n for n, ok in enumerate(conditions, 1) if not bool(ok)]
+    if failed:
+        raise AssertionError(f"{claim}: condition(s) {failed} of {len(conditions)} fail")
+    sys.stdout.write(f"{claim}\n")  # one write: the claim and its newline stay in one output
 
 
 def cross_matrix(v) -> sp.Matrix:
