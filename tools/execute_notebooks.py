@@ -4,9 +4,9 @@
 
 The one way the repository re-runs a notebook (``make export`` and ``make bench`` call it),
 so that a notebook whose derivation did not change comes back byte for byte: no execution
-timestamps in the cells' metadata, no execution counts that depend on how often a cell ran,
-and no Python patch version of the machine in the notebook's metadata. Each notebook runs
-with its own directory as the working directory, as nbval runs it.
+timestamps in the cells' metadata, what a cell printed as one output however the kernel split
+it into messages, and no Python patch version of the machine in the notebook's metadata. Each
+notebook runs with its own directory as the working directory, as nbval runs it.
 """
 
 from __future__ import annotations
@@ -22,11 +22,31 @@ from nbclient import NotebookClient
 VOLATILE_CELL_METADATA = ("execution", "ExecuteTime")
 
 
+def coalesce_streams(outputs) -> list:
+    """Adjacent outputs of one stream (stdout, stderr) as one output.
+
+    How a kernel splits what a cell prints into messages depends on timing (a ``print`` may
+    arrive as its text and its newline apart), not on the code.
+    """
+    merged = []
+    for out in outputs:
+        if (out.get("output_type") == "stream" and merged
+                and merged[-1].get("output_type") == "stream"
+                and merged[-1].get("name") == out.get("name")):
+            merged[-1]["text"] = merged[-1]["text"] + out["text"]
+        else:
+            merged.append(out)
+    return merged
+
+
 def strip_volatile(nb) -> None:
-    """Remove what depends on the run rather than on the code: timings, the Python version."""
+    """Remove what depends on the run rather than on the code: timings, how the printed text
+    was split into messages, the Python version."""
     for cell in nb.cells:
         for key in VOLATILE_CELL_METADATA:
             cell.metadata.pop(key, None)
+        if cell.cell_type == "code":
+            cell.outputs = coalesce_streams(cell.outputs)
     info = nb.metadata.get("language_info", {})
     info.pop("version", None)
 
