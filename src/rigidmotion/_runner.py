@@ -72,7 +72,10 @@ def apart(outs, *arrays) -> tuple:
     read after it is overwritten. As with numpy's ufuncs, the result is then what it would be
     without the overlap.
     """
-    outs = outs if isinstance(outs, tuple) else (outs,)
+    outs = outs if type(outs) is tuple else (outs,)
+    if len(outs) == 1:   # the common case, without a generator per input
+        o = outs[0]
+        return tuple(np.array(a) if np.may_share_memory(o, a) else a for a in arrays)
     return tuple(np.array(a) if any(np.may_share_memory(o, a) for o in outs) else a
                  for a in arrays)
 
@@ -100,10 +103,6 @@ def _flat_out(out: np.ndarray, trailing: int) -> np.ndarray:
     if out.flags.c_contiguous:
         return out.reshape((-1,) + item)
     return np.empty((math.prod(out.shape[:out.ndim - trailing]),) + item)
-
-
-def _as_tuple(out) -> tuple:
-    return out if isinstance(out, tuple) else (out,)
 
 
 def chunked(func: str, inputs: dict, out, careful):
@@ -165,23 +164,43 @@ def one_pass(func: str, kernel, inputs: dict, out, careful, *, accept=None):
         them, and ``accept(*extra)`` says whether the one pass may stand. If not, the careful
         path runs as for a refusal.
     """
-    outs = _as_tuple(out)
-    names = list(inputs)
+    outs = out if type(out) is tuple else (out,)
     arrays = apart(outs, *inputs.values())
-    sig = kernel.signature
-    item_in = [len(s) for s in sig["inputs"].values()]
-    item_out = [len(s) for s in sig["outputs"].values()]
+    if accept is None:
+        if not _backend.run_guarded(kernel, *arrays, *outs):
+            return out
+    else:
+        extra = _extra_outputs(kernel, outs)
+        if not _backend.run_guarded(kernel, *arrays, *outs, *extra) and accept(*extra):
+            return out
+    # Refused: strict validation first (raises for NaN and infinity, naming the argument).
+    item_in, item_out = _items(kernel)
     if len(item_in) != len(arrays):
         raise TypeError(f"{func}: kernel {kernel.__name__} takes {len(item_in)} inputs, "
                         f"given {len(arrays)}")
-    batch = outs[0].shape[:outs[0].ndim - item_out[0]]
-    extra = tuple(np.empty(batch + tuple(s)) for s in list(sig["outputs"].values())[len(outs):])
-    refused = _backend.run_guarded(kernel, *arrays, *outs, *extra)
-    if not refused and (accept is None or accept(*extra)):
-        return out
-    # Refused: strict validation first (raises for NaN and infinity, naming the argument).
-    for name, a, t in zip(names, arrays, item_in, strict=True):
+    for name, a, t in zip(inputs, arrays, item_in, strict=True):
         as_array(a, name, func, a.shape[a.ndim - t:])
-    chunked(func, {name: (a, t) for name, a, t in zip(names, arrays, item_in, strict=True)},
+    chunked(func, {name: (a, t) for name, a, t in zip(inputs, arrays, item_in, strict=True)},
             tuple(zip(outs, item_out, strict=False)), careful)
     return out
+
+
+def _items(kernel) -> tuple[list[int], list[int]]:
+    """The number of item dimensions of each input and each output of ``kernel``."""
+    sig = kernel.signature
+    return ([len(s) for s in sig["inputs"].values()], [len(s) for s in sig["outputs"].values()])
+
+
+_extra_shapes: dict = {}   # (kernel, number of outputs given) -> (item ndim of the first, shapes)
+
+
+def _extra_outputs(kernel, outs) -> tuple:
+    """New arrays for the outputs of ``kernel`` beyond ``outs`` (a determinant, say)."""
+    key = (kernel, len(outs))
+    try:
+        first, shapes = _extra_shapes[key]
+    except KeyError:
+        items = list(kernel.signature["outputs"].values())
+        first, shapes = _extra_shapes[key] = (len(items[0]), [tuple(s) for s in items[len(outs):]])
+    batch = outs[0].shape[:outs[0].ndim - first]
+    return tuple([np.empty(batch + s) for s in shapes])
