@@ -13,9 +13,9 @@ numba variants are checked against the numpy one in ``test_backends.py``.)
 
 from __future__ import annotations
 
+import ast
 import importlib
 import pathlib
-import re
 import types
 
 import numpy as np
@@ -128,29 +128,46 @@ BATTERIES = {
     "planar_slam": ("rigidmotion.planar_slam", _battery_from("test_planar_slam")),
 }
 
-# Assignments of the kernels' own values; ``_valid`` and ``_failed`` (the bookkeeping of a
-# guarded kernel, a boolean mask and a count) are not values a sign flip could change.
-_ASSIGN = re.compile(r"^(    (?:    )?[a-zA-Z]\w*(?:\[[^\]]*\])?) = (.+)$")
+def _assigned_name(target) -> str | None:
+    """The variable an assignment writes: ``x`` of ``x = ...`` or of ``x[..., 0] = ...``."""
+    if isinstance(target, ast.Subscript):
+        target = target.value
+    return target.id if isinstance(target, ast.Name) else None
+
+
+def _is_constant(value) -> bool:
+    if isinstance(value, ast.UnaryOp):
+        value = value.operand
+    return isinstance(value, ast.Constant)
 
 
 def _mutants(source):
-    """(line number, mutated source, its boolean form) for every non-constant assignment.
+    """(line number, mutated source, its boolean form) for every non-constant assignment in
+    the kernels, found by parsing (an assignment may span several formatted lines).
 
     The value is negated; where it is a boolean (a branch condition), numpy refuses ``-`` and
-    the boolean form, which negates the condition instead, is the mutant.
+    the boolean form, which negates the condition instead, is the mutant. ``_valid`` and
+    ``_failed`` (the bookkeeping of a guarded kernel, a boolean mask and a count) are not
+    values a sign flip could change.
     """
-    lines = source.splitlines(keepends=True)
-    inside = False
-    for i, line in enumerate(lines):
-        if line.startswith("def "):
-            inside = True
+    starts = [0]
+    for line in source.splitlines(keepends=True):
+        starts.append(starts[-1] + len(line))
+    for func in ast.parse(source).body:
+        if not isinstance(func, ast.FunctionDef):
             continue
-        match = _ASSIGN.match(line.rstrip("\n"))
-        if inside and match and not re.fullmatch(r"[-+]?[\d.]+", match.group(2)):
-            negated = f"{match.group(1)} = -({match.group(2)})\n"
-            inverted = f"{match.group(1)} = numpy.logical_not({match.group(2)})\n"
-            yield (i + 1, "".join(lines[:i] + [negated] + lines[i + 1:]),
-                   "".join(lines[:i] + [inverted] + lines[i + 1:]))
+        for node in ast.walk(func):
+            if not (isinstance(node, ast.Assign) and len(node.targets) == 1):
+                continue
+            name = _assigned_name(node.targets[0])
+            if name is None or name.startswith("_") or _is_constant(node.value):
+                continue
+            value = node.value
+            begin = starts[value.lineno - 1] + value.col_offset
+            end = starts[value.end_lineno - 1] + value.end_col_offset
+            text = source[begin:end]
+            yield (node.lineno, f"{source[:begin]}-({text}){source[end:]}",
+                   f"{source[:begin]}numpy.logical_not({text}){source[end:]}")
 
 
 def _load(source, name):
