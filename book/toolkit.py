@@ -25,11 +25,15 @@ package. This module is part of the book, not of the installed package.
 from __future__ import annotations
 
 import sys
+import textwrap
 
 import sympy as sp
 
 __all__ = ["conj", "cross_matrix", "on_unit_axis_angle", "on_unit_sphere", "pure", "qmul",
            "quat", "vee", "verify"]
+
+#: Characters per line of a code cell's output in the rendered book (its code column).
+WIDTH = 86
 
 
 def verify(claim: str, *conditions) -> None:
@@ -41,14 +45,17 @@ def verify(claim: str, *conditions) -> None:
     stops the notebook with an ``AssertionError`` that names the claim and the positions
     (from 1) of the failing conditions, and the claim is not printed. It raises explicitly
     rather than with an ``assert`` statement, so that it fails under ``python -O`` too; a
-    call without any condition is refused, since it would check nothing.
+    call without any condition is refused, since it would check nothing. A claim longer than
+    :data:`WIDTH` characters is printed over several lines.
     """
     if not conditions:
         raise ValueError(f"{claim}: no condition given, nothing is checked")
     failed = [n for n, ok in enumerate(conditions, 1) if not bool(ok)]
     if failed:
         raise AssertionError(f"{claim}: condition(s) {failed} of {len(conditions)} fail")
-    sys.stdout.write(f"{claim}\n")  # one write: the claim and its newline stay in one output
+    # One write, so that the claim and its newline stay in one output; a long claim wrapped
+    # to the width of the book's code column.
+    sys.stdout.write(textwrap.fill(claim, WIDTH, subsequent_indent="  ") + "\n")
 
 
 def cross_matrix(v) -> sp.Matrix:
