@@ -25,19 +25,11 @@ from rigidmotion.numerics import exponent_of_largest
 __all__ = ["quat_conj", "quat_inv", "quat_left", "quat_mul", "quat_norm", "quat_right"]
 
 
-def _exponents(q: np.ndarray) -> np.ndarray:
-    """The binary exponent ``e`` per quaternion with its largest component in [2^(e-1), 2^e).
-
-    The norm, the inverse and the product square or multiply components: for components near
-    1e-160 or 1e+160 a square under- or overflows although the result is perfectly
-    representable. All three are homogeneous (``||c q|| = c ||q||``, ``(c q)^-1 = q^-1 / c``,
-    ``(a p)(b q) = ab pq`` for c, a, b > 0), so the kernels run on ``ldexp(q, -e)``, whose
-    largest component lies in [0.5, 1), and the result is scaled back with ``ldexp``. Scaling
-    by a power of two is exact (a component far below the largest may lose digits that lie
-    below the rounding of the result); scaling back rounds once, and gives an infinity exactly
-    where the true result exceeds the float64 range. A zero quaternion gets ``e = 0``.
-    """
-    return exponent_of_largest(q)
+# The norm, the inverse and the product square or multiply components: for components near
+# 1e-160 or 1e+160 a square under- or overflows although the result is representable. All
+# three are homogeneous (||c q|| = c ||q||, (c q)^-1 = q^-1 / c, (a p)(b q) = ab pq for
+# c, a, b > 0), so their careful paths run the kernels on q scaled by the power of two of
+# numerics.exponent_of_largest and scale the result back.
 
 
 def _overflowed(result: np.ndarray, item_ndim: int) -> int:
@@ -115,8 +107,9 @@ def quat_mul(p, q, *, out=None):
 
 def _multiply_scaled(p, q, out):
     """The careful path of :func:`quat_mul` on one chunk: the product of ``p`` and ``q``
-    scaled by powers of two (see :func:`_exponents`), scaled back."""
-    e_p, e_q = _exponents(p), _exponents(q)
+    scaled by powers of two (see the comment above :func:`_overflowed`), scaled
+    back."""
+    e_p, e_q = exponent_of_largest(p), exponent_of_largest(q)
     with np.errstate(all="ignore"):   # scaled inputs may underflow; the result is checked
         _runner.call(_gen.quat_mul, np.ldexp(p, -e_p[..., None]), np.ldexp(q, -e_q[..., None]),
                      out)
@@ -202,7 +195,7 @@ def quat_norm(q):
     array([1., 5.])
     """
     q = as_array(q, "q", "quat_norm", (4,))
-    exponent = _exponents(q)
+    exponent = exponent_of_largest(q)
     out = np.empty(q.shape[:-1])
     with np.errstate(all="ignore"):   # scaled inputs may underflow; the result is checked
         _runner.call(_gen.quat_norm, np.ldexp(q, -exponent[..., None]), out)
@@ -258,7 +251,7 @@ def quat_inv(q):
     q = as_array(q, "q", "quat_inv", (4,))
     require_nonzero(np.max(np.abs(q), axis=-1), "q", "quat_inv",
                     "zero norm (the zero quaternion has no inverse)")
-    exponent = _exponents(q)[..., None]
+    exponent = exponent_of_largest(q)[..., None]
     out = np.empty(q.shape)
     with np.errstate(all="ignore"):   # scaled inputs may underflow; the result is checked
         _runner.call(_gen.quat_inv, np.ldexp(q, -exponent), out)
