@@ -143,11 +143,16 @@ export: $(STAMP)
 	RIGIDMOTION_EXPORT=1 $(BIN)/python tools/execute_notebooks.py $(NB)
 
 # The benchmark against the peers (run by hand; timings are never asserted in the tests),
-# once for the default numpy path and once for the compiled (numba) path. It rewrites
-# benchmarks/results.json and results-numba.json, which the performance appendix plots.
+# three runs with the peers measured in each: the numpy path (with the first-call part), the
+# compiled path on one thread, and on all cores (about 12 minutes on two cores). It rewrites
+# benchmarks/results.json, results-numba-1thread.json and results-numba.json, prints the
+# targets of all three (report.py) and re-executes the performance appendix, which reads them.
 bench: $(STAMP)
 	RIGIDMOTION_BACKEND=numpy $(BIN)/python benchmarks/run.py --output benchmarks/results.json
+	RIGIDMOTION_BACKEND=numba NUMBA_NUM_THREADS=1 $(BIN)/python benchmarks/run.py \
+	    --output benchmarks/results-numba-1thread.json
 	RIGIDMOTION_BACKEND=numba $(BIN)/python benchmarks/run.py --output benchmarks/results-numba.json
+	$(BIN)/python benchmarks/report.py
 	$(BIN)/python tools/execute_notebooks.py book/performance.ipynb
 
 clean:

@@ -1,8 +1,17 @@
-"""Tables and figures of a benchmark results file (benchmarks/results.json).
+"""Tables and figures of the benchmark's results files, and the targets of all three runs.
 
-Used by the book's performance appendix (book/performance.ipynb), which only reads the file:
-nothing here times anything, so the appendix's outputs depend on the stored file alone.
+Used by the book's performance appendix (book/performance.ipynb), which only reads the files:
+nothing here times anything, so the appendix's outputs depend on the stored files alone.
 The notebook puts ``benchmarks/`` on ``sys.path`` and imports this module as ``report``.
+
+The targets are evaluated here from each file's own measurements (:func:`evaluate`, with the
+definitions of ``rmbench/targets.py``), so a file recorded before a target existed is judged
+by what it holds, and a part it lacks is named as missing. The one target that needs two
+files, "all cores never slower than one thread" across the one-thread and the all-core runs,
+is :func:`threads_lines`. Run as a script (the last step of ``make bench``), it prints the
+targets of every results file and every missed one::
+
+    python benchmarks/report.py
 """
 
 from __future__ import annotations
@@ -11,7 +20,8 @@ import json
 import math
 import pathlib
 
-from rmbench.fmt import fmt_n, fmt_time  # the one formatting of times, shared with run.py
+from rmbench import targets as tg
+from rmbench.fmt import fmt_bytes, fmt_n, fmt_time  # the one formatting, shared with run.py
 
 LIBRARY_ORDER = ("rigidmotion", "scipy", "numpy-quaternion", "quaternionic", "pytransform3d",
                  "transforms3d")
@@ -35,6 +45,160 @@ def load(path: pathlib.Path | None = None) -> dict:
     return json.loads((path or find_results()).read_text(encoding="utf-8"))
 
 
+#: The results file of each path, in benchmarks/ (``make bench`` writes all three).
+RESULTS_FILES = {"numpy": "results.json", "one thread": "results-numba-1thread.json",
+                 "all cores": "results-numba.json"}
+
+
+def load_all(folder: pathlib.Path) -> dict:
+    """Each path's results (``None`` where its file is missing), from ``folder``."""
+    out = {}
+    for path, name in RESULTS_FILES.items():
+        file = folder / name
+        out[path] = load(file) if file.exists() else None
+    return out
+
+
+def path_of(results: dict) -> str:
+    """The path a file measured; a file from before ``path`` was recorded: its backend, and
+    on numba whether it timed a separate one-thread call (it then ran on several threads)."""
+    if "path" in results:
+        return results["path"]
+    if results["rigidmotion_backend"] != "numba":
+        return "numpy"
+    rows = results["tasks"]["q2m"]["variants"]
+    return ("all cores" if any(r["library"] == "rigidmotion" and r["variant"] == "one thread"
+                               for r in rows) else "one thread")
+
+
+def evaluate(results: dict) -> list[dict]:
+    """The targets of a file's path, from its own measurements; the parts it lacks (the
+    memory or first-call part of a file recorded before them) as targets not measured."""
+    path = path_of(results)
+    summary = tg.summarise(results["tasks"], sizes(results))
+    out = tg.speed_targets(summary, sizes(results), path)
+    out.append(tg.accuracy_target(results["accuracy"], path))
+    out.append(tg.import_target(results["imports"], path))
+    if results.get("first_call"):
+        out.extend(tg.first_call_targets(results["first_call"], path))
+    elif path == "numpy":
+        out.append(tg._row(path, "first call", None, "first-call part (not in this file)",
+                           None, None))
+    if results.get("memory"):
+        out.extend(tg.memory_targets(results["memory"], path))
+    else:
+        out.append(tg._row(path, "memory", None, "memory part (not in this file)", None,
+                           None))
+    if 10**6 not in sizes(results):
+        out.append(tg._row(path, "all", None, f"the N = 1e6 targets ({results['mode']} run)",
+                           None, None))
+    return out
+
+
+def verdict(t: dict) -> str:
+    if t["info"]:
+        return "info" if t["met"] is None else "(met)" if t["met"] else "(not met)"
+    return "not measured" if t["met"] is None else "met" if t["met"] else "MISSED"
+
+
+def _value(t: dict) -> str:
+    v = t["value"]
+    if v is None:
+        return "-"
+    if isinstance(v, int) or t["task"] in ("import", "first call") or t["target"].startswith(
+            "accuracy"):
+        return f"{v:.3g}" if not isinstance(v, int) else str(v)
+    return f"{v:.2f}"
+
+
+def target_rows(targets: list[dict]) -> list[str]:
+    """One line per target: what, N, the value and met / MISSED (information in brackets)."""
+    out = []
+    for t in targets:
+        where = f"N={fmt_n(t['n'])}" if t["n"] is not None else ""
+        out.append(f"{t['task']:<10s} {where:<7s} {t['target']:<44s} {_value(t):>8s} "
+                   f"{verdict(t)}")
+    return out
+
+
+def missed_lines(targets: list[dict], name: str) -> list[str]:
+    """'missed: ...' for every target not met, 'not measured: ...' for every one the file
+    could not judge; one line saying so when there is none."""
+    out = []
+    for t in tg.missed(targets):
+        where = f" at N = {fmt_n(t['n'])}" if t["n"] is not None else ""
+        word = "not measured" if t["met"] is None else "missed"
+        value = "" if t["value"] is None else f" (value {_value(t)})"
+        out.append(f"{word}: {name}, {t['task']}{where}: {t['target']}{value}")
+    return out or [f"{name}: every target met"]
+
+
+def threads_lines(one: dict | None, allc: dict | None) -> list[str]:
+    """All cores never slower than one thread: per task, the one-thread file's time over the
+    all-core file's at each N (above 1: all cores faster); missed ones named."""
+    if one is None or allc is None:
+        return ["not measured: all cores against one thread across the two runs needs both "
+                "results-numba-1thread.json and results-numba.json"]
+    rows = tg.threads_targets(one, allc)
+    out = []
+    for task in results_tasks(one):
+        cells = [t for t in rows if t["task"] == task]
+        out.append(f"{task:<8s}" + "  ".join(
+            f"N={fmt_n(t['n'])} {t['value']:.2f}{'' if t['met'] else ' MISSED'}"
+            for t in cells))
+    out.extend(line for line in missed_lines(rows, "all cores against one thread")
+               if not line.endswith("every target met"))
+    return out
+
+
+def results_tasks(results: dict) -> list[str]:
+    return list(results["tasks"])
+
+
+def run_lines(results: dict) -> list[str]:
+    """When, on what, with how many threads and at what load a file was measured."""
+    load = results.get("load_average") or {
+        "start": results["machine"]["load_average_at_start"],
+        "end": results["machine"]["load_average_at_end"]}
+    threads = results.get("numba_threads", "not recorded")
+    return [f"{RESULTS_FILES[path_of(results)]}: {tg.PATHS[path_of(results)]}, "
+            f"{results['mode']} run of {results['date_utc']}, {results['duration_s']:.0f} s; "
+            f"numba threads {threads}; load average (1 min) {load['start'][0]:.2f} at the "
+            f"start, {load['end'][0]:.2f} at the end"]
+
+
+def first_call_lines(results: dict) -> list[str]:
+    """The first-call part: each setting's cold and warm times, and whether numba came in."""
+    data = results.get("first_call")
+    if not data:
+        return [f"(no first-call part in {RESULTS_FILES[path_of(results)]}: it was recorded "
+                "before the part existed)"]
+    out = [f"COMPILE_MIN = {data['compile_min']}, PARALLEL = {data['parallel']}; warm: "
+           f"median of {data['warm_repeats']} processes",
+           f"{'mode':<9s}{'batch':<10s}{'N':>6s}{'cold':>10s}{'warm':>10s}  numba imported"]
+    for r in data["rows"]:
+        imported = r["cold"]["numba_imported"] or r["warm_numba_imported"]
+        out.append(f"{r['mode']:<9s}{r['batch']:<10s}{r['n']:>6d}"
+                   f"{fmt_time(r['cold']['total_s']):>10s}{fmt_time(r['warm']['total_s']):>10s}"
+                   f"  {'yes' if imported else 'no'}")
+    return out
+
+
+def memory_lines(results: dict) -> list[str]:
+    """The memory part: each call's peak traced bytes, its output's, and the ratio."""
+    data = results.get("memory")
+    if not data:
+        return [f"(no memory part in {RESULTS_FILES[path_of(results)]}: it was recorded "
+                "before the part existed)"]
+    out = [f"{'call':<44s}{'peak':>9s}{'output':>9s}{'ratio':>7s}{'allowed':>9s}"]
+    for r in data["rows"]:
+        call = r["call"].replace("rotation_matrix", "rm").replace("from_", "f_")
+        out.append(f"{call:<44s}{fmt_bytes(r['peak_bytes']):>9s}"
+                   f"{fmt_bytes(r['output_bytes']):>9s}{r['peak_over_output']:>7.2f}"
+                   f"{fmt_bytes(r['allowance_bytes']):>9s}")
+    return out
+
+
 def sizes(results: dict) -> list[int]:
     return list(results["settings"]["sizes"])
 
@@ -45,7 +209,10 @@ def label(row: dict) -> str:
 
 
 def fastest(task: dict, library: str, n: int) -> dict | None:
-    rows = [r for r in task["variants"] if r["library"] == library]
+    """A library's fastest path at N; rigidmotion's is its default call (the one-thread call
+    of an all-core run is a comparison of its own, not a faster path)."""
+    rows = [r for r in task["variants"] if r["library"] == library
+            and (r["default"] or library != "rigidmotion")]
     return min(rows, key=lambda r: r["times"][str(n)]) if rows else None
 
 
@@ -105,6 +272,7 @@ def time_table(results: dict, name: str) -> str:
 
 
 def target_lines(results: dict) -> list[str]:
+    """The targets stored in a file by its run, grouped by task and target."""
     out = []
     by = {}
     for t in results["targets"]:
@@ -294,3 +462,34 @@ def compile_lines(results: dict) -> list[str]:
               if "cached_first_large_calls_s" in data else []),
             f"importing numpy and rigidmotion in that process: "
             f"{fmt_time(data['import_rigidmotion_s'])}"]
+
+
+def main() -> int:
+    """Print the targets of every results file in benchmarks/ and every missed one."""
+    folder = pathlib.Path(__file__).resolve().parent
+    everything = load_all(folder)
+    gone = []
+    for path, results in everything.items():
+        print(f"== {tg.PATHS[path]} ({RESULTS_FILES[path]}) ==")
+        if results is None:
+            print("   not recorded (the file is missing)")
+            gone.append(f"not measured: {tg.PATHS[path]} ({RESULTS_FILES[path]} missing)")
+            continue
+        print("\n".join(run_lines(results)))
+        targets = evaluate(results)
+        print("\n".join("   " + line for line in target_rows(targets)))
+        gone.extend(line for line in missed_lines(targets, tg.PATHS[path])
+                    if not line.endswith("every target met"))
+    print("== all cores against one thread, across the two compiled runs ==")
+    lines = threads_lines(everything["one thread"], everything["all cores"])
+    print("\n".join("   " + line for line in lines))
+    gone.extend(line for line in lines if line.startswith(("missed", "not measured")))
+    print(f"== {len(gone)} targets missed or not measured ==")
+    print("\n".join(gone))
+    return 0
+
+
+if __name__ == "__main__":
+    import sys
+
+    sys.exit(main())

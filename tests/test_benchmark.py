@@ -33,11 +33,19 @@ def _benchmark_modules():
     return peers, verify
 
 
+def _targets_module():
+    _benchmark_modules()
+    from rmbench import targets
+
+    return targets
+
+
 @pytest.fixture(scope="module")
 def smoke(tmp_path_factory):
     out = tmp_path_factory.mktemp("bench") / "results.json"
-    proc = subprocess.run([sys.executable, str(SCRIPT), "--smoke", "--output", str(out)],
-                          capture_output=True, text=True, timeout=600, cwd=ROOT)
+    proc = subprocess.run([sys.executable, str(SCRIPT), "--smoke", "--first-call",
+                           "--output", str(out)],
+                          capture_output=True, text=True, timeout=900, cwd=ROOT)
     assert proc.returncode == 0, f"run.py --smoke failed:\n{proc.stdout[-3000:]}\n{proc.stderr}"
     return proc.stdout, json.loads(out.read_text(encoding="utf-8"))
 
@@ -86,6 +94,83 @@ def test_accuracy_and_import_checks_ran(smoke):
     assert imports["rigidmotion_modules"]
 
 
+def test_smoke_run_writes_every_section(smoke):
+    _, results = smoke
+    assert results["schema"] == 2
+    assert results["path"] in ("numpy", "one thread", "all cores")
+    assert (results["numba_threads"] is None) == (results["rigidmotion_backend"] == "numpy")
+    assert len(results["load_average"]["start"]) == len(results["load_average"]["end"]) == 3
+    memory = results["memory"]["rows"]
+    assert {r["case"] for r in memory} == TASKS | {"mul broadcast", "rotate broadcast"}
+    assert all(r["peak_bytes"] >= r["output_bytes"] > 0 for r in memory)
+    first = results["first_call"]
+    assert {(r["mode"], r["batch"]) for r in first["rows"]} >= {("numpy", "small"),
+                                                                ("numpy", "compiled")}
+    assert all(not r["cold"]["numba_imported"] for r in first["rows"] if r["mode"] == "numpy")
+    for t in results["targets"]:
+        assert set(t) == {"path", "task", "n", "target", "value", "met", "info"}, t
+        assert t["path"] == results["path"]
+    assert {"first call", "memory", "import", "all"} <= {t["task"] for t in results["targets"]}
+
+
+def _summary(speedup, floor_ratio, nq_speedup):
+    """A made-up summary: rigidmotion ``speedup`` times faster than scipy's default and every
+    peer at every N, ``floor_ratio`` times the floor, ``nq_speedup`` against numpy-quaternion."""
+    out = {}
+    for task in TASKS:
+        out[task] = {}
+        for n in (1, 10**3, 10**5, 10**6):
+            peers = {"scipy": {"speedup_vs_default": speedup, "speedup_vs_fastest": speedup},
+                     "numpy-quaternion": {"speedup_vs_default": nq_speedup,
+                                          "speedup_vs_fastest": nq_speedup}}
+            out[task][str(n)] = {"rigidmotion_s": 1.0, "rigidmotion_over_floor": floor_ratio,
+                                 "peers": peers,
+                                 "fastest_peer": {"speedup": min(speedup, nq_speedup)}}
+    return out
+
+
+def test_the_targets_flag_a_missed_target():
+    tg = _targets_module()
+    sizes = (1, 10**3, 10**5, 10**6)
+    good = tg.speed_targets(_summary(1.5, 3.0, 1.5), sizes, "numpy")
+    assert not tg.missed(good)
+    slow = tg.speed_targets(_summary(0.9, 3.0, 1.5), sizes, "numpy")
+    gone = {(t["task"], t["n"], t["target"]) for t in tg.missed(slow)}
+    assert ("q2m", 10**3, "faster than scipy's default API") in gone
+    assert ("all", 10**6, "no slower than the fastest peer on 4 of 6") in gone
+    product = tg.speed_targets(_summary(1.5, 3.0, 0.4), sizes, "numpy")
+    assert [t["target"] for t in tg.missed(product)] == [
+        "within 2x of numpy-quaternion", "no slower than the fastest peer on 4 of 6"]
+    # the compiled path: the rotation-vector tasks within 5x of the floor, the others' 2x is
+    # information only
+    compiled = tg.speed_targets(_summary(1.5, 6.0, 1.5), sizes, "one thread")
+    assert {(t["task"], t["target"]) for t in tg.missed(compiled)} == {
+        ("rv2m", "within 5x of the floor"), ("m2rv", "within 5x of the floor")}
+    ahead = tg.speed_targets(_summary(0.99, 3.0, 1.5), sizes, "all cores")
+    assert {t["n"] for t in tg.missed(ahead) if t["target"] == "ahead of every peer"} == {
+        10**5, 10**6}
+
+
+def test_the_first_call_and_memory_targets_can_fail():
+    tg = _targets_module()
+
+    def row(mode, batch, total, imported=False):
+        cold = {"total_s": total, "numba_imported": imported}
+        return {"mode": mode, "batch": batch, "n": 1, "cold": cold,
+                "warm": {"total_s": total}, "warm_numba_imported": imported}
+
+    first = {"rows": [row("default", "small", 0.9, imported=True),
+                      row("default", "compiled", 0.3), row("numpy", "small", 0.1),
+                      row("numpy", "compiled", 0.1)]}
+    gone = [t["target"] for t in tg.missed(tg.first_call_targets(first, "numpy"))]
+    assert gone == ["a small batch never imports numba",
+                    "warm cache: within 0.5 s of the numpy path"]
+    memory = {"rows": [{"case": "rotate broadcast", "task": "rotate", "items": 10,
+                        "peak_bytes": 2000, "output_bytes": 1000, "allowance_bytes": 1500,
+                        "peak_over_output": 2.0}]}
+    assert len(tg.missed(tg.memory_targets(memory, "numpy"))) == 1
+
+
 def test_a_wrong_mapping_is_caught():
     peers, verify = _benchmark_modules()
     table = peers.BUILDERS["rigidmotion"]()
@@ -99,10 +184,15 @@ def test_a_wrong_mapping_is_caught():
         verify.verify(ours, np.random.default_rng(0), 8)
 
 
-@pytest.mark.parametrize(("name", "backend"), [("results.json", "numpy"),
-                                               ("results-numba.json", "numba")])
-def test_stored_results_are_a_complete_full_run(name, backend):
-    results = json.loads((ROOT / "benchmarks" / name).read_text(encoding="utf-8"))
+@pytest.mark.parametrize(("name", "backend", "path"),
+                         [("results.json", "numpy", "numpy"),
+                          ("results-numba-1thread.json", "numba", "one thread"),
+                          ("results-numba.json", "numba", "all cores")])
+def test_stored_results_are_a_complete_full_run(name, backend, path):
+    file = ROOT / "benchmarks" / name
+    if not file.exists():
+        pytest.skip(f"{name} not recorded yet (make bench writes it)")
+    results = json.loads(file.read_text(encoding="utf-8"))
     assert results["mode"] == "full"
     assert results["rigidmotion_backend"] == backend
     sizes = [str(n) for n in results["settings"]["sizes"]]
@@ -117,4 +207,8 @@ def test_stored_results_are_a_complete_full_run(name, backend):
     assert results["verification"]["count"] > 0
     assert set(results["overhead_n1"]) == TASKS | {"backend"}
     assert (results["compile"] is not None) == (backend == "numba")
-    assert {t["task"] for t in results["targets"]} == TASKS | {"all", "import"}
+    assert {t["task"] for t in results["targets"]} >= TASKS | {"all", "import"}
+    if results.get("schema", 1) >= 2:  # recorded with the path, memory and first-call parts
+        assert results["path"] == path
+        assert results["memory"]["n"] == 10**6
+        assert (results["first_call"] is not None) == (path == "numpy")

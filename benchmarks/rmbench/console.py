@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 from rmbench.accuracy import max_error
-from rmbench.fmt import fmt_time
+from rmbench.fmt import fmt_bytes, fmt_n, fmt_time
+from rmbench.targets import missed
 
 
 def print_report(timings, summary, accuracy, imports, info):
@@ -63,8 +64,53 @@ def print_report(timings, summary, accuracy, imports, info):
         print(f"   not installed, skipped: {', '.join(missing)}")
 
 
-def print_targets(targets):
+def verdict(t) -> str:
+    """A target's state as printed: met, MISSED, not measured; '(info)' for information."""
+    if t["info"]:
+        return "(info)" if t["met"] is None else f"(info: {'met' if t['met'] else 'not met'})"
+    return "not measured" if t["met"] is None else "met" if t["met"] else "MISSED"
+
+
+def fmt_value(value) -> str:
+    return "-" if value is None else f"{value:.3g}"
+
+
+def target_line(t) -> str:
+    where = f"N={fmt_n(t['n'])}" if t["n"] is not None else ""
+    return (f"{t['task']:<10s} {where:<8s} {t['target']:<50s} {fmt_value(t['value']):>9s}  "
+            f"{verdict(t)}")
+
+
+def print_targets(targets, title="targets"):
+    """Every target, one a line, then the missed ones again (or that none was missed)."""
+    print(f"== {title} (value: a speed-up, > 1 faster; a ratio to the floor or to the "
+          "output; seconds; a count) ==")
     for t in targets:
-        where = f"N={t['n']}" if t["n"] is not None else ""
-        print(f"target {t['task']:<7s}{where:<10s} {t['target']:<30s} "
-              f"{t['value']:9.3g}  {'met' if t['met'] else 'NOT met'}")
+        print("  " + target_line(t))
+    gone = missed(targets)
+    print(f"  {len(gone)} of {sum(not t['info'] for t in targets)} targets missed or not "
+          "measured" + (":" if gone else "."))
+    for t in gone:
+        print("  MISSED: " + target_line(t))
+
+
+def print_memory(memory):
+    print()
+    print(f"== memory: peak traced bytes of one call over its output's bytes "
+          f"(N = {fmt_n(memory['n'])}) ==")
+    for r in memory["rows"]:
+        print(f"  {r['call']:<58s} peak {fmt_bytes(r['peak_bytes']):>9s}  output "
+              f"{fmt_bytes(r['output_bytes']):>9s}  {r['peak_over_output']:5.2f}x  "
+              f"(allowance {fmt_bytes(r['allowance_bytes'])})")
+
+
+def print_first_call(first_call):
+    print()
+    print("== first call: import rigidmotion + one call of each of the six functions, fresh "
+          "process ==")
+    print(f"   COMPILE_MIN = {first_call['compile_min']}, PARALLEL = {first_call['parallel']}")
+    for r in first_call["rows"]:
+        print(f"  {r['mode']:<8s} {r['batch']:<9s} N={r['n']:<6d} cold "
+              f"{fmt_time(r['cold']['total_s']):>9s}  warm {fmt_time(r['warm']['total_s']):>9s}"
+              f"  (import {fmt_time(r['warm']['import_s'])}); numba imported: "
+              f"{r['cold']['numba_imported'] or r['warm_numba_imported']}")

@@ -1,4 +1,5 @@
-"""How durations and batch sizes are written, in the console report and in the book's tables."""
+"""How durations, sizes in bytes and batch sizes are written, in the console report and in
+the book's tables."""
 
 from __future__ import annotations
 
@@ -17,3 +18,11 @@ def fmt_n(n: int) -> str:
     """A batch size: ``1``, ``1e3``, ``1e6``; other sizes as they are."""
     return "1" if n == 1 else f"1e{round(math.log10(n))}" if 10 ** round(math.log10(n)) == n \
         else str(n)
+
+
+def fmt_bytes(b: float) -> str:
+    """A size in bytes with three significant digits: ``'22.9 MB'``, ``'640 kB'``."""
+    for unit, scale in (("GB", 1e9), ("MB", 1e6), ("kB", 1e3)):
+        if b >= scale:
+            return f"{b / scale:.3g} {unit}"
+    return f"{b:.0f} B"

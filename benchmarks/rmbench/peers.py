@@ -39,6 +39,15 @@ class Variant:
     loop: bool = False  # a Python loop over items (timed up to loop_limit, then extrapolated)
 
 
+def numba_threads():
+    """numba's thread count (``NUMBA_NUM_THREADS``, or the cores), or None without numba."""
+    try:
+        import numba
+    except ImportError:
+        return None
+    return numba.get_num_threads()
+
+
 def _one_thread(fn):
     """``fn`` called with numba limited to one thread (the compiled path's serial loop)."""
     import numba
@@ -66,9 +75,10 @@ def _rigidmotion():
         "rotate": ("quat_rotate(q, v)", rm.quat_rotate),
     }
     variants = {task: [("default", call, fn)] for task, (call, fn) in calls.items()}
-    if _backend.backend() == "numba":
+    if _backend.backend() == "numba" and numba_threads() > 1:
         # The compiled path spreads large batches over numba's threads; the same call on one
-        # thread shows what the serial loop does (reported, not used for the targets).
+        # thread, timed in the same run, shows what the serial loop does (the target "never
+        # slower than one thread"; the summary and the other targets take the default call).
         for task, (call, fn) in calls.items():
             variants[task].append(("one thread", f"{call} with numba.set_num_threads(1)",
                                    _one_thread(fn)))

@@ -1,7 +1,16 @@
 """The summary of a run (each library's fastest path against rigidmotion's) and the targets.
 
 Every target is a ratio of times measured in the same run (rigidmotion against a peer, or
-against the floor), or an error, or the import cost; ``met`` says whether it holds.
+against the floor), or an error, an import or first-call cost, or a peak of memory over an
+output's size. A target is a dict::
+
+    {"path": ..., "task": ..., "n": ..., "target": text, "value": number, "met": bool or None,
+     "info": bool}
+
+``met`` is ``None`` where the run could not measure it (a peer not installed, a part not run);
+``info`` marks a row given for information, which no target depends on. The targets depend
+on the path the run measured (:func:`path_of`): the numpy path, the compiled path on one
+thread, or the compiled path on all cores.
 """
 
 from __future__ import annotations
@@ -10,6 +19,32 @@ import math
 
 from rmbench.accuracy import max_error
 from rmbench.cases import TASKS
+
+#: The three paths a run can measure, as :func:`path_of` names them.
+PATHS = {"numpy": "numpy path", "one thread": "compiled, one thread",
+         "all cores": "compiled, all cores"}
+
+#: "Never slower" comparisons of two rigidmotion paths: a ratio within this is a tie.
+TIE = 1.05
+
+#: At N = 1e6 the compiled path's rotation-vector tasks must be within this multiple of the
+#: floor (on one thread, and on all cores); the others' multiples are information.
+COMPILED_FLOOR_TARGETS = {"rv2m": 5.0, "m2rv": 5.0}
+COMPILED_FLOOR_INFO = {"q2m": 2.0, "m2q": 2.0, "mul": 2.0, "rotate": 2.0}
+
+#: The first call, warm cache: at most this much above the numpy path (seconds).
+FIRST_CALL_BUDGET_S = 0.5
+#: Peak memory of a call: at most this multiple of its output, plus one chunk.
+MEMORY_FACTOR = 1.2
+#: ``import rigidmotion`` may cost this much more than ``import numpy`` (subprocess medians).
+IMPORT_BUDGET_S = 0.040
+
+
+def path_of(backend, threads):
+    """The path a run measures: its backend and numba's thread count."""
+    if backend != "numba":
+        return "numpy"
+    return "one thread" if threads == 1 else "all cores"
 
 
 def fastest(rows, library, n):
@@ -21,24 +56,29 @@ def fastest(rows, library, n):
     return best
 
 
-# Targets of the compiled path at N = 1e6: ahead of every peer on every task, and within these
-# multiples of the memory-bandwidth floor.
-COMPILED_FLOOR_TARGETS = {"q2m": 2.0, "m2q": 2.0, "mul": 2.0, "rotate": 2.0,
-                          "rv2m": 7.0, "m2rv": 7.0}
+def _row(path, task, n, target, value, met, info=False):
+    return {"path": path, "task": task, "n": n, "target": target, "value": value,
+            "met": None if met is None else bool(met), "info": info}
 
 
-def summarise(timings, accuracy, sizes, rm_backend="numpy"):
+def summarise(timings, sizes):
+    """Per task and N: rigidmotion's default call against the floor and every peer."""
     out = {}
     for task, res in timings.items():
         rows = res["variants"]
         libs = list(dict.fromkeys(r["library"] for r in rows))
+        ours = next(r for r in rows if r["library"] == "rigidmotion" and r["default"])
+        one = next((r for r in rows if r["library"] == "rigidmotion"
+                    and r["variant"] == "one thread"), None)
         per_n = {}
         for n in sizes:
             key = str(n)
-            t_rm = fastest(rows, "rigidmotion", n)["times"][key]
+            t_rm = ours["times"][key]
             entry = {"rigidmotion_s": t_rm, "floor_s": res["floor"]["times"][key],
                      "rigidmotion_over_floor": t_rm / res["floor"]["times"][key],
                      "peers": {}}
+            if one is not None:
+                entry["rigidmotion_one_thread_s"] = one["times"][key]
             best_peer = None
             for lib in libs:
                 if lib == "rigidmotion":
@@ -59,58 +99,131 @@ def summarise(timings, accuracy, sizes, rm_backend="numpy"):
                                          "speedup": best_peer[1] / t_rm}
             per_n[key] = entry
         out[task] = per_n
+    return out
+
+
+def speed_targets(summary, sizes, path):
+    """The speed targets of ``path`` from a run's summary (every ratio from the same run)."""
     targets = []
-    big = str(max(sizes))
+    have = [n for n in (10**3, 10**5, 10**6) if n in sizes]
+    big = 10**6 if 10**6 in sizes else None
     for task in TASKS:
-        e = out[task][big]
-        n = max(sizes)
-        if rm_backend == "numba":
-            if "fastest_peer" in e:
-                s = e["fastest_peer"]["speedup"]
-                # the product: "at least level" with numpy-quaternion, within 5 %
-                need = 1 / 1.05 if task == "mul" else 1.0
-                name = ("compiled: level with the fastest peer" if task == "mul"
-                        else "compiled: ahead of every peer")
-                targets.append({"task": task, "n": n, "target": name, "value": s,
-                                "met": s >= need})
-            limit = COMPILED_FLOOR_TARGETS[task]
-            r = e["rigidmotion_over_floor"]
-            targets.append({"task": task, "n": n,
-                            "target": f"compiled: within {limit:g}x of the floor",
-                            "value": r, "met": r <= limit})
+        per_n = summary[task]
+        if path == "numpy":
+            for n in have:
+                s = per_n[str(n)]["peers"].get("scipy", {}).get("speedup_vs_default")
+                targets.append(_row(path, task, n, "faster than scipy's default API",
+                                    s, None if s is None else s > 1.0))
+            if big:
+                best = per_n[str(big)].get("fastest_peer")
+                s = best["speedup"] if best else None
+                targets.append(_row(path, task, big, "no slower than the fastest peer", s,
+                                    None if s is None else s >= 1.0, info=True))
+                if task == "mul":
+                    nq = per_n[str(big)]["peers"].get("numpy-quaternion")
+                    s = nq["speedup_vs_fastest"] if nq else None
+                    targets.append(_row(path, task, big, "within 2x of numpy-quaternion", s,
+                                        None if s is None else s >= 0.5))
         else:
-            if "scipy" in e["peers"]:
-                s = e["peers"]["scipy"]["speedup_vs_default"]
-                targets.append({"task": task, "n": n, "target": "faster than scipy default",
-                                "value": s, "met": s > 1.0})
-            if task == "q2m" and "fastest_peer" in e:
-                s = e["fastest_peer"]["speedup"]
-                targets.append({"task": task, "n": n, "target": "within 1.2x of fastest peer",
-                                "value": s, "met": s >= 1 / 1.2})
-            if task in ("m2q", "rv2m", "m2rv", "rotate") and "fastest_peer" in e:
-                s = e["fastest_peer"]["speedup"]
-                targets.append({"task": task, "n": n, "target": "no slower than fastest peer",
-                                "value": s, "met": s >= 1.0})
-        one = out[task].get("1")
+            for n in (k for k in have if k >= 10**5):
+                best = per_n[str(n)].get("fastest_peer")
+                s = best["speedup"] if best else None
+                targets.append(_row(path, task, n, "ahead of every peer", s,
+                                    None if s is None else s > 1.0))
+            if big:
+                r = per_n[str(big)]["rigidmotion_over_floor"]
+                if task in COMPILED_FLOOR_TARGETS:
+                    limit = COMPILED_FLOOR_TARGETS[task]
+                    targets.append(_row(path, task, big, f"within {limit:g}x of the floor",
+                                        r, r <= limit))
+                else:
+                    limit = COMPILED_FLOOR_INFO[task]
+                    targets.append(_row(path, task, big, f"within {limit:g}x of the floor",
+                                        r, r <= limit, info=True))
+            if path == "all cores":
+                for n in sizes:
+                    one = per_n[str(n)].get("rigidmotion_one_thread_s")
+                    if one is not None:
+                        s = one / per_n[str(n)]["rigidmotion_s"]
+                        # information: the one-thread call pays numba.set_num_threads
+                        # twice, which flatters the threads at small N; the target is
+                        # threads_targets, from the one-thread run's file
+                        targets.append(_row(path, task, n,
+                                            "never slower than one thread (same run)",
+                                            s, s >= 1 / TIE, info=True))
+        one = per_n.get("1")
         if one is not None and "scipy" in one["peers"]:
             s = one["peers"]["scipy"]["speedup_vs_default"]
-            targets.append({"task": task, "n": 1, "target": "N=1 no slower than scipy",
-                            "value": s, "met": s >= 1.0})
+            targets.append(_row(path, task, 1, "one rotation: no slower than scipy", s, s >= 1.0))
+    if path == "numpy" and big:
+        rows = [t for t in targets if t["info"] and t["n"] == big]
+        count = sum(bool(t["met"]) for t in rows)
+        targets.append(_row(path, "all", big, "no slower than the fastest peer on 4 of 6",
+                            count, count >= 4 if len(rows) == len(TASKS) else None))
+    return targets
+
+
+def accuracy_target(accuracy, path):
     worst = max((max(max_error(a["random"]), max_error(a["hard"]))
                  for a in accuracy if a["library"] == "rigidmotion"), default=math.nan)
-    targets.append({"task": "all", "n": None, "target": "accuracy within 3e-15",
-                    "value": worst, "met": worst <= 3e-15})
-    return out, targets
+    return _row(path, "all", None, "accuracy within 3e-15", worst, worst <= 3e-15)
 
 
-# ``import rigidmotion`` may cost this much more than ``import numpy`` (subprocess medians).
-IMPORT_BUDGET_S = 0.040
-
-
-def import_target(imports):
+def import_target(imports, path):
     """The import target: within IMPORT_BUDGET_S of numpy, and no forbidden module."""
     extra = imports["rigidmotion_minus_numpy_s"]
-    return {"task": "import", "n": None,
-            "target": f"within {IMPORT_BUDGET_S * 1e3:.0f} ms of numpy, no forbidden module",
-            "value": extra,
-            "met": extra <= IMPORT_BUDGET_S and not imports["forbidden_imported"]}
+    return _row(path, "import", None,
+                f"within {IMPORT_BUDGET_S * 1e3:.0f} ms of numpy, no forbidden module", extra,
+                extra <= IMPORT_BUDGET_S and not imports["forbidden_imported"])
+
+
+def first_call_targets(first_call, path):
+    """Warm cache: the default mode within FIRST_CALL_BUDGET_S of the numpy path, for a
+    small batch and a compiled-size one; a small batch never imports numba."""
+    from rmbench.firstcall import find
+
+    out = []
+    small = find(first_call, "default", "small")
+    if small is None:  # numba not installed: the default mode is the numpy path
+        return [_row(path, "first call", None, "default mode (numba not installed)",
+                     None, None)]
+    imported = int(small["cold"]["numba_imported"]) + int(small["warm_numba_imported"])
+    out.append(_row(path, "first call", small["n"], "a small batch never imports numba",
+                    imported, imported == 0))
+    for batch in ("small", "compiled"):
+        ours, base = find(first_call, "default", batch), find(first_call, "numpy", batch)
+        extra = ours["warm"]["total_s"] - base["warm"]["total_s"]
+        out.append(_row(path, "first call", ours["n"],
+                        f"warm cache: within {FIRST_CALL_BUDGET_S:g} s of the numpy path",
+                        extra, extra <= FIRST_CALL_BUDGET_S))
+        extra = ours["cold"]["total_s"] - base["cold"]["total_s"]
+        out.append(_row(path, "first call", ours["n"], "cold cache: above the numpy path",
+                        extra, None, info=True))
+    return out
+
+
+def memory_targets(memory, path):
+    """Each call's peak traced memory within MEMORY_FACTOR x its output plus one chunk."""
+    return [_row(path, "memory", r["items"],
+                 f"{r['case']}: peak <= {MEMORY_FACTOR:g}x output + one chunk",
+                 r["peak_over_output"], r["peak_bytes"] <= r["allowance_bytes"])
+            for r in memory["rows"]]
+
+
+def threads_targets(one, allc):
+    """All cores never slower than one thread, from two results files (the one-thread run and
+    the all-core run): per task and N, the one-thread file's time over the all-core file's."""
+    out = []
+    sizes = [n for n in one["settings"]["sizes"] if n in allc["settings"]["sizes"]]
+    for task in TASKS:
+        for n in sizes:
+            t1 = one["summary"][task][str(n)]["rigidmotion_s"]
+            ta = allc["summary"][task][str(n)]["rigidmotion_s"]
+            out.append(_row("all cores", task, n, "never slower than one thread (two runs)",
+                            t1 / ta, t1 / ta >= 1 / TIE))
+    return out
+
+
+def missed(targets):
+    """The targets not met, or not measured (information rows left out)."""
+    return [t for t in targets if not t["info"] and not t["met"]]
