@@ -347,7 +347,8 @@ def test_the_environment_variable_selects_the_backend():
     assert _python(code, RIGIDMOTION_BACKEND="numpy") == "numpy False"
     if HAVE_NUMBA:
         assert _python(code, RIGIDMOTION_BACKEND="numba") == "numba True"
-        assert _python(code, RIGIDMOTION_BACKEND="") == "numba True"
+        # the default mode: the compiled path, but a small batch does not import numba
+        assert _python(code, RIGIDMOTION_BACKEND="") == "numba False"
 
 
 def test_a_bad_backend_name_is_refused(use):
@@ -362,9 +363,11 @@ def test_a_bad_backend_name_is_refused(use):
 
 @pytest.mark.slow
 def test_numba_is_imported_only_at_the_first_kernel_call():
+    """Even with the compiled path forced, ``import rigidmotion`` does not import numba (in
+    the default mode a small call does not either: see tests/test_first_call.py)."""
     code = ("import sys, rigidmotion as rm; a = 'numba' in sys.modules; "
             "rm.skew([1.0, 2.0, 3.0]); print(a, 'numba' in sys.modules)")
-    assert _python(code, RIGIDMOTION_BACKEND="") == f"False {HAVE_NUMBA}"
+    assert _python(code, RIGIDMOTION_BACKEND="numba") == f"False {HAVE_NUMBA}"
 
 
 @needs_numba

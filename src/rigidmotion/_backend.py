@@ -16,9 +16,12 @@ each kernel exist, both printed by :mod:`rigidmotion.codegen` from the same symp
     Python loop over a few items costs less than numpy's overhead per call.
 ``numba``
     ``kernel.loop``, from ``rigidmotion._generated._loops.<module>``: one loop over the
-    flattened batch, compiled by ``numba.njit(cache=True)`` on first use and cached on disk. A
-    batch of at least :data:`PARALLEL` items runs a second compilation of the same loop, with
-    ``parallel=True``, which spreads the items over numba's threads (as many as
+    flattened batch, compiled by ``numba.njit(cache=True)`` on first use and cached on disk
+    (in ``__pycache__`` beside the loop modules; where that is not writeable, as in a
+    read-only installation, numba falls back to a user-wide directory,
+    ``$XDG_CACHE_HOME/numba`` or ``~/.cache/numba``, and ``NUMBA_CACHE_DIR`` overrides
+    both). A batch of at least :data:`PARALLEL` items runs a second compilation of the same
+    loop, with ``parallel=True``, which spreads the items over numba's threads (as many as
     ``numba.get_num_threads()``: ``NUMBA_NUM_THREADS=1`` or ``numba.set_num_threads(1)``
     turns threads off). One parallel kernel runs at a time: a call from a second Python
     thread meanwhile runs the serial loop, since numba's built-in ``workqueue`` threading
@@ -27,11 +30,20 @@ each kernel exist, both printed by :mod:`rigidmotion.codegen` from the same symp
     not safe across ``fork``; see :func:`_parallel_allowed`). The results do not depend on the
     number of threads: every item is computed by the same code on its own.
 
-The numba variant is used when numba is installed, unless the environment variable
-``RIGIDMOTION_BACKEND`` is ``numpy`` (``numba`` forces it, and fails if numba is missing).
-numba is imported lazily, at the first kernel call, so ``import rigidmotion`` never imports
-it. A kernel whose ``loop`` is ``None`` (a mutant of the numpy code in the tests) runs on the
-numpy path on either backend; a function without a ``signature`` is refused.
+Which path runs. ``RIGIDMOTION_BACKEND=numpy`` (or :func:`set_backend`, :func:`using`)
+forces the numpy path; ``numba`` forces the compiled path at every size (and fails if numba
+is missing): the test suite runs every function on both paths that way, and the benchmarks
+time each path. By default, with numba installed, the compiled path runs a batch of at least
+:data:`COMPILE_MIN` items, and a smaller batch only if that kernel's compiled loop is loaded
+already in this process (by a large call before, or by :func:`warm_up`); otherwise a small
+batch runs on the numpy path. Importing numba and loading the first kernel from its cache
+costs more than half a second, which a script that converts a few poses would pay for
+nothing; a program that processes data in bulk pays it once, at its first large call, and
+from then on its small calls of the same kernels are compiled too. So ``import rigidmotion``
+never imports numba, nor does any batch below :data:`COMPILE_MIN` items before a large one.
+:func:`backend` says ``"numba"`` in that default mode. A kernel whose ``loop`` is ``None``
+(a mutant of the numpy code in the tests) runs on the numpy path on either backend; a
+function without a ``signature`` is refused.
 """
 
 from __future__ import annotations
@@ -46,8 +58,8 @@ import types
 
 import numpy as np
 
-__all__ = ["CHUNK", "PARALLEL", "available", "backend", "run", "run_guarded", "set_backend",
-           "using", "warm_up"]
+__all__ = ["CHUNK", "COMPILE_MIN", "PARALLEL", "available", "backend", "run", "run_guarded",
+           "set_backend", "using", "warm_up"]
 
 #: Items per chunk on the numpy path. A chunk of one 3x3 matrix per item is 576 kB; with the
 #: kernel's temporaries it stays within a 1-2 MB L2 cache.
@@ -61,12 +73,24 @@ DIRECT = 256
 NJIT_OPTIONS = {"cache": True, "error_model": "numpy", "nogil": True}
 #: From this many items on, the compiled path runs the parallel loop (if there are threads).
 PARALLEL = 4096
+#: In the default mode, a batch of fewer items runs on the numpy path unless the kernel's
+#: compiled loop is loaded already (see the module docstring). Measured on 2 cores, warm
+#: cache: the numpy path of the six bulk conversions (quaternion <-> matrix, rotation vector
+#: <-> matrix, product, rotating vectors) costs 0.5-2.3 ms a call at 1e4 items, the compiled
+#: loop 3-6 times less; importing numba and loading the first cached kernel costs about
+#: 0.65 s (numba's own start-up: 0.25-0.4 s for the import, 0.4 s for the first dispatch),
+#: each further cached kernel about 5 ms. Compiling pays for itself only over many calls,
+#: so the threshold is not the break-even of one call (which is near 1e6 items) but the
+#: size from which a program is processing data in bulk and makes such calls over and over:
+#: at 1e4 items the saving per call is already 0.4-1.9 ms, and a script that converts a
+#: few poses never pays the 0.65 s.
+COMPILE_MIN = 10_000
 
 _ENV = "RIGIDMOTION_BACKEND"
 _CHOICES = ("numpy", "numba")
 _PACKAGE = "rigidmotion._generated."
 
-_selected: list[str | None] = [None]   # the resolved backend, or None before the first call
+_selected: list[str | None] = [None]   # the mode ("numpy", "numba", "auto"), or None
 _forced: list[str | None] = [None]     # set_backend() overrides the environment
 _specs: dict = {}                      # kernel -> (trailing ndims of each argument, n inputs)
 _loops: dict = {}                      # numpy kernel -> its loop variant, or None
@@ -77,23 +101,33 @@ _parallel_pid: list[int | None] = [None]   # the process that first ran a parall
 
 
 def _resolve() -> str:
+    """The mode: ``"numpy"``, ``"numba"`` (forced), or ``"auto"`` (numba installed, nothing
+    forced: compiled from :data:`COMPILE_MIN` items, or once a kernel's loop is loaded)."""
     name = _forced[0] or os.environ.get(_ENV, "").strip().lower() or "auto"
     if name not in _CHOICES + ("auto",):
         raise ValueError(f"{_ENV} must be 'numpy' or 'numba', got {name!r}")
     if name == "auto":
-        name = "numba" if importlib.util.find_spec("numba") is not None else "numpy"
-    elif name == "numba" and importlib.util.find_spec("numba") is None:
+        return "auto" if importlib.util.find_spec("numba") is not None else "numpy"
+    if name == "numba" and importlib.util.find_spec("numba") is None:
         raise ImportError(f"{_ENV}=numba, but numba is not installed "
                           "(pip install 'rigidmotion[fast]')")
     return name
 
 
+def _mode() -> str:
+    mode = _selected[0]
+    if mode is None:
+        mode = _selected[0] = _resolve()
+    return mode
+
+
 def backend() -> str:
-    """The backend that runs the kernels: ``"numba"`` or ``"numpy"``."""
-    name = _selected[0]
-    if name is None:
-        name = _selected[0] = _resolve()
-    return name
+    """The backend that runs the kernels: ``"numba"`` or ``"numpy"``.
+
+    ``"numba"`` also in the default mode, where a batch below :data:`COMPILE_MIN` items may
+    still run on the numpy path (see the module docstring).
+    """
+    return "numpy" if _mode() == "numpy" else "numba"
 
 
 def set_backend(name: str | None) -> None:
@@ -300,8 +334,12 @@ def _evaluate(kernel, args, dims, n_in, guarded) -> int:
     ins, outs = args[:n_in], args[n_in:]
     first = outs[0]
     batch = first.shape[:first.ndim - dims[n_in]]
-    if _selected[0] == "numba" or (_selected[0] is None and backend() == "numba"):
-        variant = _compiled_variant(kernel)
+    mode = _selected[0] or _mode()
+    if mode != "numpy":
+        # "auto": compiled if the loop is loaded already, or if the batch is large enough
+        variant = _compiled.get(kernel)
+        if variant is None and (mode == "numba" or math.prod(batch) >= COMPILE_MIN):
+            variant = _compiled_variant(kernel)
         if variant is not None:
             if len(batch) == 1 and _flat_already(args, dims, batch[0]):
                 # the common case (the public functions pass flattened chunks): no reshaping
@@ -401,7 +439,8 @@ def warm_up() -> int:
 
     Nothing to do on the numpy path. Useful before timing, or in a test session whose tests
     have deadlines: the first call of a kernel otherwise pays for importing numba and
-    compiling (or loading) that kernel.
+    compiling (or loading) that kernel. In the default mode, the kernels loaded here then
+    run compiled at every size (see the module docstring).
     """
     if backend() != "numba":
         return 0
@@ -413,10 +452,11 @@ def warm_up() -> int:
         module = importlib.import_module(_PACKAGE + path.stem)
         for name in module.__all__:
             kernel = getattr(module, name)
-            sig = kernel.signature
-            shapes = (*sig["inputs"].values(), *sig["outputs"].values())
-            for n in (1, PARALLEL):
-                (run_guarded if sig["guarded"] else run)(
-                    kernel, *(np.full((n, *s), 0.5) for s in shapes))
+            variant = _compiled_variant(kernel)
+            if variant is not None:
+                sig = kernel.signature
+                shapes = (*sig["inputs"].values(), *sig["outputs"].values())
+                for n in (1, PARALLEL):
+                    _call_compiled(kernel, variant, [np.full((n, *s), 0.5) for s in shapes], n)
             count += 1
     return count
