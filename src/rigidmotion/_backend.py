@@ -9,19 +9,24 @@ each kernel exist, both printed by :mod:`rigidmotion.codegen` from the same symp
 
 ``numpy``
     ``rigidmotion._generated.<module>``: whole-array numpy code. A batch is evaluated in
-    chunks of at most :data:`CHUNK` items, the inputs of each chunk copied into
-    component-major buffers (every component contiguous, so the kernel's temporaries stay in
-    cache and none of them is strided) and the results written into the preallocated
-    outputs. For at most :data:`SMALL` items the loop variant runs uncompiled instead: a
-    Python loop over a few items costs less than numpy's overhead per call.
+    chunks of at most :data:`CHUNK` items (the blocks of :func:`blocks`), the inputs of each
+    chunk copied into component-major buffers (every component contiguous, so the kernel's
+    temporaries stay in cache and none of them is strided) and the results written into the
+    preallocated outputs through views of their chunks. A broadcast input is read through a
+    stride-0 view and is never copied at the size of the batch: a call holds its outputs and
+    about one chunk more. For at most :data:`SMALL` items the loop variant runs uncompiled
+    instead: a Python loop over a few items costs less than numpy's overhead per call.
 ``numba``
     ``kernel.loop``, from ``rigidmotion._generated._loops.<module>``: one loop over the
     flattened batch, compiled by ``numba.njit(cache=True)`` on first use and cached on disk
     (in ``__pycache__`` beside the loop modules; where that is not writeable, as in a
     read-only installation, numba falls back to a user-wide directory,
     ``$XDG_CACHE_HOME/numba`` or ``~/.cache/numba``, and ``NUMBA_CACHE_DIR`` overrides
-    both). A batch of at least :data:`PARALLEL` items runs a second compilation of the same
-    loop, with ``parallel=True``, which spreads the items over numba's threads (as many as
+    both). A batch whose arguments are not all C-contiguous, writeable arrays of the batch's
+    shape (a broadcast input, a strided ``out``) runs in blocks of at most :data:`CHUNK`
+    items (:func:`blocks`), each argument copied for its block only. A batch (or block) of at
+    least :data:`PARALLEL` items runs a second compilation of the same loop, with
+    ``parallel=True``, which spreads the items over numba's threads (as many as
     ``numba.get_num_threads()``: ``NUMBA_NUM_THREADS=1`` or ``numba.set_num_threads(1)``
     turns threads off). One parallel kernel runs at a time: a call from a second Python
     thread meanwhile runs the serial loop, since numba's built-in ``workqueue`` threading
@@ -58,11 +63,15 @@ import types
 
 import numpy as np
 
-__all__ = ["CHUNK", "COMPILE_MIN", "PARALLEL", "available", "backend", "run", "run_guarded",
-           "set_backend", "using", "warm_up"]
+__all__ = ["CHUNK", "COMPILE_MIN", "PARALLEL", "available", "backend", "blocks", "run",
+           "run_guarded", "set_backend", "using", "warm_up"]
 
-#: Items per chunk on the numpy path. A chunk of one 3x3 matrix per item is 576 kB; with the
-#: kernel's temporaries it stays within a 1-2 MB L2 cache.
+#: Items per chunk on the numpy path, and per block of the compiled path when an argument
+#: needs a copy (broadcast, strided or read-only). A chunk of one 3x3 matrix per item is
+#: 576 kB; with the kernel's temporaries it stays within a 1-2 MB L2 cache. Larger blocks do
+#: not help the compiled path: the copies, not the loop, dominate a broadcast call (quat_mul
+#: of (1000, 1, 4) x (1, 1000, 4), 2 cores: 14-16 ms with blocks of 8192 items, serial or
+#: parallel, against 15-38 ms with 65536; 9.4 ms for the same product of full arrays).
 CHUNK = 8192
 #: Up to this many items the numpy path runs the uncompiled loop variant.
 SMALL = 8
@@ -263,20 +272,48 @@ def _call_compiled(kernel, variant, args, n):
     return variant(*args)
 
 
-def flat(a: np.ndarray, batch: tuple[int, ...], n: int, trailing: int) -> np.ndarray:
-    """``a`` broadcast to ``batch`` and reshaped to ``(n, *item_shape)`` (a view if possible)."""
-    item = a.shape[a.ndim - trailing:]
-    if a.shape[:a.ndim - trailing] != batch:
-        a = np.broadcast_to(a, batch + item)
-    return a.reshape((n,) + item)
+def blocks(batch: tuple[int, ...], limit: int):
+    """The blocks of a batch shape in C order, each of at most ``limit`` items (or one item).
+
+    Yields ``(index, shape)``: ``a[index]`` is the block of an array ``a`` of shape
+    ``batch + item`` (``a[index].shape == shape + item``). A block takes whole trailing axes
+    of the batch and a range of the axis before them: the last axes whose product is at most
+    ``limit`` are whole, the axis before them is cut into ranges of ``limit // that product``,
+    and the axes before that one are indexed singly. A block of a C-contiguous array is
+    therefore contiguous (``a[index].reshape((-1, *item))`` is a view), and a block of a
+    broadcast view (``np.broadcast_to``) is a view that a copy of at most ``limit`` items makes
+    contiguous. A batch of at most ``limit`` items (or of none) is one block, ``(...,)``.
+    """
+    inner, k = 1, len(batch)
+    while k and inner * batch[k - 1] <= limit:
+        k -= 1
+        inner *= batch[k]
+    if k == 0 or 0 in batch:
+        yield (Ellipsis,), batch
+        return
+    axis, step, rest = k - 1, limit // inner, batch[k:]
+    size = batch[axis]
+    for lead in np.ndindex(batch[:axis]):
+        for start in range(0, size, step):
+            stop = min(start + step, size)
+            yield (*lead, slice(start, stop)), (stop - start, *rest)
 
 
-def _flat_c(a: np.ndarray, batch: tuple[int, ...], n: int, trailing: int) -> np.ndarray:
-    """:func:`flat`, always C-contiguous and writeable: one compiled type per kernel."""
-    a = flat(a, batch, n, trailing)
-    if not (a.flags.c_contiguous and a.flags.writeable):
-        a = np.array(a)
-    return a
+def _broadcast(ins, batch, dims):
+    """Each input broadcast to ``batch + item``: the input itself if its batch is ``batch``,
+    else a read-only view with stride 0 along the broadcast axes (nothing is copied)."""
+    views = []
+    for a, t in zip(ins, dims, strict=False):
+        item = a.shape[a.ndim - t:]
+        views.append(a if a.shape[:a.ndim - t] == batch else np.broadcast_to(a, batch + item))
+    return views
+
+
+def _separate(ins, outs):
+    """The inputs, each copied first (at its own size, not broadcast) if it may share memory
+    with an output: the blocked paths read a block of the inputs after writing the blocks
+    before it."""
+    return [np.array(a) if any(np.may_share_memory(o, a) for o in outs) else a for a in ins]
 
 
 def _flat_already(args, dims, n) -> bool:
@@ -290,10 +327,12 @@ def _flat_already(args, dims, n) -> bool:
     return True
 
 
-def _component_major(shape: tuple[int, ...], n: int):
-    """A buffer whose item components are contiguous, and its ``(n, *shape)`` view."""
-    buf = np.empty(shape + (n,))
-    return buf, np.moveaxis(buf, -1, 0)
+def _component_major(item: tuple[int, ...], shape: tuple[int, ...]) -> np.ndarray:
+    """A new ``shape + item`` array whose item components are each contiguous (a view of an
+    ``item + shape`` buffer)."""
+    buf = np.empty(item + shape)
+    k, b = len(item), len(shape)
+    return np.moveaxis(buf, tuple(range(k, k + b)), tuple(range(b)))
 
 
 def run(kernel, *args):
@@ -341,24 +380,50 @@ def _evaluate(kernel, args, dims, n_in, guarded) -> int:
         if variant is None and (mode == "numba" or math.prod(batch) >= COMPILE_MIN):
             variant = _compiled_variant(kernel)
         if variant is not None:
-            if len(batch) == 1 and _flat_already(args, dims, batch[0]):
-                # the common case (the public functions pass flattened chunks): no reshaping
-                return _count(_call_compiled(kernel, variant, args, batch[0]), guarded)
-            n = math.prod(batch)
-            flat_ins = [_flat_c(a, batch, n, t) for a, t in zip(ins, dims, strict=False)]
-            if all(o.flags.c_contiguous and o.flags.writeable for o in outs):
-                flat_outs = [o.reshape((n,) + o.shape[o.ndim - t:])
-                             for o, t in zip(outs, dims[n_in:], strict=True)]
-                return _count(_call_compiled(kernel, variant, (*flat_ins, *flat_outs), n),
-                              guarded)
-            tmp = [np.empty((n,) + o.shape[o.ndim - t:])
-                   for o, t in zip(outs, dims[n_in:], strict=True)]
-            failed = _count(_call_compiled(kernel, variant, (*flat_ins, *tmp), n), guarded)
-            for o, f in zip(outs, tmp, strict=True):
-                o[...] = f.reshape(o.shape)
-            return failed
+            return _evaluate_compiled(kernel, variant, args, batch, dims, n_in, guarded)
     with np.errstate(**ERRSTATE):
         return _evaluate_numpy(kernel, ins, outs, batch, dims, n_in, guarded)
+
+
+def _evaluate_compiled(kernel, variant, args, batch, dims, n_in, guarded) -> int:
+    """The compiled path of :func:`_evaluate`: one call over the whole batch if every
+    argument is a C-contiguous, writeable array of its batch shape (a view as ``(n, *item)``),
+    else blocks of at most :data:`CHUNK` items, each argument copied only for its block."""
+    if len(batch) == 1 and _flat_already(args, dims, batch[0]):
+        # the common case (the public functions pass flattened chunks): no reshaping
+        return _count(_call_compiled(kernel, variant, args, batch[0]), guarded)
+    items = [a.shape[a.ndim - t:] for a, t in zip(args, dims, strict=True)]
+    if all(a.shape[:a.ndim - t] == batch and a.flags.c_contiguous and a.flags.writeable
+           for a, t in zip(args, dims, strict=True)):
+        n = math.prod(batch)
+        whole = [a.reshape((n,) + item) for a, item in zip(args, items, strict=True)]
+        return _count(_call_compiled(kernel, variant, whole, n), guarded)
+    ins, outs = args[:n_in], args[n_in:]
+    views = _broadcast(_separate(ins, outs), batch, dims)
+    for index, shape in blocks(batch, CHUNK):
+        failed = _compiled_block(kernel, variant, views, outs, items, index, math.prod(shape))
+        if guarded and failed:
+            return int(failed)
+    return 0
+
+
+def _compiled_block(kernel, variant, views, outs, items, index, m):
+    """The compiled loop on one block of the batch (a function of its own, so that the copies
+    of one block are freed before the next block's are made)."""
+    args = []
+    for v, item in zip(views, items, strict=False):
+        b = v[index]
+        if not (b.flags.c_contiguous and b.flags.writeable):
+            b = np.array(b, order="C")   # order "K" would keep a broadcast layout
+        args.append(b.reshape((m,) + item))
+    targets = [o[index] for o in outs]
+    for b, item in zip(targets, items[len(views):], strict=True):
+        args.append(b.reshape((m,) + item) if b.flags.c_contiguous else np.empty((m,) + item))
+    returned = _call_compiled(kernel, variant, args, m)
+    for b, f in zip(targets, args[len(views):], strict=True):
+        if not b.flags.c_contiguous:
+            b[...] = f.reshape(b.shape)
+    return returned
 
 
 def _evaluate_numpy(kernel, ins, outs, batch, dims, n_in, guarded) -> int:
@@ -376,26 +441,21 @@ def _evaluate_numpy(kernel, ins, outs, batch, dims, n_in, guarded) -> int:
         if any(np.may_share_memory(o, a) for o in outs for a in ins):
             ins = [np.array(a) for a in ins]
         return _count(kernel(*ins, *outs), guarded)
-    flat_ins = [flat(a, batch, n, t) for a, t in zip(ins, dims, strict=False)]
-    flat_outs = [o.reshape((n,) + o.shape[o.ndim - t:]) if o.flags.c_contiguous
-                 else np.empty((n,) + o.shape[o.ndim - t:])
-                 for o, t in zip(outs, dims[n_in:], strict=True)]
-    # Inputs are copied into component-major buffers; the outputs are written in place (a
-    # strided store of each contiguous result costs less than a transposing copy afterwards).
-    in_bufs = [_component_major(a.shape[1:], CHUNK) for a in flat_ins]
-    for start in range(0, n, CHUNK):
-        stop = min(start + CHUNK, n)
-        if stop - start != CHUNK:
-            in_bufs = [_component_major(a.shape[1:], stop - start) for a in flat_ins]
-        for a, (_, view) in zip(flat_ins, in_bufs, strict=True):
-            view[...] = a[start:stop]
-        failed = _count(kernel(*(v for _, v in in_bufs), *(o[start:stop] for o in flat_outs)),
-                        guarded)
+    # Each block's inputs are copied into component-major buffers (of one block, reused); the
+    # outputs are written in place, through their blocks (a strided store of each contiguous
+    # result costs less than a transposing copy afterwards, and a strided ``out`` needs no
+    # buffer of its size).
+    views = _broadcast(_separate(ins, outs), batch, dims)
+    items = [v.shape[len(batch):] for v in views]
+    buffers, buffered = None, None
+    for index, shape in blocks(batch, CHUNK):
+        if shape != buffered:
+            buffers, buffered = [_component_major(item, shape) for item in items], shape
+        for v, buf in zip(views, buffers, strict=True):
+            buf[...] = v[index]
+        failed = _count(kernel(*buffers, *(o[index] for o in outs)), guarded)
         if failed:
             return failed
-    for o, f in zip(outs, flat_outs, strict=True):
-        if not o.flags.c_contiguous:
-            o[...] = f.reshape(o.shape)
     return 0
 
 
@@ -420,7 +480,8 @@ def _run_loop(loop, ins, outs, batch, n, dims, n_in):
                 return loop(*ins, *outs)
         except (ArithmeticError, ValueError):
             return _RAISED
-    flat_ins = [flat(a, batch, n, t) for a, t in zip(ins, dims, strict=False)]
+    flat_ins = [np.reshape(v, (n,) + v.shape[len(batch):])     # at most SMALL items
+                for v in _broadcast(ins, batch, dims)]
     flat_outs = [np.empty((n,) + o.shape[o.ndim - t:])
                  for o, t in zip(outs, dims[n_in:], strict=True)]
     try:

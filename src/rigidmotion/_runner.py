@@ -97,14 +97,6 @@ def attempt(kernel, *args) -> int:
     return _backend.run_guarded(kernel, *args)
 
 
-def _flat_out(out: np.ndarray, trailing: int) -> np.ndarray:
-    """``out`` as ``(n, *item)``: a view, or a new buffer if ``out`` is strided."""
-    item = out.shape[out.ndim - trailing:]
-    if out.flags.c_contiguous:
-        return out.reshape((-1,) + item)
-    return np.empty((math.prod(out.shape[:out.ndim - trailing]),) + item)
-
-
 def chunked(func: str, inputs: dict, out, careful):
     """Run ``careful`` chunk by chunk over a batch; return ``out``.
 
@@ -120,25 +112,37 @@ def chunked(func: str, inputs: dict, out, careful):
         several outputs (all of the same batch shape).
     careful : callable
         ``careful(*inputs, *outputs)`` of one chunk (see the module docstring).
+
+    The chunks are the blocks of :func:`rigidmotion._backend.blocks`: an input broadcast
+    along some batch axes is copied one chunk at a time (never at the size of the batch), and
+    an output is written through views of its chunks, or, if it is strided, through a buffer
+    of one chunk.
     """
     pairs = out if isinstance(out[0], tuple) else (out,)
     first, t0 = pairs[0]
     batch = first.shape[:first.ndim - t0]
-    n = math.prod(batch)
-    flat_ins = [_backend.flat(a, batch, n, t) for a, t in inputs.values()]
-    flat_outs = [_flat_out(o, t) for o, t in pairs]
+    views = _backend._broadcast([a for a, _ in inputs.values()], batch,
+                                [t for _, t in inputs.values()])
+    items_in = [v.shape[len(batch):] for v in views]
+    items_out = [o.shape[o.ndim - t:] for o, t in pairs]
     problems: dict = {}
-    for start in range(0, n, CHUNK) if n else (0,):
-        part = slice(start, min(start + CHUNK, n))
-        found = careful(*(a[part] for a in flat_ins), *(o[part] for o in flat_outs))
+    for index, shape in _backend.blocks(batch, CHUNK):
+        m = math.prod(shape)
+        # a view, unless the chunk of a broadcast input is not one: then a copy of one chunk
+        chunk_ins = [v[index].reshape((m,) + item)
+                     for v, item in zip(views, items_in, strict=True)]
+        targets = [o[index] for o, _ in pairs]
+        chunk_outs = [b.reshape((m,) + item) if b.flags.c_contiguous else np.empty((m,) + item)
+                      for b, item in zip(targets, items_out, strict=True)]
+        found = careful(*chunk_ins, *chunk_outs)
         for problem, count in (found or {}).items():
             problems[problem] = problems.get(problem, 0) + count
+        for b, f in zip(targets, chunk_outs, strict=True):
+            if not b.flags.c_contiguous:
+                b[...] = f.reshape(b.shape)
     for problem, count in problems.items():
         if count:
             raise ValueError(f"{func}: " + problem.format(count=count))
-    for (o, _), f in zip(pairs, flat_outs, strict=True):
-        if not o.flags.c_contiguous:
-            o[...] = f.reshape(o.shape)
     return tuple(o for o, _ in pairs) if len(pairs) > 1 else first
 
 
