@@ -181,6 +181,9 @@ def first_call_lines(results: dict) -> list[str]:
         out.append(f"{r['mode']:<9s}{r['batch']:<10s}{r['n']:>6d}"
                    f"{fmt_time(r['cold']['total_s']):>10s}{fmt_time(r['warm']['total_s']):>10s}"
                    f"  {'yes' if imported else 'no'}")
+    if data.get("import_numba_s") is not None:
+        out.append(f"for comparison, import numba alone after numpy: "
+                   f"{fmt_time(data['import_numba_s'])} (median of {data['warm_repeats']})")
     return out
 
 

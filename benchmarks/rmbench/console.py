@@ -108,7 +108,8 @@ def print_first_call(first_call):
     print()
     print("== first call: import rigidmotion + one call of each of the six functions, fresh "
           "process ==")
-    print(f"   COMPILE_MIN = {first_call['compile_min']}, PARALLEL = {first_call['parallel']}")
+    print(f"   COMPILE_MIN = {first_call['compile_min']}, PARALLEL = {first_call['parallel']}; "
+          f"import numba alone (after numpy): {fmt_time(first_call['import_numba_s'] or 0)}")
     for r in first_call["rows"]:
         print(f"  {r['mode']:<8s} {r['batch']:<9s} N={r['n']:<6d} cold "
               f"{fmt_time(r['cold']['total_s']):>9s}  warm {fmt_time(r['warm']['total_s']):>9s}"

@@ -6,9 +6,10 @@ functions on a batch of ``n`` items. The settings compared:
 
 * the default mode (``RIGIDMOTION_BACKEND`` unset: numba when it is installed) against the
   numpy path (``RIGIDMOTION_BACKEND=numpy``);
-* a small batch (one item), which should never import numba, and a batch large enough to take
-  the compiled path (at least ``_backend.COMPILE_MIN`` and ``_backend.PARALLEL`` items, so the
-  parallel loops are compiled or loaded too when numba has several threads);
+* a small batch (one item) and, where ``_backend.COMPILE_MIN`` exists, the largest batch
+  below it, which should never import numba; and a batch large enough to take the compiled
+  path (at least ``COMPILE_MIN`` and ``_backend.PARALLEL`` items, so that the parallel loops
+  are compiled or loaded too when numba has several threads);
 * numba's cache cold (an empty ``NUMBA_CACHE_DIR``: everything the calls use is compiled) and
   warm (the cache that a first process wrote; the median of a few processes).
 
@@ -54,6 +55,15 @@ print(json.dumps({{"import_s": t1 - t0, "calls_s": t2 - t1, "total_s": t2 - t0,
 """
 
 
+_IMPORT_NUMBA = """
+import json, time
+import numpy
+t0 = time.perf_counter()
+import numba
+print(json.dumps({"import_s": time.perf_counter() - t0}))
+"""
+
+
 def _backend_constants():
     from rigidmotion import _backend
 
@@ -61,9 +71,9 @@ def _backend_constants():
             _backend.available())
 
 
-def _run(n, env):
-    out = subprocess.run([sys.executable, "-c", _SCRIPT.format(n=n)], capture_output=True,
-                         text=True, check=True, env=env, timeout=600)
+def _run(n, env, script=None):
+    out = subprocess.run([sys.executable, "-c", script or _SCRIPT.format(n=n)],
+                         capture_output=True, text=True, check=True, env=env, timeout=600)
     return json.loads(out.stdout)
 
 
@@ -72,8 +82,10 @@ def run_first_calls(log, warm_repeats=3):
     compile_min, parallel, available = _backend_constants()
     large = max(8192, compile_min or 0, parallel or 0)
     sizes = {"small": 1, "compiled": large}
-    log(f"first calls in fresh processes: batches of {sizes['small']} and {large} items, "
-        f"default mode and numpy path, numba cache cold and warm")
+    if compile_min and compile_min > 2:  # the largest batch that should stay on numpy
+        sizes = {"small": 1, "below": compile_min - 1, "compiled": large}
+    log(f"first calls in fresh processes: batches of {', '.join(map(str, sizes.values()))} "
+        "items, default mode and numpy path, numba cache cold and warm")
     base = {k: v for k, v in os.environ.items()
             if k not in ("PYTHONDONTWRITEBYTECODE", "RIGIDMOTION_BACKEND", "NUMBA_CACHE_DIR")}
     rows = []
@@ -100,6 +112,10 @@ def run_first_calls(log, warm_repeats=3):
                 log(f"  {mode:<8s} {size:<8s} N={n:<6d} cold {cold['total_s']:.2f} s, "
                     f"warm {row['warm']['total_s']:.3f} s, numba imported: "
                     f"{row['warm_numba_imported']}")
+        import_numba = None
+        if "numba" in available:  # what importing numba alone costs, for comparison
+            import_numba = statistics.median(_run(0, base, _IMPORT_NUMBA)["import_s"]
+                                             for _ in range(warm_repeats))
     return {
         "what": "import rigidmotion plus the first call of each of the six tasks' functions, "
                 "in a fresh process after import numpy; 'cold': empty NUMBA_CACHE_DIR, "
@@ -109,11 +125,13 @@ def run_first_calls(log, warm_repeats=3):
         "numba_installed": "numba" in available,
         "numba_num_threads_env": os.environ.get("NUMBA_NUM_THREADS"),
         "warm_repeats": warm_repeats,
+        "import_numba_s": import_numba,
         "rows": rows,
     }
 
 
 def find(first_call, mode, batch):
-    """The row of ``mode`` ("default" or "numpy") and ``batch`` ("small" or "compiled")."""
+    """The row of ``mode`` ("default" or "numpy") and ``batch`` ("small", "below" (the
+    threshold ``COMPILE_MIN``) or "compiled"), or None."""
     return next((r for r in first_call["rows"] if r["mode"] == mode and r["batch"] == batch),
                 None)

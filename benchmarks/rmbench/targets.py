@@ -178,20 +178,25 @@ def import_target(imports, path):
 
 
 def first_call_targets(first_call, path):
-    """Warm cache: the default mode within FIRST_CALL_BUDGET_S of the numpy path, for a
-    small batch and a compiled-size one; a small batch never imports numba."""
+    """Warm cache: the default mode within FIRST_CALL_BUDGET_S of the numpy path, for every
+    batch measured; a small batch (one item, and the largest below ``COMPILE_MIN``) never
+    imports numba; the cold cache's extra cost as information."""
     from rmbench.firstcall import find
 
-    out = []
-    small = find(first_call, "default", "small")
-    if small is None:  # numba not installed: the default mode is the numpy path
+    if find(first_call, "default", "small") is None:  # numba not installed
         return [_row(path, "first call", None, "default mode (numba not installed)",
                      None, None)]
-    imported = int(small["cold"]["numba_imported"]) + int(small["warm_numba_imported"])
-    out.append(_row(path, "first call", small["n"], "a small batch never imports numba",
-                    imported, imported == 0))
-    for batch in ("small", "compiled"):
+    out = []
+    for batch in ("small", "below"):
+        row = find(first_call, "default", batch)
+        if row is not None:
+            imported = int(row["cold"]["numba_imported"]) + int(row["warm_numba_imported"])
+            out.append(_row(path, "first call", row["n"],
+                            "a small batch never imports numba", imported, imported == 0))
+    for batch in ("small", "below", "compiled"):
         ours, base = find(first_call, "default", batch), find(first_call, "numpy", batch)
+        if ours is None or base is None:
+            continue
         extra = ours["warm"]["total_s"] - base["warm"]["total_s"]
         out.append(_row(path, "first call", ours["n"],
                         f"warm cache: within {FIRST_CALL_BUDGET_S:g} s of the numpy path",
