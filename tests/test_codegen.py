@@ -158,8 +158,9 @@ def test_a_flipped_sign_in_a_committed_file_fails_its_notebook(tmp_path, monkeyp
     shutil.copytree(ROOT / "src/rigidmotion/_generated", tmp_path / "gen")
     target = tmp_path / "gen" / "vectors.py"
     text = target.read_text()
-    assert "= -u_2" in text
-    target.write_text(text.replace("= -u_2", "= u_2", 1))
+    negated = "numpy.negative(u_2, out=out_S[..., 0, 1])"   # S[0, 1] = -u_2
+    assert negated in text
+    target.write_text(text.replace(negated, "out_S[..., 0, 1] = u_2", 1))
     monkeypatch.setenv("RIGIDMOTION_GENERATED_DIR", str(tmp_path / "gen"))
     monkeypatch.delenv("RIGIDMOTION_EXPORT", raising=False)
     nb = nbformat.read(ROOT / "book/vectors.ipynb", as_version=4)
@@ -344,10 +345,14 @@ def test_a_public_function_runs_the_code_installed_into_its_generated_module(tmp
 
     u = np.array([[1.0, 2.0, 3.0]] * 3)
     before = rm.skew(u)
+    # S[0, 1] = -u_2, as each variant writes it, and with the sign flipped
+    flips = {"rigidmotion._generated._loops.vectors": ("= -u_2", "= u_2"),
+             "rigidmotion._generated.vectors": ("numpy.negative(u_2, out=out_S[..., 0, 1])",
+                                                "out_S[..., 0, 1] = u_2")}
     files = [("rigidmotion._generated._loops.vectors", GENERATED / "_loops" / "vectors.py"),
              ("rigidmotion._generated.vectors", GENERATED / "vectors.py")]
-    flipped = [(name, path.read_text().replace("= -u_2", "= u_2", 1)) for name, path in files]
-    assert all("= -u_2" in path.read_text() for _, path in files)
+    assert all(flips[name][0] in path.read_text() for name, path in files)
+    flipped = [(name, path.read_text().replace(*flips[name], 1)) for name, path in files]
     try:
         # under another file name: a mutant must not enter numba's cache of the real file
         for name, source in flipped:

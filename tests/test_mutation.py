@@ -141,9 +141,28 @@ def _is_constant(value) -> bool:
     return isinstance(value, ast.Constant)
 
 
+def _ufunc_store(node):
+    """``(the call without out=, the out target)`` of a statement ``numpy.f(..., out=x)``.
+
+    The numpy emitter writes an output component that is a sum, a difference, a product or
+    a negation by its last ufunc straight into the output; such a statement is an
+    assignment too, and is mutated like one.
+    """
+    if not (isinstance(node, ast.Expr) and isinstance(node.value, ast.Call)):
+        return None
+    call = node.value
+    outs = [k for k in call.keywords if k.arg == "out"]
+    if len(outs) != 1:
+        return None
+    bare = ast.Call(func=call.func, args=call.args,
+                    keywords=[k for k in call.keywords if k.arg != "out"])
+    return bare, outs[0].value
+
+
 def _mutants(source):
     """(line number, mutated source, its boolean form) for every non-constant assignment in
-    the kernels, found by parsing (an assignment may span several formatted lines).
+    the kernels (an ``out=`` store of a ufunc included; it has no boolean form), found by
+    parsing (an assignment may span several formatted lines).
 
     The value is negated; where it is a boolean (a branch condition), numpy refuses ``-`` and
     the boolean form, which negates the condition instead, is the mutant. ``_valid`` and
@@ -157,6 +176,14 @@ def _mutants(source):
         if not isinstance(func, ast.FunctionDef):
             continue
         for node in ast.walk(func):
+            store = _ufunc_store(node)
+            if store is not None:   # numpy.add(a, b, out=target): the value a + b negated
+                call, target = store
+                begin = starts[node.lineno - 1] + node.col_offset
+                end = starts[node.end_lineno - 1] + node.end_col_offset
+                negated = f"numpy.negative({ast.unparse(call)}, out={ast.unparse(target)})"
+                yield (node.lineno, f"{source[:begin]}{negated}{source[end:]}", None)
+                continue
             if not (isinstance(node, ast.Assign) and len(node.targets) == 1):
                 continue
             name = _assigned_name(node.targets[0])
@@ -233,6 +260,8 @@ def test_every_flipped_sign_is_caught(stem, monkeypatch):
         try:
             outputs = _kernel_outputs(mutant, reference)
         except TypeError:  # "-" of a boolean array: negate the condition instead
+            if inverted is None:
+                raise
             mutant = _load(inverted, f"mutant_{stem}_{line}")
             outputs = _kernel_outputs(mutant, reference)
         if _same(outputs, baseline):

@@ -46,15 +46,15 @@ def rotation_matrix_from_axis_angle(e, phi, out_R):
     x7 = e_2 * x4
     x8 = e_0 * x2
     # outputs
-    out_R[..., 0, 0] = e_0**2 * x1 + x0
-    out_R[..., 0, 1] = -x3 + x5
-    out_R[..., 0, 2] = x6 + x7
-    out_R[..., 1, 0] = x3 + x5
-    out_R[..., 1, 1] = e_1**2 * x1 + x0
-    out_R[..., 1, 2] = e_1 * e_2 * x1 - x8
-    out_R[..., 2, 0] = -x6 + x7
-    out_R[..., 2, 1] = e_1 * e_2 * x1 + x8
-    out_R[..., 2, 2] = e_2**2 * x1 + x0
+    numpy.add(x0, e_0**2 * x1, out=out_R[..., 0, 0])
+    numpy.subtract(x5, x3, out=out_R[..., 0, 1])
+    numpy.add(x6, x7, out=out_R[..., 0, 2])
+    numpy.add(x3, x5, out=out_R[..., 1, 0])
+    numpy.add(x0, e_1**2 * x1, out=out_R[..., 1, 1])
+    numpy.add(-x8, e_1 * e_2 * x1, out=out_R[..., 1, 2])
+    numpy.subtract(x7, x6, out=out_R[..., 2, 0])
+    numpy.add(x8, e_1 * e_2 * x1, out=out_R[..., 2, 1])
+    numpy.add(x0, e_2**2 * x1, out=out_R[..., 2, 2])
     return out_R
 
 
@@ -90,15 +90,15 @@ def dcm_from_axis_angle(e, phi, out_C):
     x7 = e_2 * x4
     x8 = e_0 * x2
     # outputs
-    out_C[..., 0, 0] = e_0**2 * x1 + x0
-    out_C[..., 0, 1] = x3 + x5
-    out_C[..., 0, 2] = -x6 + x7
-    out_C[..., 1, 0] = -x3 + x5
-    out_C[..., 1, 1] = e_1**2 * x1 + x0
-    out_C[..., 1, 2] = e_1 * e_2 * x1 + x8
-    out_C[..., 2, 0] = x6 + x7
-    out_C[..., 2, 1] = e_1 * e_2 * x1 - x8
-    out_C[..., 2, 2] = e_2**2 * x1 + x0
+    numpy.add(x0, e_0**2 * x1, out=out_C[..., 0, 0])
+    numpy.add(x3, x5, out=out_C[..., 0, 1])
+    numpy.subtract(x7, x6, out=out_C[..., 0, 2])
+    numpy.subtract(x5, x3, out=out_C[..., 1, 0])
+    numpy.add(x0, e_1**2 * x1, out=out_C[..., 1, 1])
+    numpy.add(x8, e_1 * e_2 * x1, out=out_C[..., 1, 2])
+    numpy.add(x6, x7, out=out_C[..., 2, 0])
+    numpy.add(-x8, e_1 * e_2 * x1, out=out_C[..., 2, 1])
+    numpy.add(x0, e_2**2 * x1, out=out_C[..., 2, 2])
     return out_C
 
 
@@ -145,19 +145,19 @@ def axis_angle_terms(C, out_sin_axis, out_cos_angle, out_sym):
     x12 = (1 / 2) * C_20 + x2
     x13 = x0 + x1
     # outputs
-    out_sin_axis[..., 0] = x0 - x1
-    out_sin_axis[..., 1] = (1 / 2) * C_20 - x2
-    out_sin_axis[..., 2] = x3 - x4
-    out_cos_angle[...] = x5 + x8
-    out_sym[..., 0, 0] = x10 + x9 + 1 / 2
+    numpy.subtract(x0, x1, out=out_sin_axis[..., 0])
+    numpy.subtract((1 / 2) * C_20, x2, out=out_sin_axis[..., 1])
+    numpy.subtract(x3, x4, out=out_sin_axis[..., 2])
+    numpy.add(x5, x8, out=out_cos_angle[...])
+    numpy.add(x10 + 1 / 2, x9, out=out_sym[..., 0, 0])
     out_sym[..., 0, 1] = x11
     out_sym[..., 0, 2] = x12
     out_sym[..., 1, 0] = x11
-    out_sym[..., 1, 1] = -x8 - x9
+    numpy.subtract(-x8, x9, out=out_sym[..., 1, 1])
     out_sym[..., 1, 2] = x13
     out_sym[..., 2, 0] = x12
     out_sym[..., 2, 1] = x13
-    out_sym[..., 2, 2] = -x10 - x5 + 1 / 2
+    numpy.subtract(1 / 2 - x10, x5, out=out_sym[..., 2, 2])
     return out_sin_axis, out_cos_angle, out_sym
 
 
@@ -187,8 +187,10 @@ def rotation_matrix_from_rotvec(r, out_R):
     # guard
     with numpy.errstate(over="ignore", invalid="ignore"):
         theta_sq = r_0**2 + r_1**2 + r_2**2
-        _valid = numpy.less_equal(theta_sq, 1.0e290)
-    _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
+        _failed = 0
+        if not (numpy.size(theta_sq) == 0 or numpy.max(theta_sq) <= 1.00000000000000e290):
+            _valid = numpy.less_equal(theta_sq, 1.0e290)
+            _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
     # steps and common subexpressions
@@ -216,15 +218,15 @@ def rotation_matrix_from_rotvec(r, out_R):
     x12 = sigma_1 * x9
     x14 = sigma_0 * x9
     # outputs
-    out_R[..., 0, 0] = x6 * (-x3 - x4) + 1
-    out_R[..., 0, 1] = -x10 + x8
-    out_R[..., 0, 2] = x11 + x12
-    out_R[..., 1, 0] = x10 + x8
-    out_R[..., 1, 1] = x6 * (-x13 - x4) + 1
-    out_R[..., 1, 2] = 8 * sigma_1 * sigma_2 * x5 - x14
-    out_R[..., 2, 0] = x11 - x12
-    out_R[..., 2, 1] = sigma_1 * sigma_2 * x6 + x14
-    out_R[..., 2, 2] = x6 * (-x13 - x3) + 1
+    numpy.add(1, x6 * (-x3 - x4), out=out_R[..., 0, 0])
+    numpy.subtract(x8, x10, out=out_R[..., 0, 1])
+    numpy.add(x11, x12, out=out_R[..., 0, 2])
+    numpy.add(x10, x8, out=out_R[..., 1, 0])
+    numpy.add(1, x6 * (-x13 - x4), out=out_R[..., 1, 1])
+    numpy.add(-x14, 8 * sigma_1 * sigma_2 * x5, out=out_R[..., 1, 2])
+    numpy.subtract(x11, x12, out=out_R[..., 2, 0])
+    numpy.add(x14, sigma_1 * sigma_2 * x6, out=out_R[..., 2, 1])
+    numpy.add(1, x6 * (-x13 - x3), out=out_R[..., 2, 2])
     return 0
 
 

@@ -10,6 +10,8 @@ Each kernel's ``loop`` is its twin in ``rigidmotion._generated._loops.dcm``. The
 functions that call these kernels live in the modules of :mod:`rigidmotion`.
 """
 
+import numpy
+
 from rigidmotion._generated._loops import dcm as _loops
 
 __all__ = ["dcm_constraints", "dcm_det"]
@@ -32,12 +34,12 @@ def dcm_constraints(C, out_r):
     C_21 = C[..., 2, 1]
     C_22 = C[..., 2, 2]
     # outputs
-    out_r[..., 0] = C_00**2 + C_01**2 + C_02**2 - 1
-    out_r[..., 1] = C_10**2 + C_11**2 + C_12**2 - 1
-    out_r[..., 2] = C_20**2 + C_21**2 + C_22**2 - 1
-    out_r[..., 3] = C_00 * C_10 + C_01 * C_11 + C_02 * C_12
-    out_r[..., 4] = C_00 * C_20 + C_01 * C_21 + C_02 * C_22
-    out_r[..., 5] = C_10 * C_20 + C_11 * C_21 + C_12 * C_22
+    numpy.add(C_00**2 + C_01**2 - 1, C_02**2, out=out_r[..., 0])
+    numpy.add(C_10**2 + C_11**2 - 1, C_12**2, out=out_r[..., 1])
+    numpy.add(C_20**2 + C_21**2 - 1, C_22**2, out=out_r[..., 2])
+    numpy.add(C_00 * C_10 + C_01 * C_11, C_02 * C_12, out=out_r[..., 3])
+    numpy.add(C_00 * C_20 + C_01 * C_21, C_02 * C_22, out=out_r[..., 4])
+    numpy.add(C_10 * C_20 + C_11 * C_21, C_12 * C_22, out=out_r[..., 5])
     return out_r
 
 
@@ -63,10 +65,10 @@ def dcm_det(C, out_d):
     C_21 = C[..., 2, 1]
     C_22 = C[..., 2, 2]
     # outputs
-    out_d[...] = (
-        C_20 * (C_01 * C_12 - C_02 * C_11)
-        + C_21 * (-C_00 * C_12 + C_02 * C_10)
-        + C_22 * (C_00 * C_11 - C_01 * C_10)
+    numpy.add(
+        C_20 * (C_01 * C_12 - C_02 * C_11) + C_21 * (-C_00 * C_12 + C_02 * C_10),
+        C_22 * (C_00 * C_11 - C_01 * C_10),
+        out=out_d[...],
     )
     return out_d
 

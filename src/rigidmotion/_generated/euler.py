@@ -65,7 +65,7 @@ def dcm_x(angle, out_C):
     out_C[..., 1, 1] = x0
     out_C[..., 1, 2] = x1
     out_C[..., 2, 0] = 0
-    out_C[..., 2, 1] = -x1
+    numpy.negative(x1, out=out_C[..., 2, 1])
     out_C[..., 2, 2] = x0
     return out_C
 
@@ -89,7 +89,7 @@ def dcm_y(angle, out_C):
     # outputs
     out_C[..., 0, 0] = x0
     out_C[..., 0, 1] = 0
-    out_C[..., 0, 2] = -x1
+    numpy.negative(x1, out=out_C[..., 0, 2])
     out_C[..., 1, 0] = 0
     out_C[..., 1, 1] = 1
     out_C[..., 1, 2] = 0
@@ -119,7 +119,7 @@ def dcm_z(angle, out_C):
     out_C[..., 0, 0] = x0
     out_C[..., 0, 1] = x1
     out_C[..., 0, 2] = 0
-    out_C[..., 1, 0] = -x1
+    numpy.negative(x1, out=out_C[..., 1, 0])
     out_C[..., 1, 1] = x0
     out_C[..., 1, 2] = 0
     out_C[..., 2, 0] = 0
@@ -154,14 +154,14 @@ def dcm_from_euler_zxz(angles, out_C):
     x7 = x0 * x4
     x8 = numpy.sin(angles_1)
     # outputs
-    out_C[..., 0, 0] = x0 * x1 - x2 * x5
-    out_C[..., 0, 1] = x2 * x7 + x6
-    out_C[..., 0, 2] = x4 * x8
-    out_C[..., 1, 0] = -x2 * x6 - x7
-    out_C[..., 1, 1] = x0 * x1 * x2 - x5
-    out_C[..., 1, 2] = x1 * x8
-    out_C[..., 2, 0] = x3 * x8
-    out_C[..., 2, 1] = -x0 * x8
+    numpy.subtract(x0 * x1, x2 * x5, out=out_C[..., 0, 0])
+    numpy.add(x6, x2 * x7, out=out_C[..., 0, 1])
+    numpy.multiply(x4, x8, out=out_C[..., 0, 2])
+    numpy.subtract(-x7, x2 * x6, out=out_C[..., 1, 0])
+    numpy.add(-x5, x0 * x1 * x2, out=out_C[..., 1, 1])
+    numpy.multiply(x1, x8, out=out_C[..., 1, 2])
+    numpy.multiply(x3, x8, out=out_C[..., 2, 0])
+    numpy.multiply(-1, x0 * x8, out=out_C[..., 2, 1])
     out_C[..., 2, 2] = x2
     return out_C
 
@@ -197,14 +197,14 @@ def dcm_from_euler_xyx(angles, out_C):
     x8 = x3 * x4
     # outputs
     out_C[..., 0, 0] = x0
-    out_C[..., 0, 1] = x1 * x2
-    out_C[..., 0, 2] = -x2 * x3
-    out_C[..., 1, 0] = x2 * x4
-    out_C[..., 1, 1] = -x0 * x6 + x3 * x5
-    out_C[..., 1, 2] = x0 * x8 + x7
-    out_C[..., 2, 0] = x2 * x5
-    out_C[..., 2, 1] = -x0 * x7 - x8
-    out_C[..., 2, 2] = x0 * x3 * x5 - x6
+    numpy.multiply(x1, x2, out=out_C[..., 0, 1])
+    numpy.multiply(-1, x2 * x3, out=out_C[..., 0, 2])
+    numpy.multiply(x2, x4, out=out_C[..., 1, 0])
+    numpy.subtract(x3 * x5, x0 * x6, out=out_C[..., 1, 1])
+    numpy.add(x7, x0 * x8, out=out_C[..., 1, 2])
+    numpy.multiply(x2, x5, out=out_C[..., 2, 0])
+    numpy.subtract(-x8, x0 * x7, out=out_C[..., 2, 1])
+    numpy.add(-x6, x0 * x3 * x5, out=out_C[..., 2, 2])
     return out_C
 
 
@@ -238,15 +238,15 @@ def dcm_from_euler_yzy(angles, out_C):
     x7 = x1 * x3
     x8 = x0 * x5
     # outputs
-    out_C[..., 0, 0] = -x2 + x3 * x4 * x5
-    out_C[..., 0, 1] = x5 * x6
-    out_C[..., 0, 2] = -x4 * x8 - x7
-    out_C[..., 1, 0] = -x3 * x6
+    numpy.add(-x2, x3 * x4 * x5, out=out_C[..., 0, 0])
+    numpy.multiply(x5, x6, out=out_C[..., 0, 1])
+    numpy.subtract(-x7, x4 * x8, out=out_C[..., 0, 2])
+    numpy.multiply(-1, x3 * x6, out=out_C[..., 1, 0])
     out_C[..., 1, 1] = x4
-    out_C[..., 1, 2] = x0 * x6
-    out_C[..., 2, 0] = x4 * x7 + x8
-    out_C[..., 2, 1] = x1 * x6
-    out_C[..., 2, 2] = -x2 * x4 + x3 * x5
+    numpy.multiply(x0, x6, out=out_C[..., 1, 2])
+    numpy.add(x8, x4 * x7, out=out_C[..., 2, 0])
+    numpy.multiply(x1, x6, out=out_C[..., 2, 1])
+    numpy.subtract(x3 * x5, x2 * x4, out=out_C[..., 2, 2])
     return out_C
 
 
@@ -280,14 +280,14 @@ def dcm_from_euler_zyz(angles, out_C):
     x7 = x0 * x5
     x8 = numpy.sin(angles_1)
     # outputs
-    out_C[..., 0, 0] = -x2 + x3 * x4 * x5
-    out_C[..., 0, 1] = x4 * x7 + x6
-    out_C[..., 0, 2] = -x5 * x8
-    out_C[..., 1, 0] = -x4 * x6 - x7
-    out_C[..., 1, 1] = -x2 * x4 + x3 * x5
-    out_C[..., 1, 2] = x1 * x8
-    out_C[..., 2, 0] = x3 * x8
-    out_C[..., 2, 1] = x0 * x8
+    numpy.add(-x2, x3 * x4 * x5, out=out_C[..., 0, 0])
+    numpy.add(x6, x4 * x7, out=out_C[..., 0, 1])
+    numpy.multiply(-1, x5 * x8, out=out_C[..., 0, 2])
+    numpy.subtract(-x7, x4 * x6, out=out_C[..., 1, 0])
+    numpy.subtract(x3 * x5, x2 * x4, out=out_C[..., 1, 1])
+    numpy.multiply(x1, x8, out=out_C[..., 1, 2])
+    numpy.multiply(x3, x8, out=out_C[..., 2, 0])
+    numpy.multiply(x0, x8, out=out_C[..., 2, 1])
     out_C[..., 2, 2] = x4
     return out_C
 
@@ -323,14 +323,14 @@ def dcm_from_euler_xzx(angles, out_C):
     x8 = x3 * x4
     # outputs
     out_C[..., 0, 0] = x0
-    out_C[..., 0, 1] = x1 * x2
-    out_C[..., 0, 2] = x1 * x3
-    out_C[..., 1, 0] = -x1 * x4
-    out_C[..., 1, 1] = x0 * x2 * x4 - x6
-    out_C[..., 1, 2] = x0 * x8 + x7
-    out_C[..., 2, 0] = x1 * x5
-    out_C[..., 2, 1] = -x0 * x7 - x8
-    out_C[..., 2, 2] = -x0 * x6 + x2 * x4
+    numpy.multiply(x1, x2, out=out_C[..., 0, 1])
+    numpy.multiply(x1, x3, out=out_C[..., 0, 2])
+    numpy.multiply(-1, x1 * x4, out=out_C[..., 1, 0])
+    numpy.add(-x6, x0 * x2 * x4, out=out_C[..., 1, 1])
+    numpy.add(x7, x0 * x8, out=out_C[..., 1, 2])
+    numpy.multiply(x1, x5, out=out_C[..., 2, 0])
+    numpy.subtract(-x8, x0 * x7, out=out_C[..., 2, 1])
+    numpy.subtract(x2 * x4, x0 * x6, out=out_C[..., 2, 2])
     return out_C
 
 
@@ -364,15 +364,15 @@ def dcm_from_euler_yxy(angles, out_C):
     x7 = x1 * x3
     x8 = x0 * x4
     # outputs
-    out_C[..., 0, 0] = x0 * x1 - x2 * x5
-    out_C[..., 0, 1] = x4 * x6
-    out_C[..., 0, 2] = -x2 * x8 - x7
-    out_C[..., 1, 0] = x3 * x6
+    numpy.subtract(x0 * x1, x2 * x5, out=out_C[..., 0, 0])
+    numpy.multiply(x4, x6, out=out_C[..., 0, 1])
+    numpy.subtract(-x7, x2 * x8, out=out_C[..., 0, 2])
+    numpy.multiply(x3, x6, out=out_C[..., 1, 0])
     out_C[..., 1, 1] = x2
-    out_C[..., 1, 2] = x0 * x6
-    out_C[..., 2, 0] = x2 * x7 + x8
-    out_C[..., 2, 1] = -x1 * x6
-    out_C[..., 2, 2] = x0 * x1 * x2 - x5
+    numpy.multiply(x0, x6, out=out_C[..., 1, 2])
+    numpy.add(x8, x2 * x7, out=out_C[..., 2, 0])
+    numpy.multiply(-1, x1 * x6, out=out_C[..., 2, 1])
+    numpy.add(-x5, x0 * x1 * x2, out=out_C[..., 2, 2])
     return out_C
 
 
@@ -406,15 +406,15 @@ def dcm_from_euler_xyz(angles, out_C):
     x7 = x1 * x6
     x8 = x2 * x6
     # outputs
-    out_C[..., 0, 0] = x0 * x1
-    out_C[..., 0, 1] = x4 + x5 * x7
-    out_C[..., 0, 2] = -x1 * x3 * x5 + x8
-    out_C[..., 1, 0] = -x0 * x2
-    out_C[..., 1, 1] = x1 * x3 - x5 * x8
-    out_C[..., 1, 2] = x4 * x5 + x7
+    numpy.multiply(x0, x1, out=out_C[..., 0, 0])
+    numpy.add(x4, x5 * x7, out=out_C[..., 0, 1])
+    numpy.subtract(x8, x1 * x3 * x5, out=out_C[..., 0, 2])
+    numpy.multiply(-1, x0 * x2, out=out_C[..., 1, 0])
+    numpy.subtract(x1 * x3, x5 * x8, out=out_C[..., 1, 1])
+    numpy.add(x7, x4 * x5, out=out_C[..., 1, 2])
     out_C[..., 2, 0] = x5
-    out_C[..., 2, 1] = -x0 * x6
-    out_C[..., 2, 2] = x0 * x3
+    numpy.multiply(-1, x0 * x6, out=out_C[..., 2, 1])
+    numpy.multiply(x0, x3, out=out_C[..., 2, 2])
     return out_C
 
 
@@ -448,15 +448,15 @@ def dcm_from_euler_yzx(angles, out_C):
     x7 = x0 * x4
     x8 = x3 * x6
     # outputs
-    out_C[..., 0, 0] = x0 * x1
+    numpy.multiply(x0, x1, out=out_C[..., 0, 0])
     out_C[..., 0, 1] = x2
-    out_C[..., 0, 2] = -x1 * x3
-    out_C[..., 1, 0] = -x0 * x2 * x6 + x5
-    out_C[..., 1, 1] = x1 * x6
-    out_C[..., 1, 2] = x2 * x8 + x7
-    out_C[..., 2, 0] = x2 * x7 + x8
-    out_C[..., 2, 1] = -x1 * x4
-    out_C[..., 2, 2] = x0 * x6 - x2 * x5
+    numpy.multiply(-1, x1 * x3, out=out_C[..., 0, 2])
+    numpy.subtract(x5, x0 * x2 * x6, out=out_C[..., 1, 0])
+    numpy.multiply(x1, x6, out=out_C[..., 1, 1])
+    numpy.add(x7, x2 * x8, out=out_C[..., 1, 2])
+    numpy.add(x8, x2 * x7, out=out_C[..., 2, 0])
+    numpy.multiply(-1, x1 * x4, out=out_C[..., 2, 1])
+    numpy.subtract(x0 * x6, x2 * x5, out=out_C[..., 2, 2])
     return out_C
 
 
@@ -490,15 +490,15 @@ def dcm_from_euler_zxy(angles, out_C):
     x7 = x0 * x4
     x8 = numpy.cos(angles_1)
     # outputs
-    out_C[..., 0, 0] = x0 * x1 - x2 * x5
-    out_C[..., 0, 1] = x2 * x7 + x6
-    out_C[..., 0, 2] = -x4 * x8
-    out_C[..., 1, 0] = -x3 * x8
-    out_C[..., 1, 1] = x0 * x8
+    numpy.subtract(x0 * x1, x2 * x5, out=out_C[..., 0, 0])
+    numpy.add(x6, x2 * x7, out=out_C[..., 0, 1])
+    numpy.multiply(-1, x4 * x8, out=out_C[..., 0, 2])
+    numpy.multiply(-1, x3 * x8, out=out_C[..., 1, 0])
+    numpy.multiply(x0, x8, out=out_C[..., 1, 1])
     out_C[..., 1, 2] = x2
-    out_C[..., 2, 0] = x2 * x6 + x7
-    out_C[..., 2, 1] = -x0 * x1 * x2 + x5
-    out_C[..., 2, 2] = x1 * x8
+    numpy.add(x7, x2 * x6, out=out_C[..., 2, 0])
+    numpy.subtract(x5, x0 * x1 * x2, out=out_C[..., 2, 1])
+    numpy.multiply(x1, x8, out=out_C[..., 2, 2])
     return out_C
 
 
@@ -532,15 +532,15 @@ def dcm_from_euler_xzy(angles, out_C):
     x7 = x1 * x6
     x8 = x1 * x2
     # outputs
-    out_C[..., 0, 0] = x0 * x1
-    out_C[..., 0, 1] = x4 + x5 * x7
-    out_C[..., 0, 2] = -x3 * x6 + x5 * x8
-    out_C[..., 1, 0] = -x5
-    out_C[..., 1, 1] = x0 * x6
-    out_C[..., 1, 2] = x0 * x2
-    out_C[..., 2, 0] = x0 * x3
-    out_C[..., 2, 1] = x3 * x5 * x6 - x8
-    out_C[..., 2, 2] = x4 * x5 + x7
+    numpy.multiply(x0, x1, out=out_C[..., 0, 0])
+    numpy.add(x4, x5 * x7, out=out_C[..., 0, 1])
+    numpy.subtract(x5 * x8, x3 * x6, out=out_C[..., 0, 2])
+    numpy.negative(x5, out=out_C[..., 1, 0])
+    numpy.multiply(x0, x6, out=out_C[..., 1, 1])
+    numpy.multiply(x0, x2, out=out_C[..., 1, 2])
+    numpy.multiply(x0, x3, out=out_C[..., 2, 0])
+    numpy.add(-x8, x3 * x5 * x6, out=out_C[..., 2, 1])
+    numpy.add(x7, x4 * x5, out=out_C[..., 2, 2])
     return out_C
 
 
@@ -574,15 +574,15 @@ def dcm_from_euler_zyx(angles, out_C):
     x7 = x0 * x4
     x8 = x2 * x6
     # outputs
-    out_C[..., 0, 0] = x0 * x1
-    out_C[..., 0, 1] = x1 * x2
-    out_C[..., 0, 2] = -x3
-    out_C[..., 1, 0] = x0 * x3 * x6 - x5
-    out_C[..., 1, 1] = x3 * x8 + x7
-    out_C[..., 1, 2] = x1 * x6
-    out_C[..., 2, 0] = x3 * x7 + x8
-    out_C[..., 2, 1] = -x0 * x6 + x3 * x5
-    out_C[..., 2, 2] = x1 * x4
+    numpy.multiply(x0, x1, out=out_C[..., 0, 0])
+    numpy.multiply(x1, x2, out=out_C[..., 0, 1])
+    numpy.negative(x3, out=out_C[..., 0, 2])
+    numpy.add(-x5, x0 * x3 * x6, out=out_C[..., 1, 0])
+    numpy.add(x7, x3 * x8, out=out_C[..., 1, 1])
+    numpy.multiply(x1, x6, out=out_C[..., 1, 2])
+    numpy.add(x8, x3 * x7, out=out_C[..., 2, 0])
+    numpy.subtract(x3 * x5, x0 * x6, out=out_C[..., 2, 1])
+    numpy.multiply(x1, x4, out=out_C[..., 2, 2])
     return out_C
 
 
@@ -616,15 +616,15 @@ def dcm_from_euler_yxz(angles, out_C):
     x7 = numpy.cos(angles_1)
     x8 = x1 * x4
     # outputs
-    out_C[..., 0, 0] = x2 + x3 * x6
-    out_C[..., 0, 1] = x5 * x7
-    out_C[..., 0, 2] = x0 * x3 * x5 - x8
-    out_C[..., 1, 0] = -x0 * x5 + x3 * x8
-    out_C[..., 1, 1] = x1 * x7
-    out_C[..., 1, 2] = x2 * x3 + x6
-    out_C[..., 2, 0] = x4 * x7
-    out_C[..., 2, 1] = -x3
-    out_C[..., 2, 2] = x0 * x7
+    numpy.add(x2, x3 * x6, out=out_C[..., 0, 0])
+    numpy.multiply(x5, x7, out=out_C[..., 0, 1])
+    numpy.add(-x8, x0 * x3 * x5, out=out_C[..., 0, 2])
+    numpy.subtract(x3 * x8, x0 * x5, out=out_C[..., 1, 0])
+    numpy.multiply(x1, x7, out=out_C[..., 1, 1])
+    numpy.add(x6, x2 * x3, out=out_C[..., 1, 2])
+    numpy.multiply(x4, x7, out=out_C[..., 2, 0])
+    numpy.negative(x3, out=out_C[..., 2, 1])
+    numpy.multiply(x0, x7, out=out_C[..., 2, 2])
     return out_C
 
 

@@ -55,8 +55,16 @@ def rotation_matrix_from_quat(q, out_R):
         x2 = q_3**2
         x4 = q_1**2
         x5 = q_0**2 + x0 + x2 + x4
-        _valid = numpy.logical_and(numpy.greater_equal(x5, 1.0e-280), numpy.less_equal(x5, 1.0e290))
-    _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
+        _failed = 0
+        if not (
+            numpy.size(x5) == 0
+            or 1.00000000000000e-280 <= numpy.min(x5)
+            and numpy.max(x5) <= 1.00000000000000e290
+        ):
+            _valid = numpy.logical_and(
+                numpy.greater_equal(x5, 1.0e-280), numpy.less_equal(x5, 1.0e290)
+            )
+            _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
     # common subexpressions
@@ -70,15 +78,15 @@ def rotation_matrix_from_quat(q, out_R):
     x11 = 2 * x4
     x12 = q_1 * x7
     # outputs
-    out_R[..., 0, 0] = x6 * (-x1 - x3) + 1
-    out_R[..., 0, 1] = x6 * (2 * q_1 * q_2 - x8)
-    out_R[..., 0, 2] = x6 * (q_3 * x10 + x9)
-    out_R[..., 1, 0] = x6 * (q_2 * x10 + x8)
-    out_R[..., 1, 1] = x6 * (-x11 - x3) + 1
-    out_R[..., 1, 2] = x6 * (2 * q_2 * q_3 - x12)
-    out_R[..., 2, 0] = x6 * (2 * q_1 * q_3 - x9)
-    out_R[..., 2, 1] = x6 * (2 * q_2 * q_3 + x12)
-    out_R[..., 2, 2] = x6 * (-x1 - x11) + 1
+    numpy.add(1, x6 * (-x1 - x3), out=out_R[..., 0, 0])
+    numpy.multiply(x6, 2 * q_1 * q_2 - x8, out=out_R[..., 0, 1])
+    numpy.multiply(x6, q_3 * x10 + x9, out=out_R[..., 0, 2])
+    numpy.multiply(x6, q_2 * x10 + x8, out=out_R[..., 1, 0])
+    numpy.add(1, x6 * (-x11 - x3), out=out_R[..., 1, 1])
+    numpy.multiply(x6, 2 * q_2 * q_3 - x12, out=out_R[..., 1, 2])
+    numpy.multiply(x6, 2 * q_1 * q_3 - x9, out=out_R[..., 2, 0])
+    numpy.multiply(x6, 2 * q_2 * q_3 + x12, out=out_R[..., 2, 1])
+    numpy.add(1, x6 * (-x1 - x11), out=out_R[..., 2, 2])
     return 0
 
 
@@ -113,8 +121,16 @@ def dcm_from_quat(q, out_C):
         x2 = q_3**2
         x4 = q_1**2
         x5 = q_0**2 + x0 + x2 + x4
-        _valid = numpy.logical_and(numpy.greater_equal(x5, 1.0e-280), numpy.less_equal(x5, 1.0e290))
-    _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
+        _failed = 0
+        if not (
+            numpy.size(x5) == 0
+            or 1.00000000000000e-280 <= numpy.min(x5)
+            and numpy.max(x5) <= 1.00000000000000e290
+        ):
+            _valid = numpy.logical_and(
+                numpy.greater_equal(x5, 1.0e-280), numpy.less_equal(x5, 1.0e290)
+            )
+            _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
     # common subexpressions
@@ -128,15 +144,15 @@ def dcm_from_quat(q, out_C):
     x11 = 2 * x4
     x12 = q_1 * x7
     # outputs
-    out_C[..., 0, 0] = x6 * (-x1 - x3) + 1
-    out_C[..., 0, 1] = x6 * (q_2 * x9 + x8)
-    out_C[..., 0, 2] = x6 * (2 * q_1 * q_3 - x10)
-    out_C[..., 1, 0] = x6 * (2 * q_1 * q_2 - x8)
-    out_C[..., 1, 1] = x6 * (-x11 - x3) + 1
-    out_C[..., 1, 2] = x6 * (2 * q_2 * q_3 + x12)
-    out_C[..., 2, 0] = x6 * (q_3 * x9 + x10)
-    out_C[..., 2, 1] = x6 * (2 * q_2 * q_3 - x12)
-    out_C[..., 2, 2] = x6 * (-x1 - x11) + 1
+    numpy.add(1, x6 * (-x1 - x3), out=out_C[..., 0, 0])
+    numpy.multiply(x6, q_2 * x9 + x8, out=out_C[..., 0, 1])
+    numpy.multiply(x6, 2 * q_1 * q_3 - x10, out=out_C[..., 0, 2])
+    numpy.multiply(x6, 2 * q_1 * q_2 - x8, out=out_C[..., 1, 0])
+    numpy.add(1, x6 * (-x11 - x3), out=out_C[..., 1, 1])
+    numpy.multiply(x6, 2 * q_2 * q_3 + x12, out=out_C[..., 1, 2])
+    numpy.multiply(x6, q_3 * x9 + x10, out=out_C[..., 2, 0])
+    numpy.multiply(x6, 2 * q_2 * q_3 - x12, out=out_C[..., 2, 1])
+    numpy.add(1, x6 * (-x1 - x11), out=out_C[..., 2, 2])
     return 0
 
 
@@ -192,20 +208,31 @@ def quat_from_dcm(C, out_q):
         n_3 = numpy.where(x7, x12, numpy.where(x9, x14, numpy.where(x11, x15, 1 - x3)))
         nv_sq = n_1**2 + n_2**2 + n_3**2
         n_sq = n_0**2 + nv_sq
-        _valid = numpy.logical_and(
-            numpy.isfinite(C_00 + C_01 + C_02 + C_10 + C_11 + C_12 + C_20 + C_21 + C_22),
-            numpy.logical_and(numpy.greater_equal(n_sq, 1.0e-280), numpy.less_equal(n_sq, 1.0e290)),
-        )
-    _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
+        _failed = 0
+        if not (
+            numpy.size(n_sq) == 0
+            or 1.00000000000000e-280 <= numpy.min(n_sq)
+            and numpy.max(n_sq) <= 1.00000000000000e290
+            and numpy.isfinite(
+                numpy.sum(C_00 + C_01 + C_02 + C_10 + C_11 + C_12 + C_20 + C_21 + C_22)
+            )
+        ):
+            _valid = numpy.logical_and(
+                numpy.isfinite(C_00 + C_01 + C_02 + C_10 + C_11 + C_12 + C_20 + C_21 + C_22),
+                numpy.logical_and(
+                    numpy.greater_equal(n_sq, 1.0e-280), numpy.less_equal(n_sq, 1.0e290)
+                ),
+            )
+            _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
     # steps and common subexpressions
     x16 = numpy.where(numpy.less(n_0, 0), -1, 1) / numpy.sqrt(n_sq)
     # outputs
-    out_q[..., 0] = n_0 * x16
-    out_q[..., 1] = n_1 * x16
-    out_q[..., 2] = n_2 * x16
-    out_q[..., 3] = n_3 * x16
+    numpy.multiply(x16, n_0, out=out_q[..., 0])
+    numpy.multiply(x16, n_1, out=out_q[..., 1])
+    numpy.multiply(x16, n_2, out=out_q[..., 2])
+    numpy.multiply(x16, n_3, out=out_q[..., 3])
     return 0
 
 
@@ -261,20 +288,31 @@ def quat_from_rotation_matrix(R, out_q):
         n_3 = numpy.where(x7, x12, numpy.where(x9, x14, numpy.where(x11, x15, 1 - x3)))
         nv_sq = n_1**2 + n_2**2 + n_3**2
         n_sq = n_0**2 + nv_sq
-        _valid = numpy.logical_and(
-            numpy.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22),
-            numpy.logical_and(numpy.greater_equal(n_sq, 1.0e-280), numpy.less_equal(n_sq, 1.0e290)),
-        )
-    _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
+        _failed = 0
+        if not (
+            numpy.size(n_sq) == 0
+            or 1.00000000000000e-280 <= numpy.min(n_sq)
+            and numpy.max(n_sq) <= 1.00000000000000e290
+            and numpy.isfinite(
+                numpy.sum(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22)
+            )
+        ):
+            _valid = numpy.logical_and(
+                numpy.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22),
+                numpy.logical_and(
+                    numpy.greater_equal(n_sq, 1.0e-280), numpy.less_equal(n_sq, 1.0e290)
+                ),
+            )
+            _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
     # steps and common subexpressions
     x16 = numpy.where(numpy.less(n_0, 0), -1, 1) / numpy.sqrt(n_sq)
     # outputs
-    out_q[..., 0] = n_0 * x16
-    out_q[..., 1] = n_1 * x16
-    out_q[..., 2] = n_2 * x16
-    out_q[..., 3] = n_3 * x16
+    numpy.multiply(x16, n_0, out=out_q[..., 0])
+    numpy.multiply(x16, n_1, out=out_q[..., 1])
+    numpy.multiply(x16, n_2, out=out_q[..., 2])
+    numpy.multiply(x16, n_3, out=out_q[..., 3])
     return 0
 
 
@@ -334,11 +372,22 @@ def rotvec_from_rotation_matrix(R, out_r):
         n_3 = numpy.where(x7, x12, numpy.where(x9, x14, numpy.where(x11, x15, 1 - x3)))
         nv_sq = n_1**2 + n_2**2 + n_3**2
         n_sq = n_0**2 + nv_sq
-        _valid = numpy.logical_and(
-            numpy.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22),
-            numpy.logical_and(numpy.greater_equal(n_sq, 1.0e-280), numpy.less_equal(n_sq, 1.0e290)),
-        )
-    _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
+        _failed = 0
+        if not (
+            numpy.size(n_sq) == 0
+            or 1.00000000000000e-280 <= numpy.min(n_sq)
+            and numpy.max(n_sq) <= 1.00000000000000e290
+            and numpy.isfinite(
+                numpy.sum(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22)
+            )
+        ):
+            _valid = numpy.logical_and(
+                numpy.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22),
+                numpy.logical_and(
+                    numpy.greater_equal(n_sq, 1.0e-280), numpy.less_equal(n_sq, 1.0e290)
+                ),
+            )
+            _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
     # steps and common subexpressions
@@ -350,9 +399,9 @@ def rotvec_from_rotation_matrix(R, out_r):
     f_den = numpy.where(x17, nv, x16)
     x18 = 2 * f_num * numpy.where(numpy.less(n_0, 0), -1, 1) / f_den
     # outputs
-    out_r[..., 0] = n_1 * x18
-    out_r[..., 1] = n_2 * x18
-    out_r[..., 2] = n_3 * x18
+    numpy.multiply(x18, n_1, out=out_r[..., 0])
+    numpy.multiply(x18, n_2, out=out_r[..., 1])
+    numpy.multiply(x18, n_3, out=out_r[..., 2])
     return 0
 
 
@@ -412,11 +461,22 @@ def quat_from_dcm_and_det(C, out_q, out_d):
         n_3 = numpy.where(x7, x12, numpy.where(x9, x14, numpy.where(x11, x15, 1 - x3)))
         nv_sq = n_1**2 + n_2**2 + n_3**2
         n_sq = n_0**2 + nv_sq
-        _valid = numpy.logical_and(
-            numpy.isfinite(C_00 + C_01 + C_02 + C_10 + C_11 + C_12 + C_20 + C_21 + C_22),
-            numpy.logical_and(numpy.greater_equal(n_sq, 1.0e-280), numpy.less_equal(n_sq, 1.0e290)),
-        )
-    _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
+        _failed = 0
+        if not (
+            numpy.size(n_sq) == 0
+            or 1.00000000000000e-280 <= numpy.min(n_sq)
+            and numpy.max(n_sq) <= 1.00000000000000e290
+            and numpy.isfinite(
+                numpy.sum(C_00 + C_01 + C_02 + C_10 + C_11 + C_12 + C_20 + C_21 + C_22)
+            )
+        ):
+            _valid = numpy.logical_and(
+                numpy.isfinite(C_00 + C_01 + C_02 + C_10 + C_11 + C_12 + C_20 + C_21 + C_22),
+                numpy.logical_and(
+                    numpy.greater_equal(n_sq, 1.0e-280), numpy.less_equal(n_sq, 1.0e290)
+                ),
+            )
+            _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
     # steps and common subexpressions
@@ -427,10 +487,10 @@ def quat_from_dcm_and_det(C, out_q, out_d):
         + C_22 * (C_00 * C_11 - C_01 * C_10)
     )
     # outputs
-    out_q[..., 0] = n_0 * x16
-    out_q[..., 1] = n_1 * x16
-    out_q[..., 2] = n_2 * x16
-    out_q[..., 3] = n_3 * x16
+    numpy.multiply(x16, n_0, out=out_q[..., 0])
+    numpy.multiply(x16, n_1, out=out_q[..., 1])
+    numpy.multiply(x16, n_2, out=out_q[..., 2])
+    numpy.multiply(x16, n_3, out=out_q[..., 3])
     out_d[...] = det_C
     return 0
 
@@ -492,11 +552,22 @@ def quat_from_rotation_matrix_and_det(R, out_q, out_d):
         n_3 = numpy.where(x7, x12, numpy.where(x9, x14, numpy.where(x11, x15, 1 - x3)))
         nv_sq = n_1**2 + n_2**2 + n_3**2
         n_sq = n_0**2 + nv_sq
-        _valid = numpy.logical_and(
-            numpy.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22),
-            numpy.logical_and(numpy.greater_equal(n_sq, 1.0e-280), numpy.less_equal(n_sq, 1.0e290)),
-        )
-    _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
+        _failed = 0
+        if not (
+            numpy.size(n_sq) == 0
+            or 1.00000000000000e-280 <= numpy.min(n_sq)
+            and numpy.max(n_sq) <= 1.00000000000000e290
+            and numpy.isfinite(
+                numpy.sum(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22)
+            )
+        ):
+            _valid = numpy.logical_and(
+                numpy.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22),
+                numpy.logical_and(
+                    numpy.greater_equal(n_sq, 1.0e-280), numpy.less_equal(n_sq, 1.0e290)
+                ),
+            )
+            _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
     # steps and common subexpressions
@@ -507,10 +578,10 @@ def quat_from_rotation_matrix_and_det(R, out_q, out_d):
         + R_22 * (R_00 * R_11 - R_01 * R_10)
     )
     # outputs
-    out_q[..., 0] = n_0 * x16
-    out_q[..., 1] = n_1 * x16
-    out_q[..., 2] = n_2 * x16
-    out_q[..., 3] = n_3 * x16
+    numpy.multiply(x16, n_0, out=out_q[..., 0])
+    numpy.multiply(x16, n_1, out=out_q[..., 1])
+    numpy.multiply(x16, n_2, out=out_q[..., 2])
+    numpy.multiply(x16, n_3, out=out_q[..., 3])
     out_d[...] = det_C
     return 0
 
@@ -572,11 +643,22 @@ def rotvec_from_rotation_matrix_and_det(R, out_r, out_d):
         n_3 = numpy.where(x7, x12, numpy.where(x9, x14, numpy.where(x11, x15, 1 - x3)))
         nv_sq = n_1**2 + n_2**2 + n_3**2
         n_sq = n_0**2 + nv_sq
-        _valid = numpy.logical_and(
-            numpy.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22),
-            numpy.logical_and(numpy.greater_equal(n_sq, 1.0e-280), numpy.less_equal(n_sq, 1.0e290)),
-        )
-    _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
+        _failed = 0
+        if not (
+            numpy.size(n_sq) == 0
+            or 1.00000000000000e-280 <= numpy.min(n_sq)
+            and numpy.max(n_sq) <= 1.00000000000000e290
+            and numpy.isfinite(
+                numpy.sum(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22)
+            )
+        ):
+            _valid = numpy.logical_and(
+                numpy.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22),
+                numpy.logical_and(
+                    numpy.greater_equal(n_sq, 1.0e-280), numpy.less_equal(n_sq, 1.0e290)
+                ),
+            )
+            _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
     # steps and common subexpressions
@@ -593,9 +675,9 @@ def rotvec_from_rotation_matrix_and_det(R, out_r, out_d):
         + R_22 * (R_00 * R_11 - R_01 * R_10)
     )
     # outputs
-    out_r[..., 0] = n_1 * x18
-    out_r[..., 1] = n_2 * x18
-    out_r[..., 2] = n_3 * x18
+    numpy.multiply(x18, n_1, out=out_r[..., 0])
+    numpy.multiply(x18, n_2, out=out_r[..., 1])
+    numpy.multiply(x18, n_3, out=out_r[..., 2])
     out_d[...] = det_C
     return 0
 
@@ -624,10 +706,10 @@ def quat_from_dcm_pivots(C, out_t):
     x2 = -C_22
     x3 = C_00 - 1
     # outputs
-    out_t[..., 0] = C_11 + C_22 + x0
-    out_t[..., 1] = x0 + x1 + x2
-    out_t[..., 2] = -C_22 - x1 - x3
-    out_t[..., 3] = -C_11 - x2 - x3
+    numpy.add(C_11 + x0, C_22, out=out_t[..., 0])
+    numpy.add(x0 + x1, x2, out=out_t[..., 1])
+    numpy.subtract(-x1 - x3, C_22, out=out_t[..., 2])
+    numpy.subtract(-x2 - x3, C_11, out=out_t[..., 3])
     return out_t
 
 
@@ -655,10 +737,10 @@ def quat_from_dcm_branch0(C, out_q):
     x0 = numpy.sqrt(C_00 + C_11 + C_22 + 1)
     x1 = (1 / 2) / x0
     # outputs
-    out_q[..., 0] = (1 / 2) * x0
-    out_q[..., 1] = x1 * (C_12 - C_21)
-    out_q[..., 2] = x1 * (-C_02 + C_20)
-    out_q[..., 3] = x1 * (C_01 - C_10)
+    numpy.multiply(1 / 2, x0, out=out_q[..., 0])
+    numpy.multiply(x1, C_12 - C_21, out=out_q[..., 1])
+    numpy.multiply(x1, -C_02 + C_20, out=out_q[..., 2])
+    numpy.multiply(x1, C_01 - C_10, out=out_q[..., 3])
     return out_q
 
 
@@ -692,10 +774,10 @@ def quat_from_dcm_branch1(C, out_q):
     x2 = (1 / 2) * numpy.where(numpy.less(x0, 0), -1, 1)
     x3 = x2 / x1
     # outputs
-    out_q[..., 0] = x0 * x3
-    out_q[..., 1] = x1 * x2
-    out_q[..., 2] = x3 * (C_01 + C_10)
-    out_q[..., 3] = x3 * (C_02 + C_20)
+    numpy.multiply(x0, x3, out=out_q[..., 0])
+    numpy.multiply(x1, x2, out=out_q[..., 1])
+    numpy.multiply(x3, C_01 + C_10, out=out_q[..., 2])
+    numpy.multiply(x3, C_02 + C_20, out=out_q[..., 3])
     return out_q
 
 
@@ -729,10 +811,10 @@ def quat_from_dcm_branch2(C, out_q):
     x2 = (1 / 2) * numpy.where(numpy.greater(x0, 0), -1, 1)
     x3 = x2 / x1
     # outputs
-    out_q[..., 0] = -x0 * x3
-    out_q[..., 1] = x3 * (C_01 + C_10)
-    out_q[..., 2] = x1 * x2
-    out_q[..., 3] = x3 * (C_12 + C_21)
+    numpy.multiply(-1, x0 * x3, out=out_q[..., 0])
+    numpy.multiply(x3, C_01 + C_10, out=out_q[..., 1])
+    numpy.multiply(x1, x2, out=out_q[..., 2])
+    numpy.multiply(x3, C_12 + C_21, out=out_q[..., 3])
     return out_q
 
 
@@ -766,10 +848,10 @@ def quat_from_dcm_branch3(C, out_q):
     x2 = (1 / 2) * numpy.where(numpy.less(x0, 0), -1, 1)
     x3 = x2 / x1
     # outputs
-    out_q[..., 0] = x0 * x3
-    out_q[..., 1] = x3 * (C_02 + C_20)
-    out_q[..., 2] = x3 * (C_12 + C_21)
-    out_q[..., 3] = x1 * x2
+    numpy.multiply(x0, x3, out=out_q[..., 0])
+    numpy.multiply(x3, C_02 + C_20, out=out_q[..., 1])
+    numpy.multiply(x3, C_12 + C_21, out=out_q[..., 2])
+    numpy.multiply(x1, x2, out=out_q[..., 3])
     return out_q
 
 

@@ -37,8 +37,8 @@ def planar_motion(x, u, out_x_next):
     x1 = numpy.sin(x_2)
     x2 = u_2 + x_2
     # outputs
-    out_x_next[..., 0] = u_0 * x0 - u_1 * x1 + x_0
-    out_x_next[..., 1] = u_0 * x1 + u_1 * x0 + x_1
+    numpy.subtract(u_0 * x0 + x_0, u_1 * x1, out=out_x_next[..., 0])
+    numpy.add(u_1 * x0 + x_1, u_0 * x1, out=out_x_next[..., 1])
     out_x_next[..., 2] = numpy.arctan2(numpy.sin(x2), numpy.cos(x2))
     return out_x_next
 
@@ -70,15 +70,15 @@ def planar_motion_jacobians(x, u, out_F, out_G):
     # outputs
     out_F[..., 0, 0] = 1
     out_F[..., 0, 1] = 0
-    out_F[..., 0, 2] = -u_0 * x0 - u_1 * x1
+    numpy.subtract(-u_0 * x0, u_1 * x1, out=out_F[..., 0, 2])
     out_F[..., 1, 0] = 0
     out_F[..., 1, 1] = 1
-    out_F[..., 1, 2] = u_0 * x1 - u_1 * x0
+    numpy.subtract(u_0 * x1, u_1 * x0, out=out_F[..., 1, 2])
     out_F[..., 2, 0] = 0
     out_F[..., 2, 1] = 0
     out_F[..., 2, 2] = 1
     out_G[..., 0, 0] = x1
-    out_G[..., 0, 1] = -x0
+    numpy.negative(x0, out=out_G[..., 0, 1])
     out_G[..., 0, 2] = 0
     out_G[..., 1, 0] = x0
     out_G[..., 1, 1] = x1
@@ -156,15 +156,15 @@ def range_bearing_jacobians(x, y, out_H_x, out_H_y):
     x7 = x1 * x6
     x8 = x0 * x6
     # outputs
-    out_H_x[..., 0, 0] = -x4
-    out_H_x[..., 0, 1] = -x5
+    numpy.negative(x4, out=out_H_x[..., 0, 0])
+    numpy.negative(x5, out=out_H_x[..., 0, 1])
     out_H_x[..., 0, 2] = 0
     out_H_x[..., 1, 0] = x7
-    out_H_x[..., 1, 1] = -x8
+    numpy.negative(x8, out=out_H_x[..., 1, 1])
     out_H_x[..., 1, 2] = -1
     out_H_y[..., 0, 0] = x4
     out_H_y[..., 0, 1] = x5
-    out_H_y[..., 1, 0] = -x7
+    numpy.negative(x7, out=out_H_y[..., 1, 0])
     out_H_y[..., 1, 1] = x8
     return out_H_x, out_H_y
 

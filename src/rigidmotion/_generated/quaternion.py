@@ -42,10 +42,10 @@ def quat_mul(p, q, out_pq):
     q_2 = q[..., 2]
     q_3 = q[..., 3]
     # outputs
-    out_pq[..., 0] = p_0 * q_0 - p_1 * q_1 - p_2 * q_2 - p_3 * q_3
-    out_pq[..., 1] = p_0 * q_1 + p_1 * q_0 + p_2 * q_3 - p_3 * q_2
-    out_pq[..., 2] = p_0 * q_2 - p_1 * q_3 + p_2 * q_0 + p_3 * q_1
-    out_pq[..., 3] = p_0 * q_3 + p_1 * q_2 - p_2 * q_1 + p_3 * q_0
+    numpy.subtract(p_0 * q_0 - p_1 * q_1 - p_2 * q_2, p_3 * q_3, out=out_pq[..., 0])
+    numpy.subtract(p_0 * q_1 + p_1 * q_0 + p_2 * q_3, p_3 * q_2, out=out_pq[..., 1])
+    numpy.subtract(p_0 * q_2 + p_2 * q_0 + p_3 * q_1, p_1 * q_3, out=out_pq[..., 2])
+    numpy.subtract(p_0 * q_3 + p_1 * q_2 + p_3 * q_0, p_2 * q_1, out=out_pq[..., 3])
     return out_pq
 
 
@@ -81,14 +81,14 @@ def quat_mul_checked(p, q, out_pq):
             numpy.less_equal(p_0**2 + p_1**2 + p_2**2 + p_3**2, 1.0e300),
             numpy.less_equal(q_0**2 + q_1**2 + q_2**2 + q_3**2, 1.0e300),
         )
-    _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
+        _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
     # outputs
-    out_pq[..., 0] = p_0 * q_0 - p_1 * q_1 - p_2 * q_2 - p_3 * q_3
-    out_pq[..., 1] = p_0 * q_1 + p_1 * q_0 + p_2 * q_3 - p_3 * q_2
-    out_pq[..., 2] = p_0 * q_2 - p_1 * q_3 + p_2 * q_0 + p_3 * q_1
-    out_pq[..., 3] = p_0 * q_3 + p_1 * q_2 - p_2 * q_1 + p_3 * q_0
+    numpy.subtract(p_0 * q_0 - p_1 * q_1 - p_2 * q_2, p_3 * q_3, out=out_pq[..., 0])
+    numpy.subtract(p_0 * q_1 + p_1 * q_0 + p_2 * q_3, p_3 * q_2, out=out_pq[..., 1])
+    numpy.subtract(p_0 * q_2 + p_2 * q_0 + p_3 * q_1, p_1 * q_3, out=out_pq[..., 2])
+    numpy.subtract(p_0 * q_3 + p_1 * q_2 + p_3 * q_0, p_2 * q_1, out=out_pq[..., 3])
     return 0
 
 
@@ -113,9 +113,9 @@ def quat_conj(q, out_q_conj):
     q_3 = q[..., 3]
     # outputs
     out_q_conj[..., 0] = q_0
-    out_q_conj[..., 1] = -q_1
-    out_q_conj[..., 2] = -q_2
-    out_q_conj[..., 3] = -q_3
+    numpy.negative(q_1, out=out_q_conj[..., 1])
+    numpy.negative(q_2, out=out_q_conj[..., 2])
+    numpy.negative(q_3, out=out_q_conj[..., 3])
     return out_q_conj
 
 
@@ -157,10 +157,10 @@ def quat_inv(q, out_q_inv):
     # common subexpressions
     x0 = 1 / (q_0**2 + q_1**2 + q_2**2 + q_3**2)
     # outputs
-    out_q_inv[..., 0] = q_0 * x0
-    out_q_inv[..., 1] = -q_1 * x0
-    out_q_inv[..., 2] = -q_2 * x0
-    out_q_inv[..., 3] = -q_3 * x0
+    numpy.multiply(x0, q_0, out=out_q_inv[..., 0])
+    numpy.multiply(-1, q_1 * x0, out=out_q_inv[..., 1])
+    numpy.multiply(-1, q_2 * x0, out=out_q_inv[..., 2])
+    numpy.multiply(-1, q_3 * x0, out=out_q_inv[..., 3])
     return out_q_inv
 
 

@@ -36,9 +36,9 @@ def quat_from_axis_angle(axis, angle, out_q):
     x1 = numpy.sin(x0)
     # outputs
     out_q[..., 0] = numpy.cos(x0)
-    out_q[..., 1] = axis_0 * x1
-    out_q[..., 2] = axis_1 * x1
-    out_q[..., 3] = axis_2 * x1
+    numpy.multiply(x1, axis_0, out=out_q[..., 1])
+    numpy.multiply(x1, axis_1, out=out_q[..., 2])
+    numpy.multiply(x1, axis_2, out=out_q[..., 3])
     return out_q
 
 
@@ -67,10 +67,10 @@ def axis_angle_from_quat(q, out_axis, out_angle):
     x0 = numpy.sqrt(q_1**2 + q_2**2 + q_3**2)
     x1 = 1 / (x0)
     # outputs
-    out_axis[..., 0] = q_1 * x1
-    out_axis[..., 1] = q_2 * x1
-    out_axis[..., 2] = q_3 * x1
-    out_angle[...] = 2 * numpy.arctan2(x0, q_0)
+    numpy.multiply(x1, q_1, out=out_axis[..., 0])
+    numpy.multiply(x1, q_2, out=out_axis[..., 1])
+    numpy.multiply(x1, q_3, out=out_axis[..., 2])
+    numpy.multiply(2, numpy.arctan2(x0, q_0), out=out_angle[...])
     return out_axis, out_angle
 
 
@@ -116,7 +116,7 @@ def quat_rotate(q, v, out_v):
                 numpy.logical_and(numpy.greater_equal(n2, 0.25), numpy.less_equal(n2, 4)),
             ),
         )
-    _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
+        _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
     # steps and common subexpressions
@@ -128,9 +128,9 @@ def quat_rotate(q, v, out_v):
     u_1 = c_1 * s
     u_2 = c_2 * s
     # outputs
-    out_v[..., 0] = q_0 * u_0 + q_2 * u_2 - q_3 * u_1 + v_0
-    out_v[..., 1] = q_0 * u_1 - q_1 * u_2 + q_3 * u_0 + v_1
-    out_v[..., 2] = q_0 * u_2 + q_1 * u_1 - q_2 * u_0 + v_2
+    numpy.subtract(q_0 * u_0 + q_2 * u_2 + v_0, q_3 * u_1, out=out_v[..., 0])
+    numpy.subtract(q_0 * u_1 + q_3 * u_0 + v_1, q_1 * u_2, out=out_v[..., 1])
+    numpy.subtract(q_0 * u_2 + q_1 * u_1 + v_2, q_2 * u_0, out=out_v[..., 2])
     return 0
 
 
@@ -161,9 +161,9 @@ def quat_rotate_unit(q, v, out_v):
     x3 = q_1 * x1 - v_0 * x0
     x4 = -2 * q_1 * v_2 + 2 * q_3 * v_0
     # outputs
-    out_v[..., 0] = q_0 * x2 + q_2 * x3 - q_3 * x4 + v_0
-    out_v[..., 1] = q_0 * x4 - q_1 * x3 + q_3 * x2 + v_1
-    out_v[..., 2] = q_0 * x3 + q_1 * x4 - q_2 * x2 + v_2
+    numpy.subtract(q_0 * x2 + q_2 * x3 + v_0, q_3 * x4, out=out_v[..., 0])
+    numpy.subtract(q_0 * x4 + q_3 * x2 + v_1, q_1 * x3, out=out_v[..., 1])
+    numpy.subtract(q_0 * x3 + q_1 * x4 + v_2, q_2 * x2, out=out_v[..., 2])
     return out_v
 
 

@@ -10,6 +10,8 @@ Each kernel's ``loop`` is its twin in ``rigidmotion._generated._loops.vectors``.
 validated functions that call these kernels live in the modules of :mod:`rigidmotion`.
 """
 
+import numpy
+
 from rigidmotion._generated._loops import vectors as _loops
 
 __all__ = ["skew", "vee"]
@@ -27,12 +29,12 @@ def skew(u, out_S):
     u_2 = u[..., 2]
     # outputs
     out_S[..., 0, 0] = 0
-    out_S[..., 0, 1] = -u_2
+    numpy.negative(u_2, out=out_S[..., 0, 1])
     out_S[..., 0, 2] = u_1
     out_S[..., 1, 0] = u_2
     out_S[..., 1, 1] = 0
-    out_S[..., 1, 2] = -u_0
-    out_S[..., 2, 0] = -u_1
+    numpy.negative(u_0, out=out_S[..., 1, 2])
+    numpy.negative(u_1, out=out_S[..., 2, 0])
     out_S[..., 2, 1] = u_0
     out_S[..., 2, 2] = 0
     return out_S
@@ -57,9 +59,9 @@ def vee(S, out_u):
     S_20 = S[..., 2, 0]
     S_21 = S[..., 2, 1]
     # outputs
-    out_u[..., 0] = -1 / 2 * S_12 + (1 / 2) * S_21
-    out_u[..., 1] = (1 / 2) * S_02 - 1 / 2 * S_20
-    out_u[..., 2] = -1 / 2 * S_01 + (1 / 2) * S_10
+    numpy.subtract((1 / 2) * S_21, (1 / 2) * S_12, out=out_u[..., 0])
+    numpy.subtract((1 / 2) * S_02, (1 / 2) * S_20, out=out_u[..., 1])
+    numpy.subtract((1 / 2) * S_10, (1 / 2) * S_01, out=out_u[..., 2])
     return out_u
 
 

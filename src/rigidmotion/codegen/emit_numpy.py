@@ -19,6 +19,13 @@ and ``numpy.logical_or``. ``sinc`` prints as ``numpy.sinc`` (which is finite at 
 reciprocal prints as a division (sympy's ``x**(-1.0)`` is several times slower in numpy).
 The guard's assignments run under ``numpy.errstate(over="ignore", invalid="ignore")``: they
 may overflow on exactly the items the guard refuses, and none of them reaches an output.
+
+Every numpy call costs about a microsecond before it touches the data, and each one passes
+over the whole chunk: the kernels make as few as the expressions allow. An output component
+that is a sum, a difference, a product or a negation is written by its last ufunc straight
+into the output (:func:`_store`), not computed into a temporary and copied. A guard that
+bounds named values by numbers is first tested on the whole chunk by their ``min`` and
+``max`` (:func:`_quick_test`); only a chunk that fails that test is counted item by item.
 """
 
 from __future__ import annotations
@@ -87,6 +94,88 @@ class _ArrayPrinter(NumPyPrinter):
         return out
 
 
+#: The ufuncs that write an output component directly, by the operation at the top of its
+#: expression: a sum, a difference or a product (and ``numpy.negative`` for ``-x``).
+_UFUNCS = {"add": "numpy.add", "subtract": "numpy.subtract", "multiply": "numpy.multiply"}
+
+
+def _store(printer, target: str, expr) -> str:
+    """The statement that writes ``expr`` into the output component ``target``.
+
+    A sum, a difference, a product or a negation is computed by its last ufunc straight into
+    the output (``numpy.add(a, b, out=...)``): assigning the result instead (``target = a +
+    b``) would make a temporary and then copy it, one more pass over the chunk per
+    component. Anything else (a single value, a choice, a function) is assigned.
+    """
+    args = expr.args
+    if isinstance(expr, sympy.Add) and len(args) > 1:
+        *rest, last = args
+        coeff, factor = last.as_coeff_Mul()
+        rest = sympy.Add(*rest)
+        if coeff.is_negative:
+            func, second = _UFUNCS["subtract"], sympy.Mul(-coeff, factor)
+        else:
+            func, second = _UFUNCS["add"], last
+        first = rest
+    elif isinstance(expr, sympy.Mul) and len(args) == 2 and args[0] == -1:
+        return f"numpy.negative({printer.doprint(args[1])}, out={target})"
+    elif isinstance(expr, sympy.Mul) and len(args) > 1 and not all(a.is_Number for a in args):
+        func, first = _UFUNCS["multiply"], args[0]
+        second = sympy.Mul(*args[1:])
+    else:
+        return f"{target} = {printer.doprint(expr)}"
+    return f"{func}({printer.doprint(first)}, {printer.doprint(second)}, out={target})"
+
+
+def _bounds(guard):
+    """The guard as ``[(name, low, high)]`` if it only bounds named values by numbers.
+
+    ``None`` if the guard is anything else (a disjunction, a bound on an expression, a
+    bound that is not a number).
+    """
+    parts = guard.args if isinstance(guard, sympy.And) else (guard,)
+    bounds = []
+    for rel in parts:
+        if not isinstance(rel, (sympy.GreaterThan, sympy.LessThan)):
+            return None
+        small, large = ((rel.rhs, rel.lhs) if isinstance(rel, sympy.GreaterThan)
+                        else (rel.lhs, rel.rhs))       # small <= large
+        if large.is_Symbol and small.is_Number and small.is_finite:
+            bounds.append((large.name, small, None))
+        elif small.is_Symbol and large.is_Number and large.is_finite:
+            bounds.append((small.name, None, large))
+        else:
+            return None
+    return bounds
+
+
+def _quick_test(guard, finite: str):
+    """A test of the whole chunk at once that holds exactly when no item fails the guard.
+
+    For a guard that bounds named values by numbers (``x5 >= 1e-280 & x5 <= 1e290``): the
+    smallest and the largest value of each, two reductions instead of a comparison, a
+    logical and and a count per item. A NaN makes ``min`` and ``max`` NaN, so the test is
+    false; only then does the kernel count the failing items item by item (``None``: no such
+    test, the kernel always counts).
+    """
+    bounds = _bounds(guard) if guard != sympy.true else []
+    if bounds is None:
+        return None
+    tests = []
+    for name, low, high in bounds:
+        if low is not None:
+            tests.append(f"{low} <= numpy.min({name})")
+        if high is not None:
+            tests.append(f"numpy.max({name}) <= {high}")
+    if finite:
+        tests.append(f"numpy.isfinite(numpy.sum({finite}))")
+    if not tests:
+        return None
+    # (an empty batch has no min or max, and no item that fails)
+    empty = f"numpy.size({bounds[0][0]}) == 0 or " if bounds else ""
+    return empty + " and ".join(tests)
+
+
 def _subscript(name: str, idx) -> str:
     return name + "[...]" if idx == () else name + "[..., " + ", ".join(map(str, idx)) + "]"
 
@@ -119,12 +208,16 @@ def kernel_lines(k: _Kernel) -> list[str]:
         valid = (finite if low.guard == sympy.true else
                  printer.doprint(low.guard) if not low.finite else
                  f"numpy.logical_and({finite}, {printer.doprint(low.guard)})")
+        count = [f"_valid = {valid}",
+                 "_failed = numpy.size(_valid) - numpy.count_nonzero(_valid)"]
+        quick = _quick_test(low.guard, low.finite)
+        if quick is not None:
+            count = [*text.block(f"if not ({quick}):", count)]
         guard = [*text.block('with numpy.errstate(over="ignore", invalid="ignore"):',
-                             assign(low.guard_steps), [f"_valid = {valid}"]),
-                 "_failed = numpy.size(_valid) - numpy.count_nonzero(_valid)",
+                             assign(low.guard_steps), (["_failed = 0"] if quick else []) + count),
                  *text.block("if _failed:", ["return _failed"])]
         ret = "0"
-    outputs = [f"{_subscript('out_' + arg, idx)} = {printer.doprint(expr)}"
+    outputs = [_store(printer, _subscript("out_" + arg, idx), expr)
                for arg, idx, expr in low.outputs]
     params = list(k.inputs) + ["out_" + a for a in k.outputs]
     steps = "steps and common subexpressions" if low.named_steps else "common subexpressions"
