@@ -51,7 +51,7 @@ def rotation_matrix_from_axis_angle(e, phi, out_R):
     numpy.add(x6, x7, out=out_R[..., 0, 2])
     numpy.add(x3, x5, out=out_R[..., 1, 0])
     numpy.add(x0, e_1**2 * x1, out=out_R[..., 1, 1])
-    numpy.add(-x8, e_1 * e_2 * x1, out=out_R[..., 1, 2])
+    numpy.subtract(e_1 * e_2 * x1, x8, out=out_R[..., 1, 2])
     numpy.subtract(x7, x6, out=out_R[..., 2, 0])
     numpy.add(x8, e_1 * e_2 * x1, out=out_R[..., 2, 1])
     numpy.add(x0, e_2**2 * x1, out=out_R[..., 2, 2])
@@ -97,7 +97,7 @@ def dcm_from_axis_angle(e, phi, out_C):
     numpy.add(x0, e_1**2 * x1, out=out_C[..., 1, 1])
     numpy.add(x8, e_1 * e_2 * x1, out=out_C[..., 1, 2])
     numpy.add(x6, x7, out=out_C[..., 2, 0])
-    numpy.add(-x8, e_1 * e_2 * x1, out=out_C[..., 2, 1])
+    numpy.subtract(e_1 * e_2 * x1, x8, out=out_C[..., 2, 1])
     numpy.add(x0, e_2**2 * x1, out=out_C[..., 2, 2])
     return out_C
 
@@ -142,22 +142,22 @@ def axis_angle_terms(C, out_sin_axis, out_cos_angle, out_sym):
     x9 = -x5
     x10 = x6 - x7
     x11 = x3 + x4
-    x12 = (1 / 2) * C_20 + x2
+    x12 = x2 + (1 / 2) * C_20
     x13 = x0 + x1
     # outputs
     numpy.subtract(x0, x1, out=out_sin_axis[..., 0])
     numpy.subtract((1 / 2) * C_20, x2, out=out_sin_axis[..., 1])
     numpy.subtract(x3, x4, out=out_sin_axis[..., 2])
     numpy.add(x5, x8, out=out_cos_angle[...])
-    numpy.add(x10 + 1 / 2, x9, out=out_sym[..., 0, 0])
+    numpy.add(1 / 2 + x10, x9, out=out_sym[..., 0, 0])
     out_sym[..., 0, 1] = x11
     out_sym[..., 0, 2] = x12
     out_sym[..., 1, 0] = x11
-    numpy.subtract(-x8, x9, out=out_sym[..., 1, 1])
+    numpy.negative(x8 + x9, out=out_sym[..., 1, 1])
     out_sym[..., 1, 2] = x13
     out_sym[..., 2, 0] = x12
     out_sym[..., 2, 1] = x13
-    numpy.subtract(1 / 2 - x10, x5, out=out_sym[..., 2, 2])
+    numpy.subtract(1 / 2, x10 + x5, out=out_sym[..., 2, 2])
     return out_sin_axis, out_cos_angle, out_sym
 
 
@@ -188,7 +188,7 @@ def rotation_matrix_from_rotvec(r, out_R):
     with numpy.errstate(over="ignore", invalid="ignore"):
         theta_sq = r_0**2 + r_1**2 + r_2**2
         _failed = 0
-        if not (numpy.size(theta_sq) == 0 or numpy.max(theta_sq) <= 1.00000000000000e290):
+        if not (numpy.size(theta_sq) == 0 or (numpy.max(theta_sq) <= 1e290)):
             _valid = numpy.less_equal(theta_sq, 1.0e290)
             _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
@@ -207,7 +207,7 @@ def rotation_matrix_from_rotvec(r, out_R):
     x3 = sigma_1**2
     sigma_2 = r_2 * x1
     x4 = sigma_2**2
-    w = 1 / (x2 + 1)
+    w = 1 / (1 + x2)
     x5 = w**2
     x6 = 8 * x5
     x7 = sigma_0 * x6
@@ -218,15 +218,15 @@ def rotation_matrix_from_rotvec(r, out_R):
     x12 = sigma_1 * x9
     x14 = sigma_0 * x9
     # outputs
-    numpy.add(1, x6 * (-x3 - x4), out=out_R[..., 0, 0])
+    numpy.add(1, x6 * (-(x3 + x4)), out=out_R[..., 0, 0])
     numpy.subtract(x8, x10, out=out_R[..., 0, 1])
     numpy.add(x11, x12, out=out_R[..., 0, 2])
     numpy.add(x10, x8, out=out_R[..., 1, 0])
-    numpy.add(1, x6 * (-x13 - x4), out=out_R[..., 1, 1])
-    numpy.add(-x14, 8 * sigma_1 * sigma_2 * x5, out=out_R[..., 1, 2])
+    numpy.add(1, x6 * (-(x13 + x4)), out=out_R[..., 1, 1])
+    numpy.subtract(8 * sigma_1 * sigma_2 * x5, x14, out=out_R[..., 1, 2])
     numpy.subtract(x11, x12, out=out_R[..., 2, 0])
     numpy.add(x14, sigma_1 * sigma_2 * x6, out=out_R[..., 2, 1])
-    numpy.add(1, x6 * (-x13 - x3), out=out_R[..., 2, 2])
+    numpy.add(1, x6 * (-(x13 + x3)), out=out_R[..., 2, 2])
     return 0
 
 

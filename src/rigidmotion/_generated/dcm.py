@@ -34,9 +34,9 @@ def dcm_constraints(C, out_r):
     C_21 = C[..., 2, 1]
     C_22 = C[..., 2, 2]
     # outputs
-    numpy.add(C_00**2 + C_01**2 - 1, C_02**2, out=out_r[..., 0])
-    numpy.add(C_10**2 + C_11**2 - 1, C_12**2, out=out_r[..., 1])
-    numpy.add(C_20**2 + C_21**2 - 1, C_22**2, out=out_r[..., 2])
+    numpy.subtract(C_00**2 + C_01**2 + C_02**2, 1, out=out_r[..., 0])
+    numpy.subtract(C_10**2 + C_11**2 + C_12**2, 1, out=out_r[..., 1])
+    numpy.subtract(C_20**2 + C_21**2 + C_22**2, 1, out=out_r[..., 2])
     numpy.add(C_00 * C_10 + C_01 * C_11, C_02 * C_12, out=out_r[..., 3])
     numpy.add(C_00 * C_20 + C_01 * C_21, C_02 * C_22, out=out_r[..., 4])
     numpy.add(C_10 * C_20 + C_11 * C_21, C_12 * C_22, out=out_r[..., 5])
@@ -66,7 +66,7 @@ def dcm_det(C, out_d):
     C_22 = C[..., 2, 2]
     # outputs
     numpy.add(
-        C_20 * (C_01 * C_12 - C_02 * C_11) + C_21 * (-C_00 * C_12 + C_02 * C_10),
+        C_20 * (C_01 * C_12 - C_02 * C_11) + C_21 * (C_02 * C_10 - C_00 * C_12),
         C_22 * (C_00 * C_11 - C_01 * C_10),
         out=out_d[...],
     )

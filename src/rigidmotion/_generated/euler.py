@@ -157,8 +157,8 @@ def dcm_from_euler_zxz(angles, out_C):
     numpy.subtract(x0 * x1, x2 * x5, out=out_C[..., 0, 0])
     numpy.add(x6, x2 * x7, out=out_C[..., 0, 1])
     numpy.multiply(x4, x8, out=out_C[..., 0, 2])
-    numpy.subtract(-x7, x2 * x6, out=out_C[..., 1, 0])
-    numpy.add(-x5, x0 * x1 * x2, out=out_C[..., 1, 1])
+    numpy.negative(x7 + x2 * x6, out=out_C[..., 1, 0])
+    numpy.subtract(x0 * x1 * x2, x5, out=out_C[..., 1, 1])
     numpy.multiply(x1, x8, out=out_C[..., 1, 2])
     numpy.multiply(x3, x8, out=out_C[..., 2, 0])
     numpy.multiply(-1, x0 * x8, out=out_C[..., 2, 1])
@@ -203,8 +203,8 @@ def dcm_from_euler_xyx(angles, out_C):
     numpy.subtract(x3 * x5, x0 * x6, out=out_C[..., 1, 1])
     numpy.add(x7, x0 * x8, out=out_C[..., 1, 2])
     numpy.multiply(x2, x5, out=out_C[..., 2, 0])
-    numpy.subtract(-x8, x0 * x7, out=out_C[..., 2, 1])
-    numpy.add(-x6, x0 * x3 * x5, out=out_C[..., 2, 2])
+    numpy.negative(x8 + x0 * x7, out=out_C[..., 2, 1])
+    numpy.subtract(x0 * x3 * x5, x6, out=out_C[..., 2, 2])
     return out_C
 
 
@@ -238,9 +238,9 @@ def dcm_from_euler_yzy(angles, out_C):
     x7 = x1 * x3
     x8 = x0 * x5
     # outputs
-    numpy.add(-x2, x3 * x4 * x5, out=out_C[..., 0, 0])
+    numpy.subtract(x3 * x4 * x5, x2, out=out_C[..., 0, 0])
     numpy.multiply(x5, x6, out=out_C[..., 0, 1])
-    numpy.subtract(-x7, x4 * x8, out=out_C[..., 0, 2])
+    numpy.negative(x7 + x4 * x8, out=out_C[..., 0, 2])
     numpy.multiply(-1, x3 * x6, out=out_C[..., 1, 0])
     out_C[..., 1, 1] = x4
     numpy.multiply(x0, x6, out=out_C[..., 1, 2])
@@ -280,10 +280,10 @@ def dcm_from_euler_zyz(angles, out_C):
     x7 = x0 * x5
     x8 = numpy.sin(angles_1)
     # outputs
-    numpy.add(-x2, x3 * x4 * x5, out=out_C[..., 0, 0])
+    numpy.subtract(x3 * x4 * x5, x2, out=out_C[..., 0, 0])
     numpy.add(x6, x4 * x7, out=out_C[..., 0, 1])
     numpy.multiply(-1, x5 * x8, out=out_C[..., 0, 2])
-    numpy.subtract(-x7, x4 * x6, out=out_C[..., 1, 0])
+    numpy.negative(x7 + x4 * x6, out=out_C[..., 1, 0])
     numpy.subtract(x3 * x5, x2 * x4, out=out_C[..., 1, 1])
     numpy.multiply(x1, x8, out=out_C[..., 1, 2])
     numpy.multiply(x3, x8, out=out_C[..., 2, 0])
@@ -326,10 +326,10 @@ def dcm_from_euler_xzx(angles, out_C):
     numpy.multiply(x1, x2, out=out_C[..., 0, 1])
     numpy.multiply(x1, x3, out=out_C[..., 0, 2])
     numpy.multiply(-1, x1 * x4, out=out_C[..., 1, 0])
-    numpy.add(-x6, x0 * x2 * x4, out=out_C[..., 1, 1])
+    numpy.subtract(x0 * x2 * x4, x6, out=out_C[..., 1, 1])
     numpy.add(x7, x0 * x8, out=out_C[..., 1, 2])
     numpy.multiply(x1, x5, out=out_C[..., 2, 0])
-    numpy.subtract(-x8, x0 * x7, out=out_C[..., 2, 1])
+    numpy.negative(x8 + x0 * x7, out=out_C[..., 2, 1])
     numpy.subtract(x2 * x4, x0 * x6, out=out_C[..., 2, 2])
     return out_C
 
@@ -366,13 +366,13 @@ def dcm_from_euler_yxy(angles, out_C):
     # outputs
     numpy.subtract(x0 * x1, x2 * x5, out=out_C[..., 0, 0])
     numpy.multiply(x4, x6, out=out_C[..., 0, 1])
-    numpy.subtract(-x7, x2 * x8, out=out_C[..., 0, 2])
+    numpy.negative(x7 + x2 * x8, out=out_C[..., 0, 2])
     numpy.multiply(x3, x6, out=out_C[..., 1, 0])
     out_C[..., 1, 1] = x2
     numpy.multiply(x0, x6, out=out_C[..., 1, 2])
     numpy.add(x8, x2 * x7, out=out_C[..., 2, 0])
     numpy.multiply(-1, x1 * x6, out=out_C[..., 2, 1])
-    numpy.add(-x5, x0 * x1 * x2, out=out_C[..., 2, 2])
+    numpy.subtract(x0 * x1 * x2, x5, out=out_C[..., 2, 2])
     return out_C
 
 
@@ -539,7 +539,7 @@ def dcm_from_euler_xzy(angles, out_C):
     numpy.multiply(x0, x6, out=out_C[..., 1, 1])
     numpy.multiply(x0, x2, out=out_C[..., 1, 2])
     numpy.multiply(x0, x3, out=out_C[..., 2, 0])
-    numpy.add(-x8, x3 * x5 * x6, out=out_C[..., 2, 1])
+    numpy.subtract(x3 * x5 * x6, x8, out=out_C[..., 2, 1])
     numpy.add(x7, x4 * x5, out=out_C[..., 2, 2])
     return out_C
 
@@ -577,7 +577,7 @@ def dcm_from_euler_zyx(angles, out_C):
     numpy.multiply(x0, x1, out=out_C[..., 0, 0])
     numpy.multiply(x1, x2, out=out_C[..., 0, 1])
     numpy.negative(x3, out=out_C[..., 0, 2])
-    numpy.add(-x5, x0 * x3 * x6, out=out_C[..., 1, 0])
+    numpy.subtract(x0 * x3 * x6, x5, out=out_C[..., 1, 0])
     numpy.add(x7, x3 * x8, out=out_C[..., 1, 1])
     numpy.multiply(x1, x6, out=out_C[..., 1, 2])
     numpy.add(x8, x3 * x7, out=out_C[..., 2, 0])
@@ -618,7 +618,7 @@ def dcm_from_euler_yxz(angles, out_C):
     # outputs
     numpy.add(x2, x3 * x6, out=out_C[..., 0, 0])
     numpy.multiply(x5, x7, out=out_C[..., 0, 1])
-    numpy.add(-x8, x0 * x3 * x5, out=out_C[..., 0, 2])
+    numpy.subtract(x0 * x3 * x5, x8, out=out_C[..., 0, 2])
     numpy.subtract(x3 * x8, x0 * x5, out=out_C[..., 1, 0])
     numpy.multiply(x1, x7, out=out_C[..., 1, 1])
     numpy.add(x6, x2 * x3, out=out_C[..., 1, 2])

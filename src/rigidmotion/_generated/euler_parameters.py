@@ -39,8 +39,7 @@ def rotation_matrix_from_quat(q, out_R):
     q : array, shape (..., 4)
     out_R : array, shape (..., 3, 3)
 
-    Guard: (q_0**2 + q_1**2 + q_2**2 + q_3**2 >= 1.0e-280) & (q_0**2 + q_1**2 + q_2**2 + q_3**2 <=
-    1.0e+290) (false for a NaN or an infinity in any input)
+    Guard: (n2 >= 1.0e-280) & (n2 <= 1.0e+290) (false for a NaN or an infinity in any input)
     Returns the number of items where the guard fails (0: every output is written; otherwise the
     outputs are not valid).
     """
@@ -51,42 +50,40 @@ def rotation_matrix_from_quat(q, out_R):
     q_3 = q[..., 3]
     # guard
     with numpy.errstate(over="ignore", invalid="ignore"):
-        x0 = q_2**2
-        x2 = q_3**2
-        x4 = q_1**2
-        x5 = q_0**2 + x0 + x2 + x4
+        n2 = q_0**2 + q_1**2 + q_2**2 + q_3**2
         _failed = 0
-        if not (
-            numpy.size(x5) == 0
-            or 1.00000000000000e-280 <= numpy.min(x5)
-            and numpy.max(x5) <= 1.00000000000000e290
-        ):
+        if not (numpy.size(n2) == 0 or (1e-280 <= numpy.min(n2) and numpy.max(n2) <= 1e290)):
             _valid = numpy.logical_and(
-                numpy.greater_equal(x5, 1.0e-280), numpy.less_equal(x5, 1.0e290)
+                numpy.greater_equal(n2, 1.0e-280), numpy.less_equal(n2, 1.0e290)
             )
             _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
-    # common subexpressions
-    x1 = 2 * x0
-    x3 = 2 * x2
-    x6 = 1 / (x5)
-    x7 = 2 * q_0
-    x8 = q_3 * x7
-    x9 = q_2 * x7
-    x10 = 2 * q_1
-    x11 = 2 * x4
-    x12 = q_1 * x7
+    # steps and common subexpressions
+    s = 2 / n2
+    u_1 = q_1 * s
+    u_2 = q_2 * s
+    u_3 = q_3 * s
+    p_22 = q_2 * u_2
+    p_33 = q_3 * u_3
+    x0 = p_33 - 1
+    p_03 = q_0 * u_3
+    p_12 = q_1 * u_2
+    p_02 = q_0 * u_2
+    p_13 = q_1 * u_3
+    p_11 = q_1 * u_1
+    p_01 = q_0 * u_1
+    p_23 = q_2 * u_3
     # outputs
-    numpy.add(1, x6 * (-x1 - x3), out=out_R[..., 0, 0])
-    numpy.multiply(x6, 2 * q_1 * q_2 - x8, out=out_R[..., 0, 1])
-    numpy.multiply(x6, q_3 * x10 + x9, out=out_R[..., 0, 2])
-    numpy.multiply(x6, q_2 * x10 + x8, out=out_R[..., 1, 0])
-    numpy.add(1, x6 * (-x11 - x3), out=out_R[..., 1, 1])
-    numpy.multiply(x6, 2 * q_2 * q_3 - x12, out=out_R[..., 1, 2])
-    numpy.multiply(x6, 2 * q_1 * q_3 - x9, out=out_R[..., 2, 0])
-    numpy.multiply(x6, 2 * q_2 * q_3 + x12, out=out_R[..., 2, 1])
-    numpy.add(1, x6 * (-x1 - x11), out=out_R[..., 2, 2])
+    numpy.negative(x0 + p_22, out=out_R[..., 0, 0])
+    numpy.subtract(p_12, p_03, out=out_R[..., 0, 1])
+    numpy.add(p_02, p_13, out=out_R[..., 0, 2])
+    numpy.add(p_03, p_12, out=out_R[..., 1, 0])
+    numpy.negative(x0 + p_11, out=out_R[..., 1, 1])
+    numpy.subtract(p_23, p_01, out=out_R[..., 1, 2])
+    numpy.subtract(p_13, p_02, out=out_R[..., 2, 0])
+    numpy.add(p_01, p_23, out=out_R[..., 2, 1])
+    numpy.subtract(1, p_11 + p_22, out=out_R[..., 2, 2])
     return 0
 
 
@@ -105,8 +102,7 @@ def dcm_from_quat(q, out_C):
     q : array, shape (..., 4)
     out_C : array, shape (..., 3, 3)
 
-    Guard: (q_0**2 + q_1**2 + q_2**2 + q_3**2 >= 1.0e-280) & (q_0**2 + q_1**2 + q_2**2 + q_3**2 <=
-    1.0e+290) (false for a NaN or an infinity in any input)
+    Guard: (n2 >= 1.0e-280) & (n2 <= 1.0e+290) (false for a NaN or an infinity in any input)
     Returns the number of items where the guard fails (0: every output is written; otherwise the
     outputs are not valid).
     """
@@ -117,42 +113,40 @@ def dcm_from_quat(q, out_C):
     q_3 = q[..., 3]
     # guard
     with numpy.errstate(over="ignore", invalid="ignore"):
-        x0 = q_2**2
-        x2 = q_3**2
-        x4 = q_1**2
-        x5 = q_0**2 + x0 + x2 + x4
+        n2 = q_0**2 + q_1**2 + q_2**2 + q_3**2
         _failed = 0
-        if not (
-            numpy.size(x5) == 0
-            or 1.00000000000000e-280 <= numpy.min(x5)
-            and numpy.max(x5) <= 1.00000000000000e290
-        ):
+        if not (numpy.size(n2) == 0 or (1e-280 <= numpy.min(n2) and numpy.max(n2) <= 1e290)):
             _valid = numpy.logical_and(
-                numpy.greater_equal(x5, 1.0e-280), numpy.less_equal(x5, 1.0e290)
+                numpy.greater_equal(n2, 1.0e-280), numpy.less_equal(n2, 1.0e290)
             )
             _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
-    # common subexpressions
-    x1 = 2 * x0
-    x3 = 2 * x2
-    x6 = 1 / (x5)
-    x7 = 2 * q_0
-    x8 = q_3 * x7
-    x9 = 2 * q_1
-    x10 = q_2 * x7
-    x11 = 2 * x4
-    x12 = q_1 * x7
+    # steps and common subexpressions
+    s = 2 / n2
+    u_1 = q_1 * s
+    u_2 = q_2 * s
+    u_3 = q_3 * s
+    p_22 = q_2 * u_2
+    p_33 = q_3 * u_3
+    x0 = p_33 - 1
+    p_03 = q_0 * u_3
+    p_12 = q_1 * u_2
+    p_02 = q_0 * u_2
+    p_13 = q_1 * u_3
+    p_11 = q_1 * u_1
+    p_01 = q_0 * u_1
+    p_23 = q_2 * u_3
     # outputs
-    numpy.add(1, x6 * (-x1 - x3), out=out_C[..., 0, 0])
-    numpy.multiply(x6, q_2 * x9 + x8, out=out_C[..., 0, 1])
-    numpy.multiply(x6, 2 * q_1 * q_3 - x10, out=out_C[..., 0, 2])
-    numpy.multiply(x6, 2 * q_1 * q_2 - x8, out=out_C[..., 1, 0])
-    numpy.add(1, x6 * (-x11 - x3), out=out_C[..., 1, 1])
-    numpy.multiply(x6, 2 * q_2 * q_3 + x12, out=out_C[..., 1, 2])
-    numpy.multiply(x6, q_3 * x9 + x10, out=out_C[..., 2, 0])
-    numpy.multiply(x6, 2 * q_2 * q_3 - x12, out=out_C[..., 2, 1])
-    numpy.add(1, x6 * (-x1 - x11), out=out_C[..., 2, 2])
+    numpy.negative(x0 + p_22, out=out_C[..., 0, 0])
+    numpy.add(p_03, p_12, out=out_C[..., 0, 1])
+    numpy.subtract(p_13, p_02, out=out_C[..., 0, 2])
+    numpy.subtract(p_12, p_03, out=out_C[..., 1, 0])
+    numpy.negative(x0 + p_11, out=out_C[..., 1, 1])
+    numpy.add(p_01, p_23, out=out_C[..., 1, 2])
+    numpy.add(p_02, p_13, out=out_C[..., 2, 0])
+    numpy.subtract(p_23, p_01, out=out_C[..., 2, 1])
+    numpy.subtract(1, p_11 + p_22, out=out_C[..., 2, 2])
     return 0
 
 
@@ -184,37 +178,38 @@ def quat_from_dcm(C, out_q):
     # guard
     with numpy.errstate(over="ignore", invalid="ignore"):
         x0 = C_00 + C_11
-        x1 = C_22 + x0
+        x1 = x0 + C_22
         x2 = -C_22
         x3 = x0 + x2
         x4 = C_00 - C_11
-        x5 = C_22 + x4
-        x6 = -C_00 + C_11 + C_22
+        x5 = x4 + C_22
+        x6 = C_11 + C_22 - C_00
         x7 = numpy.logical_and(
             numpy.logical_and(numpy.greater_equal(x1, -x3), numpy.greater_equal(x1, -x5)),
             numpy.greater_equal(x1, -x6),
         )
         x8 = C_12 - C_21
         x9 = numpy.logical_and(numpy.less_equal(x6, x3), numpy.less_equal(x6, x5))
-        x10 = -C_02 + C_20
+        x10 = C_20 - C_02
         x11 = numpy.less_equal(x5, x3)
         x12 = C_01 - C_10
         x13 = C_01 + C_10
         x14 = C_02 + C_20
         x15 = C_12 + C_21
-        n_0 = numpy.where(x7, x1 + 1, numpy.where(x9, x8, numpy.where(x11, x10, x12)))
-        n_1 = numpy.where(x7, x8, numpy.where(x9, x2 + x4 + 1, numpy.where(x11, x13, x14)))
+        n_0 = numpy.where(x7, 1 + x1, numpy.where(x9, x8, numpy.where(x11, x10, x12)))
+        n_1 = numpy.where(x7, x8, numpy.where(x9, 1 + x2 + x4, numpy.where(x11, x13, x14)))
         n_2 = numpy.where(x7, x10, numpy.where(x9, x13, numpy.where(x11, 1 - x5, x15)))
         n_3 = numpy.where(x7, x12, numpy.where(x9, x14, numpy.where(x11, x15, 1 - x3)))
         nv_sq = n_1**2 + n_2**2 + n_3**2
-        n_sq = n_0**2 + nv_sq
+        n_sq = nv_sq + n_0**2
         _failed = 0
         if not (
             numpy.size(n_sq) == 0
-            or 1.00000000000000e-280 <= numpy.min(n_sq)
-            and numpy.max(n_sq) <= 1.00000000000000e290
-            and numpy.isfinite(
-                numpy.sum(C_00 + C_01 + C_02 + C_10 + C_11 + C_12 + C_20 + C_21 + C_22)
+            or (
+                (1e-280 <= numpy.min(n_sq) and numpy.max(n_sq) <= 1e290)
+                and numpy.isfinite(
+                    numpy.sum(C_00 + C_01 + C_02 + C_10 + C_11 + C_12 + C_20 + C_21 + C_22)
+                )
             )
         ):
             _valid = numpy.logical_and(
@@ -264,37 +259,38 @@ def quat_from_rotation_matrix(R, out_q):
     # guard
     with numpy.errstate(over="ignore", invalid="ignore"):
         x0 = R_00 + R_11
-        x1 = R_22 + x0
+        x1 = x0 + R_22
         x2 = -R_22
         x3 = x0 + x2
         x4 = R_00 - R_11
-        x5 = R_22 + x4
-        x6 = -R_00 + R_11 + R_22
+        x5 = x4 + R_22
+        x6 = R_11 + R_22 - R_00
         x7 = numpy.logical_and(
             numpy.logical_and(numpy.greater_equal(x1, -x3), numpy.greater_equal(x1, -x5)),
             numpy.greater_equal(x1, -x6),
         )
-        x8 = -R_12 + R_21
+        x8 = R_21 - R_12
         x9 = numpy.logical_and(numpy.less_equal(x6, x3), numpy.less_equal(x6, x5))
         x10 = R_02 - R_20
         x11 = numpy.less_equal(x5, x3)
-        x12 = -R_01 + R_10
+        x12 = R_10 - R_01
         x13 = R_01 + R_10
         x14 = R_02 + R_20
         x15 = R_12 + R_21
-        n_0 = numpy.where(x7, x1 + 1, numpy.where(x9, x8, numpy.where(x11, x10, x12)))
-        n_1 = numpy.where(x7, x8, numpy.where(x9, x2 + x4 + 1, numpy.where(x11, x13, x14)))
+        n_0 = numpy.where(x7, 1 + x1, numpy.where(x9, x8, numpy.where(x11, x10, x12)))
+        n_1 = numpy.where(x7, x8, numpy.where(x9, 1 + x2 + x4, numpy.where(x11, x13, x14)))
         n_2 = numpy.where(x7, x10, numpy.where(x9, x13, numpy.where(x11, 1 - x5, x15)))
         n_3 = numpy.where(x7, x12, numpy.where(x9, x14, numpy.where(x11, x15, 1 - x3)))
         nv_sq = n_1**2 + n_2**2 + n_3**2
-        n_sq = n_0**2 + nv_sq
+        n_sq = nv_sq + n_0**2
         _failed = 0
         if not (
             numpy.size(n_sq) == 0
-            or 1.00000000000000e-280 <= numpy.min(n_sq)
-            and numpy.max(n_sq) <= 1.00000000000000e290
-            and numpy.isfinite(
-                numpy.sum(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22)
+            or (
+                (1e-280 <= numpy.min(n_sq) and numpy.max(n_sq) <= 1e290)
+                and numpy.isfinite(
+                    numpy.sum(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22)
+                )
             )
         ):
             _valid = numpy.logical_and(
@@ -348,37 +344,38 @@ def rotvec_from_rotation_matrix(R, out_r):
     # guard
     with numpy.errstate(over="ignore", invalid="ignore"):
         x0 = R_00 + R_11
-        x1 = R_22 + x0
+        x1 = x0 + R_22
         x2 = -R_22
         x3 = x0 + x2
         x4 = R_00 - R_11
-        x5 = R_22 + x4
-        x6 = -R_00 + R_11 + R_22
+        x5 = x4 + R_22
+        x6 = R_11 + R_22 - R_00
         x7 = numpy.logical_and(
             numpy.logical_and(numpy.greater_equal(x1, -x3), numpy.greater_equal(x1, -x5)),
             numpy.greater_equal(x1, -x6),
         )
-        x8 = -R_12 + R_21
+        x8 = R_21 - R_12
         x9 = numpy.logical_and(numpy.less_equal(x6, x3), numpy.less_equal(x6, x5))
         x10 = R_02 - R_20
         x11 = numpy.less_equal(x5, x3)
-        x12 = -R_01 + R_10
+        x12 = R_10 - R_01
         x13 = R_01 + R_10
         x14 = R_02 + R_20
         x15 = R_12 + R_21
-        n_0 = numpy.where(x7, x1 + 1, numpy.where(x9, x8, numpy.where(x11, x10, x12)))
-        n_1 = numpy.where(x7, x8, numpy.where(x9, x2 + x4 + 1, numpy.where(x11, x13, x14)))
+        n_0 = numpy.where(x7, 1 + x1, numpy.where(x9, x8, numpy.where(x11, x10, x12)))
+        n_1 = numpy.where(x7, x8, numpy.where(x9, 1 + x2 + x4, numpy.where(x11, x13, x14)))
         n_2 = numpy.where(x7, x10, numpy.where(x9, x13, numpy.where(x11, 1 - x5, x15)))
         n_3 = numpy.where(x7, x12, numpy.where(x9, x14, numpy.where(x11, x15, 1 - x3)))
         nv_sq = n_1**2 + n_2**2 + n_3**2
-        n_sq = n_0**2 + nv_sq
+        n_sq = nv_sq + n_0**2
         _failed = 0
         if not (
             numpy.size(n_sq) == 0
-            or 1.00000000000000e-280 <= numpy.min(n_sq)
-            and numpy.max(n_sq) <= 1.00000000000000e290
-            and numpy.isfinite(
-                numpy.sum(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22)
+            or (
+                (1e-280 <= numpy.min(n_sq) and numpy.max(n_sq) <= 1e290)
+                and numpy.isfinite(
+                    numpy.sum(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22)
+                )
             )
         ):
             _valid = numpy.logical_and(
@@ -437,37 +434,38 @@ def quat_from_dcm_and_det(C, out_q, out_d):
     # guard
     with numpy.errstate(over="ignore", invalid="ignore"):
         x0 = C_00 + C_11
-        x1 = C_22 + x0
+        x1 = x0 + C_22
         x2 = -C_22
         x3 = x0 + x2
         x4 = C_00 - C_11
-        x5 = C_22 + x4
-        x6 = -C_00 + C_11 + C_22
+        x5 = x4 + C_22
+        x6 = C_11 + C_22 - C_00
         x7 = numpy.logical_and(
             numpy.logical_and(numpy.greater_equal(x1, -x3), numpy.greater_equal(x1, -x5)),
             numpy.greater_equal(x1, -x6),
         )
         x8 = C_12 - C_21
         x9 = numpy.logical_and(numpy.less_equal(x6, x3), numpy.less_equal(x6, x5))
-        x10 = -C_02 + C_20
+        x10 = C_20 - C_02
         x11 = numpy.less_equal(x5, x3)
         x12 = C_01 - C_10
         x13 = C_01 + C_10
         x14 = C_02 + C_20
         x15 = C_12 + C_21
-        n_0 = numpy.where(x7, x1 + 1, numpy.where(x9, x8, numpy.where(x11, x10, x12)))
-        n_1 = numpy.where(x7, x8, numpy.where(x9, x2 + x4 + 1, numpy.where(x11, x13, x14)))
+        n_0 = numpy.where(x7, 1 + x1, numpy.where(x9, x8, numpy.where(x11, x10, x12)))
+        n_1 = numpy.where(x7, x8, numpy.where(x9, 1 + x2 + x4, numpy.where(x11, x13, x14)))
         n_2 = numpy.where(x7, x10, numpy.where(x9, x13, numpy.where(x11, 1 - x5, x15)))
         n_3 = numpy.where(x7, x12, numpy.where(x9, x14, numpy.where(x11, x15, 1 - x3)))
         nv_sq = n_1**2 + n_2**2 + n_3**2
-        n_sq = n_0**2 + nv_sq
+        n_sq = nv_sq + n_0**2
         _failed = 0
         if not (
             numpy.size(n_sq) == 0
-            or 1.00000000000000e-280 <= numpy.min(n_sq)
-            and numpy.max(n_sq) <= 1.00000000000000e290
-            and numpy.isfinite(
-                numpy.sum(C_00 + C_01 + C_02 + C_10 + C_11 + C_12 + C_20 + C_21 + C_22)
+            or (
+                (1e-280 <= numpy.min(n_sq) and numpy.max(n_sq) <= 1e290)
+                and numpy.isfinite(
+                    numpy.sum(C_00 + C_01 + C_02 + C_10 + C_11 + C_12 + C_20 + C_21 + C_22)
+                )
             )
         ):
             _valid = numpy.logical_and(
@@ -483,7 +481,7 @@ def quat_from_dcm_and_det(C, out_q, out_d):
     x16 = numpy.where(numpy.less(n_0, 0), -1, 1) / numpy.sqrt(n_sq)
     det_C = (
         C_20 * (C_01 * C_12 - C_02 * C_11)
-        + C_21 * (-C_00 * C_12 + C_02 * C_10)
+        + C_21 * (C_02 * C_10 - C_00 * C_12)
         + C_22 * (C_00 * C_11 - C_01 * C_10)
     )
     # outputs
@@ -528,37 +526,38 @@ def quat_from_rotation_matrix_and_det(R, out_q, out_d):
     # guard
     with numpy.errstate(over="ignore", invalid="ignore"):
         x0 = R_00 + R_11
-        x1 = R_22 + x0
+        x1 = x0 + R_22
         x2 = -R_22
         x3 = x0 + x2
         x4 = R_00 - R_11
-        x5 = R_22 + x4
-        x6 = -R_00 + R_11 + R_22
+        x5 = x4 + R_22
+        x6 = R_11 + R_22 - R_00
         x7 = numpy.logical_and(
             numpy.logical_and(numpy.greater_equal(x1, -x3), numpy.greater_equal(x1, -x5)),
             numpy.greater_equal(x1, -x6),
         )
-        x8 = -R_12 + R_21
+        x8 = R_21 - R_12
         x9 = numpy.logical_and(numpy.less_equal(x6, x3), numpy.less_equal(x6, x5))
         x10 = R_02 - R_20
         x11 = numpy.less_equal(x5, x3)
-        x12 = -R_01 + R_10
+        x12 = R_10 - R_01
         x13 = R_01 + R_10
         x14 = R_02 + R_20
         x15 = R_12 + R_21
-        n_0 = numpy.where(x7, x1 + 1, numpy.where(x9, x8, numpy.where(x11, x10, x12)))
-        n_1 = numpy.where(x7, x8, numpy.where(x9, x2 + x4 + 1, numpy.where(x11, x13, x14)))
+        n_0 = numpy.where(x7, 1 + x1, numpy.where(x9, x8, numpy.where(x11, x10, x12)))
+        n_1 = numpy.where(x7, x8, numpy.where(x9, 1 + x2 + x4, numpy.where(x11, x13, x14)))
         n_2 = numpy.where(x7, x10, numpy.where(x9, x13, numpy.where(x11, 1 - x5, x15)))
         n_3 = numpy.where(x7, x12, numpy.where(x9, x14, numpy.where(x11, x15, 1 - x3)))
         nv_sq = n_1**2 + n_2**2 + n_3**2
-        n_sq = n_0**2 + nv_sq
+        n_sq = nv_sq + n_0**2
         _failed = 0
         if not (
             numpy.size(n_sq) == 0
-            or 1.00000000000000e-280 <= numpy.min(n_sq)
-            and numpy.max(n_sq) <= 1.00000000000000e290
-            and numpy.isfinite(
-                numpy.sum(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22)
+            or (
+                (1e-280 <= numpy.min(n_sq) and numpy.max(n_sq) <= 1e290)
+                and numpy.isfinite(
+                    numpy.sum(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22)
+                )
             )
         ):
             _valid = numpy.logical_and(
@@ -574,7 +573,7 @@ def quat_from_rotation_matrix_and_det(R, out_q, out_d):
     x16 = numpy.where(numpy.less(n_0, 0), -1, 1) / numpy.sqrt(n_sq)
     det_C = (
         R_20 * (R_01 * R_12 - R_02 * R_11)
-        + R_21 * (-R_00 * R_12 + R_02 * R_10)
+        + R_21 * (R_02 * R_10 - R_00 * R_12)
         + R_22 * (R_00 * R_11 - R_01 * R_10)
     )
     # outputs
@@ -619,37 +618,38 @@ def rotvec_from_rotation_matrix_and_det(R, out_r, out_d):
     # guard
     with numpy.errstate(over="ignore", invalid="ignore"):
         x0 = R_00 + R_11
-        x1 = R_22 + x0
+        x1 = x0 + R_22
         x2 = -R_22
         x3 = x0 + x2
         x4 = R_00 - R_11
-        x5 = R_22 + x4
-        x6 = -R_00 + R_11 + R_22
+        x5 = x4 + R_22
+        x6 = R_11 + R_22 - R_00
         x7 = numpy.logical_and(
             numpy.logical_and(numpy.greater_equal(x1, -x3), numpy.greater_equal(x1, -x5)),
             numpy.greater_equal(x1, -x6),
         )
-        x8 = -R_12 + R_21
+        x8 = R_21 - R_12
         x9 = numpy.logical_and(numpy.less_equal(x6, x3), numpy.less_equal(x6, x5))
         x10 = R_02 - R_20
         x11 = numpy.less_equal(x5, x3)
-        x12 = -R_01 + R_10
+        x12 = R_10 - R_01
         x13 = R_01 + R_10
         x14 = R_02 + R_20
         x15 = R_12 + R_21
-        n_0 = numpy.where(x7, x1 + 1, numpy.where(x9, x8, numpy.where(x11, x10, x12)))
-        n_1 = numpy.where(x7, x8, numpy.where(x9, x2 + x4 + 1, numpy.where(x11, x13, x14)))
+        n_0 = numpy.where(x7, 1 + x1, numpy.where(x9, x8, numpy.where(x11, x10, x12)))
+        n_1 = numpy.where(x7, x8, numpy.where(x9, 1 + x2 + x4, numpy.where(x11, x13, x14)))
         n_2 = numpy.where(x7, x10, numpy.where(x9, x13, numpy.where(x11, 1 - x5, x15)))
         n_3 = numpy.where(x7, x12, numpy.where(x9, x14, numpy.where(x11, x15, 1 - x3)))
         nv_sq = n_1**2 + n_2**2 + n_3**2
-        n_sq = n_0**2 + nv_sq
+        n_sq = nv_sq + n_0**2
         _failed = 0
         if not (
             numpy.size(n_sq) == 0
-            or 1.00000000000000e-280 <= numpy.min(n_sq)
-            and numpy.max(n_sq) <= 1.00000000000000e290
-            and numpy.isfinite(
-                numpy.sum(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22)
+            or (
+                (1e-280 <= numpy.min(n_sq) and numpy.max(n_sq) <= 1e290)
+                and numpy.isfinite(
+                    numpy.sum(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22)
+                )
             )
         ):
             _valid = numpy.logical_and(
@@ -671,7 +671,7 @@ def rotvec_from_rotation_matrix_and_det(R, out_r, out_d):
     x18 = 2 * f_num * numpy.where(numpy.less(n_0, 0), -1, 1) / f_den
     det_C = (
         R_20 * (R_01 * R_12 - R_02 * R_11)
-        + R_21 * (-R_00 * R_12 + R_02 * R_10)
+        + R_21 * (R_02 * R_10 - R_00 * R_12)
         + R_22 * (R_00 * R_11 - R_01 * R_10)
     )
     # outputs
@@ -701,15 +701,15 @@ def quat_from_dcm_pivots(C, out_t):
     C_11 = C[..., 1, 1]
     C_22 = C[..., 2, 2]
     # common subexpressions
-    x0 = C_00 + 1
+    x0 = 1 + C_00
     x1 = -C_11
     x2 = -C_22
     x3 = C_00 - 1
     # outputs
-    numpy.add(C_11 + x0, C_22, out=out_t[..., 0])
+    numpy.add(x0 + C_11, C_22, out=out_t[..., 0])
     numpy.add(x0 + x1, x2, out=out_t[..., 1])
-    numpy.subtract(-x1 - x3, C_22, out=out_t[..., 2])
-    numpy.subtract(-x2 - x3, C_11, out=out_t[..., 3])
+    numpy.negative(x1 + x3 + C_22, out=out_t[..., 2])
+    numpy.negative(x2 + x3 + C_11, out=out_t[..., 3])
     return out_t
 
 
@@ -734,12 +734,12 @@ def quat_from_dcm_branch0(C, out_q):
     C_21 = C[..., 2, 1]
     C_22 = C[..., 2, 2]
     # common subexpressions
-    x0 = numpy.sqrt(C_00 + C_11 + C_22 + 1)
+    x0 = numpy.sqrt(1 + C_00 + C_11 + C_22)
     x1 = (1 / 2) / x0
     # outputs
     numpy.multiply(1 / 2, x0, out=out_q[..., 0])
     numpy.multiply(x1, C_12 - C_21, out=out_q[..., 1])
-    numpy.multiply(x1, -C_02 + C_20, out=out_q[..., 2])
+    numpy.multiply(x1, C_20 - C_02, out=out_q[..., 2])
     numpy.multiply(x1, C_01 - C_10, out=out_q[..., 3])
     return out_q
 
@@ -770,7 +770,7 @@ def quat_from_dcm_branch1(C, out_q):
     C_22 = C[..., 2, 2]
     # common subexpressions
     x0 = C_12 - C_21
-    x1 = numpy.sqrt(C_00 - C_11 - C_22 + 1)
+    x1 = numpy.sqrt(1 + C_00 - C_11 - C_22)
     x2 = (1 / 2) * numpy.where(numpy.less(x0, 0), -1, 1)
     x3 = x2 / x1
     # outputs
@@ -807,7 +807,7 @@ def quat_from_dcm_branch2(C, out_q):
     C_22 = C[..., 2, 2]
     # common subexpressions
     x0 = C_02 - C_20
-    x1 = numpy.sqrt(-C_00 + C_11 - C_22 + 1)
+    x1 = numpy.sqrt(1 + C_11 - C_00 - C_22)
     x2 = (1 / 2) * numpy.where(numpy.greater(x0, 0), -1, 1)
     x3 = x2 / x1
     # outputs
@@ -844,7 +844,7 @@ def quat_from_dcm_branch3(C, out_q):
     C_22 = C[..., 2, 2]
     # common subexpressions
     x0 = C_01 - C_10
-    x1 = numpy.sqrt(-C_00 - C_11 + C_22 + 1)
+    x1 = numpy.sqrt(1 + C_22 - C_00 - C_11)
     x2 = (1 / 2) * numpy.where(numpy.less(x0, 0), -1, 1)
     x3 = x2 / x1
     # outputs

@@ -37,8 +37,8 @@ def planar_motion(x, u, out_x_next):
     x1 = numpy.sin(x_2)
     x2 = u_2 + x_2
     # outputs
-    numpy.subtract(u_0 * x0 + x_0, u_1 * x1, out=out_x_next[..., 0])
-    numpy.add(u_1 * x0 + x_1, u_0 * x1, out=out_x_next[..., 1])
+    numpy.subtract(x_0 + u_0 * x0, u_1 * x1, out=out_x_next[..., 0])
+    numpy.add(x_1 + u_1 * x0, u_0 * x1, out=out_x_next[..., 1])
     out_x_next[..., 2] = numpy.arctan2(numpy.sin(x2), numpy.cos(x2))
     return out_x_next
 
@@ -70,7 +70,7 @@ def planar_motion_jacobians(x, u, out_F, out_G):
     # outputs
     out_F[..., 0, 0] = 1
     out_F[..., 0, 1] = 0
-    numpy.subtract(-u_0 * x0, u_1 * x1, out=out_F[..., 0, 2])
+    numpy.negative(u_0 * x0 + u_1 * x1, out=out_F[..., 0, 2])
     out_F[..., 1, 0] = 0
     out_F[..., 1, 1] = 1
     numpy.subtract(u_0 * x1, u_1 * x0, out=out_F[..., 1, 2])
@@ -113,13 +113,13 @@ def range_bearing(x, y, out_z):
     y_0 = y[..., 0]
     y_1 = y[..., 1]
     # common subexpressions
-    x0 = -x_0 + y_0
-    x1 = -x_1 + y_1
+    x0 = y_0 - x_0
+    x1 = y_1 - x_1
     x2 = numpy.sin(x_2)
     x3 = numpy.cos(x_2)
     # outputs
     out_z[..., 0] = numpy.sqrt(x0**2 + x1**2)
-    out_z[..., 1] = numpy.arctan2(-x0 * x2 + x1 * x3, x0 * x3 + x1 * x2)
+    out_z[..., 1] = numpy.arctan2(x1 * x3 - x0 * x2, x0 * x3 + x1 * x2)
     return out_z
 
 
@@ -146,8 +146,8 @@ def range_bearing_jacobians(x, y, out_H_x, out_H_y):
     y_0 = y[..., 0]
     y_1 = y[..., 1]
     # common subexpressions
-    x0 = -x_0 + y_0
-    x1 = -x_1 + y_1
+    x0 = y_0 - x_0
+    x1 = y_1 - x_1
     x2 = x0**2 + x1**2
     x3 = 1 / numpy.sqrt(x2)
     x4 = x0 * x3

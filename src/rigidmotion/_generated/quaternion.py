@@ -42,7 +42,7 @@ def quat_mul(p, q, out_pq):
     q_2 = q[..., 2]
     q_3 = q[..., 3]
     # outputs
-    numpy.subtract(p_0 * q_0 - p_1 * q_1 - p_2 * q_2, p_3 * q_3, out=out_pq[..., 0])
+    numpy.subtract(p_0 * q_0, p_1 * q_1 + p_2 * q_2 + p_3 * q_3, out=out_pq[..., 0])
     numpy.subtract(p_0 * q_1 + p_1 * q_0 + p_2 * q_3, p_3 * q_2, out=out_pq[..., 1])
     numpy.subtract(p_0 * q_2 + p_2 * q_0 + p_3 * q_1, p_1 * q_3, out=out_pq[..., 2])
     numpy.subtract(p_0 * q_3 + p_1 * q_2 + p_3 * q_0, p_2 * q_1, out=out_pq[..., 3])
@@ -85,7 +85,7 @@ def quat_mul_checked(p, q, out_pq):
     if _failed:
         return _failed
     # outputs
-    numpy.subtract(p_0 * q_0 - p_1 * q_1 - p_2 * q_2, p_3 * q_3, out=out_pq[..., 0])
+    numpy.subtract(p_0 * q_0, p_1 * q_1 + p_2 * q_2 + p_3 * q_3, out=out_pq[..., 0])
     numpy.subtract(p_0 * q_1 + p_1 * q_0 + p_2 * q_3, p_3 * q_2, out=out_pq[..., 1])
     numpy.subtract(p_0 * q_2 + p_2 * q_0 + p_3 * q_1, p_1 * q_3, out=out_pq[..., 2])
     numpy.subtract(p_0 * q_3 + p_1 * q_2 + p_3 * q_0, p_2 * q_1, out=out_pq[..., 3])

@@ -106,31 +106,44 @@ def quat_rotate(q, v, out_v):
     with numpy.errstate(over="ignore", invalid="ignore"):
         x0 = v_0**2 + v_1**2 + v_2**2
         n2 = q_0**2 + q_1**2 + q_2**2 + q_3**2
-        _valid = numpy.logical_and(
-            numpy.logical_and(
-                numpy.logical_and(numpy.greater_equal(n2, 1.0e-280), numpy.less_equal(n2, 1.0e290)),
-                numpy.less_equal(x0, 1.0e290),
-            ),
-            numpy.logical_or(
-                numpy.greater_equal(x0, 1.0e-280),
-                numpy.logical_and(numpy.greater_equal(n2, 0.25), numpy.less_equal(n2, 4)),
-            ),
-        )
-        _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
+        _failed = 0
+        if not (
+            numpy.size(n2) == 0
+            or numpy.size(x0) == 0
+            or (
+                1e-280 <= numpy.min(n2)
+                and numpy.max(n2) <= 1e290
+                and numpy.max(x0) <= 1e290
+                and (1e-280 <= numpy.min(x0) or (0.25 <= numpy.min(n2) and numpy.max(n2) <= 4.0))
+            )
+        ):
+            _valid = numpy.logical_and(
+                numpy.logical_and(
+                    numpy.logical_and(
+                        numpy.greater_equal(n2, 1.0e-280), numpy.less_equal(n2, 1.0e290)
+                    ),
+                    numpy.less_equal(x0, 1.0e290),
+                ),
+                numpy.logical_or(
+                    numpy.greater_equal(x0, 1.0e-280),
+                    numpy.logical_and(numpy.greater_equal(n2, 0.25), numpy.less_equal(n2, 4)),
+                ),
+            )
+            _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
     # steps and common subexpressions
     s = 2 / n2
     c_0 = q_2 * v_2 - q_3 * v_1
-    c_1 = -q_1 * v_2 + q_3 * v_0
+    c_1 = q_3 * v_0 - q_1 * v_2
     c_2 = q_1 * v_1 - q_2 * v_0
     u_0 = c_0 * s
     u_1 = c_1 * s
     u_2 = c_2 * s
     # outputs
-    numpy.subtract(q_0 * u_0 + q_2 * u_2 + v_0, q_3 * u_1, out=out_v[..., 0])
-    numpy.subtract(q_0 * u_1 + q_3 * u_0 + v_1, q_1 * u_2, out=out_v[..., 1])
-    numpy.subtract(q_0 * u_2 + q_1 * u_1 + v_2, q_2 * u_0, out=out_v[..., 2])
+    numpy.subtract(v_0 + q_0 * u_0 + q_2 * u_2, q_3 * u_1, out=out_v[..., 0])
+    numpy.subtract(v_1 + q_0 * u_1 + q_3 * u_0, q_1 * u_2, out=out_v[..., 1])
+    numpy.subtract(v_2 + q_0 * u_2 + q_1 * u_1, q_2 * u_0, out=out_v[..., 2])
     return 0
 
 
@@ -157,13 +170,13 @@ def quat_rotate_unit(q, v, out_v):
     # common subexpressions
     x0 = 2 * q_2
     x1 = 2 * v_1
-    x2 = -q_3 * x1 + v_2 * x0
+    x2 = v_2 * x0 - q_3 * x1
     x3 = q_1 * x1 - v_0 * x0
-    x4 = -2 * q_1 * v_2 + 2 * q_3 * v_0
+    x4 = 2 * q_3 * v_0 - 2 * q_1 * v_2
     # outputs
-    numpy.subtract(q_0 * x2 + q_2 * x3 + v_0, q_3 * x4, out=out_v[..., 0])
-    numpy.subtract(q_0 * x4 + q_3 * x2 + v_1, q_1 * x3, out=out_v[..., 1])
-    numpy.subtract(q_0 * x3 + q_1 * x4 + v_2, q_2 * x2, out=out_v[..., 2])
+    numpy.subtract(v_0 + q_0 * x2 + q_2 * x3, q_3 * x4, out=out_v[..., 0])
+    numpy.subtract(v_1 + q_3 * x2 + q_0 * x4, q_1 * x3, out=out_v[..., 1])
+    numpy.subtract(v_2 + q_0 * x3 + q_1 * x4, q_2 * x2, out=out_v[..., 2])
     return out_v
 
 

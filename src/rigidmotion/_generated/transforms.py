@@ -91,15 +91,15 @@ def transform_inv(R, t, out_T_inv):
     out_T_inv[..., 0, 0] = R_00
     out_T_inv[..., 0, 1] = R_10
     out_T_inv[..., 0, 2] = R_20
-    numpy.subtract(-R_00 * t_0 - R_10 * t_1, R_20 * t_2, out=out_T_inv[..., 0, 3])
+    numpy.negative(R_00 * t_0 + R_10 * t_1 + R_20 * t_2, out=out_T_inv[..., 0, 3])
     out_T_inv[..., 1, 0] = R_01
     out_T_inv[..., 1, 1] = R_11
     out_T_inv[..., 1, 2] = R_21
-    numpy.subtract(-R_01 * t_0 - R_11 * t_1, R_21 * t_2, out=out_T_inv[..., 1, 3])
+    numpy.negative(R_01 * t_0 + R_11 * t_1 + R_21 * t_2, out=out_T_inv[..., 1, 3])
     out_T_inv[..., 2, 0] = R_02
     out_T_inv[..., 2, 1] = R_12
     out_T_inv[..., 2, 2] = R_22
-    numpy.subtract(-R_02 * t_0 - R_12 * t_1, R_22 * t_2, out=out_T_inv[..., 2, 3])
+    numpy.negative(R_02 * t_0 + R_12 * t_1 + R_22 * t_2, out=out_T_inv[..., 2, 3])
     out_T_inv[..., 3, 0] = 0
     out_T_inv[..., 3, 1] = 0
     out_T_inv[..., 3, 2] = 0
@@ -140,9 +140,9 @@ def transform_point(R, t, p, out_q):
     p_1 = p[..., 1]
     p_2 = p[..., 2]
     # outputs
-    numpy.add(R_00 * p_0 + R_01 * p_1 + t_0, R_02 * p_2, out=out_q[..., 0])
-    numpy.add(R_10 * p_0 + R_11 * p_1 + t_1, R_12 * p_2, out=out_q[..., 1])
-    numpy.add(R_20 * p_0 + R_21 * p_1 + t_2, R_22 * p_2, out=out_q[..., 2])
+    numpy.add(t_0 + R_00 * p_0 + R_01 * p_1, R_02 * p_2, out=out_q[..., 0])
+    numpy.add(t_1 + R_10 * p_0 + R_11 * p_1, R_12 * p_2, out=out_q[..., 1])
+    numpy.add(t_2 + R_20 * p_0 + R_21 * p_1, R_22 * p_2, out=out_q[..., 2])
     return out_q
 
 

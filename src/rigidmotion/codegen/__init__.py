@@ -15,6 +15,8 @@ The package, in the order a kernel passes through it:
 :mod:`~rigidmotion.codegen.lowering`
     What every target shares: input renaming, common subexpressions, the order of the
     steps, the guard's part and its finiteness sum (:func:`unfold` too).
+:mod:`~rigidmotion.codegen.printing`
+    What every target's printer shares: the order in which a sum is written.
 :mod:`~rigidmotion.codegen.emit_numpy`, :mod:`~rigidmotion.codegen.emit_loop`
     One emitter per target, each a printer and a template over the lowered code; another
     target is one more such file.

@@ -35,6 +35,7 @@ from rigidmotion.codegen import text
 from rigidmotion.codegen.emit_numpy import COMMENT
 from rigidmotion.codegen.kernel import _Kernel
 from rigidmotion.codegen.lowering import doc_paragraphs, lower
+from rigidmotion.codegen.printing import SignedSums
 
 #: Its docstring: the title, and a paragraph that :func:`~rigidmotion.codegen.text.docstring`
 #: wraps (the comment lines are the numpy module's).
@@ -67,8 +68,9 @@ def _enclosed(code: str) -> str:
     return f"({code})"
 
 
-class _LoopPrinter(PythonCodePrinter):
-    """Python (:mod:`math`) printer for the loop variant, with ``sinc`` finite at 0."""
+class _LoopPrinter(SignedSums, PythonCodePrinter):
+    """Python (:mod:`math`) printer for the loop variant, with ``sinc`` finite at 0 and sums
+    as every target prints them (:mod:`rigidmotion.codegen.printing`)."""
 
     def _print_sinc(self, expr):
         arg = self._print(expr.args[0])

@@ -36,6 +36,7 @@ from sympy.printing.numpy import NumPyPrinter
 from rigidmotion.codegen import text
 from rigidmotion.codegen.kernel import _Kernel
 from rigidmotion.codegen.lowering import doc_paragraphs, lower
+from rigidmotion.codegen.printing import SignedSums, signed_terms
 
 #: The comment lines that open a generated module.
 COMMENT = [
@@ -56,8 +57,9 @@ DOCSTRING = [
 ]
 
 
-class _ArrayPrinter(NumPyPrinter):
-    """sympy's numpy printer, with Piecewise as nested ``numpy.where``.
+class _ArrayPrinter(SignedSums, NumPyPrinter):
+    """sympy's numpy printer, with Piecewise as nested ``numpy.where`` and sums as every
+    target prints them (:mod:`rigidmotion.codegen.printing`).
 
     ``numpy.select`` (sympy's choice) costs several times more per call than ``numpy.where``
     on a cache-sized chunk; both evaluate every branch, which the kernels allow only where
@@ -109,14 +111,14 @@ def _store(printer, target: str, expr) -> str:
     """
     args = expr.args
     if isinstance(expr, sympy.Add) and len(args) > 1:
-        *rest, last = args
-        coeff, factor = last.as_coeff_Mul()
-        rest = sympy.Add(*rest)
-        if coeff.is_negative:
-            func, second = _UFUNCS["subtract"], sympy.Mul(-coeff, factor)
+        positive, negative = signed_terms(expr)
+        if not positive:
+            return f"numpy.negative({printer.doprint(sympy.Add(*negative))}, out={target})"
+        if negative:
+            func, first, second = (_UFUNCS["subtract"], sympy.Add(*positive),
+                                   sympy.Add(*negative))
         else:
-            func, second = _UFUNCS["add"], last
-        first = rest
+            func, first, second = _UFUNCS["add"], sympy.Add(*positive[:-1]), positive[-1]
     elif isinstance(expr, sympy.Mul) and len(args) == 2 and args[0] == -1:
         return f"numpy.negative({printer.doprint(args[1])}, out={target})"
     elif isinstance(expr, sympy.Mul) and len(args) > 1 and not all(a.is_Number for a in args):
@@ -127,53 +129,56 @@ def _store(printer, target: str, expr) -> str:
     return f"{func}({printer.doprint(first)}, {printer.doprint(second)}, out={target})"
 
 
-def _bounds(guard):
-    """The guard as ``[(name, low, high)]`` if it only bounds named values by numbers.
+def _extremes(guard):
+    """The guard with each bound on a named value tested on the whole chunk, or ``None``.
 
-    ``None`` if the guard is anything else (a disjunction, a bound on an expression, a
-    bound that is not a number).
+    ``x >= c`` becomes ``c <= numpy.min(x)`` and ``x <= c`` becomes ``numpy.max(x) <= c``;
+    conjunctions and disjunctions stay as they are. Both are monotone, so if the result is
+    true, the guard is true for every item of the chunk (for a conjunction of bounds, exactly
+    then). ``None`` for a guard with any other part (a bound on an expression, a bound that is
+    not a finite number).
     """
-    parts = guard.args if isinstance(guard, sympy.And) else (guard,)
-    bounds = []
-    for rel in parts:
-        if not isinstance(rel, (sympy.GreaterThan, sympy.LessThan)):
+    if isinstance(guard, (sympy.And, sympy.Or)):
+        parts = [_extremes(arg) for arg in guard.args]
+        if any(p is None for p in parts):
             return None
-        small, large = ((rel.rhs, rel.lhs) if isinstance(rel, sympy.GreaterThan)
-                        else (rel.lhs, rel.rhs))       # small <= large
-        if large.is_Symbol and small.is_Number and small.is_finite:
-            bounds.append((large.name, small, None))
-        elif small.is_Symbol and large.is_Number and large.is_finite:
-            bounds.append((small.name, None, large))
-        else:
-            return None
-    return bounds
+        joiner = " and " if isinstance(guard, sympy.And) else " or "
+        return "(" + joiner.join(parts) + ")"
+    if not isinstance(guard, (sympy.GreaterThan, sympy.LessThan)):
+        return None
+    small, large = ((guard.rhs, guard.lhs) if isinstance(guard, sympy.GreaterThan)
+                    else (guard.lhs, guard.rhs))       # small <= large
+    if large.is_Symbol and small.is_Number and small.is_finite:
+        return f"{float(small)!r} <= numpy.min({large.name})"
+    if small.is_Symbol and large.is_Number and large.is_finite:
+        return f"numpy.max({small.name}) <= {float(large)!r}"
+    return None
 
 
 def _quick_test(guard, finite: str):
-    """A test of the whole chunk at once that holds exactly when no item fails the guard.
+    """A test of the whole chunk at once that, if true, no item fails the guard.
 
-    For a guard that bounds named values by numbers (``x5 >= 1e-280 & x5 <= 1e290``): the
-    smallest and the largest value of each, two reductions instead of a comparison, a
-    logical and and a count per item. A NaN makes ``min`` and ``max`` NaN, so the test is
-    false; only then does the kernel count the failing items item by item (``None``: no such
-    test, the kernel always counts).
+    For a guard of bounds on named values by numbers (``x5 >= 1e-280 & x5 <= 1e290``),
+    joined by conjunctions and disjunctions: the smallest and the largest value of each
+    (:func:`_extremes`), a few reductions instead of a comparison, a logical operation and a
+    count per item. A NaN makes ``min`` and ``max`` NaN, so the test is false; only then
+    does the kernel count the failing items item by item (``None``: no such test, the kernel
+    always counts).
     """
-    bounds = _bounds(guard) if guard != sympy.true else []
-    if bounds is None:
-        return None
     tests = []
-    for name, low, high in bounds:
-        if low is not None:
-            tests.append(f"{low} <= numpy.min({name})")
-        if high is not None:
-            tests.append(f"numpy.max({name}) <= {high}")
+    if guard != sympy.true:
+        extremes = _extremes(guard)
+        if extremes is None:
+            return None
+        tests.append(extremes)
     if finite:
         tests.append(f"numpy.isfinite(numpy.sum({finite}))")
     if not tests:
         return None
     # (an empty batch has no min or max, and no item that fails)
-    empty = f"numpy.size({bounds[0][0]}) == 0 or " if bounds else ""
-    return empty + " and ".join(tests)
+    names = sorted(s.name for s in guard.free_symbols) if guard != sympy.true else []
+    sizes = [f"numpy.size({name}) == 0" for name in names]
+    return " or ".join([*sizes, "(" + " and ".join(tests) + ")"])
 
 
 def _subscript(name: str, idx) -> str:

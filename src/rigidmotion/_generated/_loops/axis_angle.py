@@ -50,15 +50,15 @@ def rotation_matrix_from_axis_angle(e, phi_all, out_R):
         x7 = e_2 * x4
         x8 = e_0 * x2
         # outputs
-        out_R[_i, 0, 0] = e_0**2 * x1 + x0
-        out_R[_i, 0, 1] = -x3 + x5
+        out_R[_i, 0, 0] = x0 + e_0**2 * x1
+        out_R[_i, 0, 1] = x5 - x3
         out_R[_i, 0, 2] = x6 + x7
         out_R[_i, 1, 0] = x3 + x5
-        out_R[_i, 1, 1] = e_1**2 * x1 + x0
+        out_R[_i, 1, 1] = x0 + e_1**2 * x1
         out_R[_i, 1, 2] = e_1 * e_2 * x1 - x8
-        out_R[_i, 2, 0] = -x6 + x7
-        out_R[_i, 2, 1] = e_1 * e_2 * x1 + x8
-        out_R[_i, 2, 2] = e_2**2 * x1 + x0
+        out_R[_i, 2, 0] = x7 - x6
+        out_R[_i, 2, 1] = x8 + e_1 * e_2 * x1
+        out_R[_i, 2, 2] = x0 + e_2**2 * x1
     return out_R
 
 
@@ -87,15 +87,15 @@ def dcm_from_axis_angle(e, phi_all, out_C):
         x7 = e_2 * x4
         x8 = e_0 * x2
         # outputs
-        out_C[_i, 0, 0] = e_0**2 * x1 + x0
+        out_C[_i, 0, 0] = x0 + e_0**2 * x1
         out_C[_i, 0, 1] = x3 + x5
-        out_C[_i, 0, 2] = -x6 + x7
-        out_C[_i, 1, 0] = -x3 + x5
-        out_C[_i, 1, 1] = e_1**2 * x1 + x0
-        out_C[_i, 1, 2] = e_1 * e_2 * x1 + x8
+        out_C[_i, 0, 2] = x7 - x6
+        out_C[_i, 1, 0] = x5 - x3
+        out_C[_i, 1, 1] = x0 + e_1**2 * x1
+        out_C[_i, 1, 2] = x8 + e_1 * e_2 * x1
         out_C[_i, 2, 0] = x6 + x7
         out_C[_i, 2, 1] = e_1 * e_2 * x1 - x8
-        out_C[_i, 2, 2] = e_2**2 * x1 + x0
+        out_C[_i, 2, 2] = x0 + e_2**2 * x1
     return out_C
 
 
@@ -132,22 +132,22 @@ def axis_angle_terms(C, out_sin_axis, out_cos_angle, out_sym):
         x9 = -x5
         x10 = x6 - x7
         x11 = x3 + x4
-        x12 = (1 / 2) * C_20 + x2
+        x12 = x2 + (1 / 2) * C_20
         x13 = x0 + x1
         # outputs
         out_sin_axis[_i, 0] = x0 - x1
         out_sin_axis[_i, 1] = (1 / 2) * C_20 - x2
         out_sin_axis[_i, 2] = x3 - x4
         out_cos_angle[_i] = x5 + x8
-        out_sym[_i, 0, 0] = x10 + x9 + 1 / 2
+        out_sym[_i, 0, 0] = 1 / 2 + x10 + x9
         out_sym[_i, 0, 1] = x11
         out_sym[_i, 0, 2] = x12
         out_sym[_i, 1, 0] = x11
-        out_sym[_i, 1, 1] = -x8 - x9
+        out_sym[_i, 1, 1] = -(x8 + x9)
         out_sym[_i, 1, 2] = x13
         out_sym[_i, 2, 0] = x12
         out_sym[_i, 2, 1] = x13
-        out_sym[_i, 2, 2] = -x10 - x5 + 1 / 2
+        out_sym[_i, 2, 2] = 1 / 2 - x10 - x5
     return out_sin_axis, out_cos_angle, out_sym
 
 
@@ -189,7 +189,7 @@ def rotation_matrix_from_rotvec(r, out_R):
         x3 = sigma_1**2
         sigma_2 = r_2 * x1
         x4 = sigma_2**2
-        w = 1 / (x2 + 1)
+        w = 1 / (1 + x2)
         x5 = w**2
         x6 = 8 * x5
         x7 = sigma_0 * x6
@@ -200,13 +200,13 @@ def rotation_matrix_from_rotvec(r, out_R):
         x12 = sigma_1 * x9
         x14 = sigma_0 * x9
         # outputs
-        out_R[_i, 0, 0] = x6 * (-x3 - x4) + 1
-        out_R[_i, 0, 1] = -x10 + x8
+        out_R[_i, 0, 0] = 1 + x6 * (-(x3 + x4))
+        out_R[_i, 0, 1] = x8 - x10
         out_R[_i, 0, 2] = x11 + x12
         out_R[_i, 1, 0] = x10 + x8
-        out_R[_i, 1, 1] = x6 * (-x13 - x4) + 1
+        out_R[_i, 1, 1] = 1 + x6 * (-(x13 + x4))
         out_R[_i, 1, 2] = 8 * sigma_1 * sigma_2 * x5 - x14
         out_R[_i, 2, 0] = x11 - x12
-        out_R[_i, 2, 1] = sigma_1 * sigma_2 * x6 + x14
-        out_R[_i, 2, 2] = x6 * (-x13 - x3) + 1
+        out_R[_i, 2, 1] = x14 + sigma_1 * sigma_2 * x6
+        out_R[_i, 2, 2] = 1 + x6 * (-(x13 + x3))
     return _failed

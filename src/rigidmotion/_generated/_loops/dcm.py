@@ -66,7 +66,7 @@ def dcm_det(C, out_d):
         # outputs
         out_d[_i] = (
             C_20 * (C_01 * C_12 - C_02 * C_11)
-            + C_21 * (-C_00 * C_12 + C_02 * C_10)
+            + C_21 * (C_02 * C_10 - C_00 * C_12)
             + C_22 * (C_00 * C_11 - C_01 * C_10)
         )
     return out_d

@@ -150,9 +150,9 @@ def dcm_from_euler_zxz(angles, out_C):
         x8 = math.sin(angles_1)
         # outputs
         out_C[_i, 0, 0] = x0 * x1 - x2 * x5
-        out_C[_i, 0, 1] = x2 * x7 + x6
+        out_C[_i, 0, 1] = x6 + x2 * x7
         out_C[_i, 0, 2] = x4 * x8
-        out_C[_i, 1, 0] = -x2 * x6 - x7
+        out_C[_i, 1, 0] = -(x7 + x2 * x6)
         out_C[_i, 1, 1] = x0 * x1 * x2 - x5
         out_C[_i, 1, 2] = x1 * x8
         out_C[_i, 2, 0] = x3 * x8
@@ -188,10 +188,10 @@ def dcm_from_euler_xyx(angles, out_C):
         out_C[_i, 0, 1] = x1 * x2
         out_C[_i, 0, 2] = -x2 * x3
         out_C[_i, 1, 0] = x2 * x4
-        out_C[_i, 1, 1] = -x0 * x6 + x3 * x5
-        out_C[_i, 1, 2] = x0 * x8 + x7
+        out_C[_i, 1, 1] = x3 * x5 - x0 * x6
+        out_C[_i, 1, 2] = x7 + x0 * x8
         out_C[_i, 2, 0] = x2 * x5
-        out_C[_i, 2, 1] = -x0 * x7 - x8
+        out_C[_i, 2, 1] = -(x8 + x0 * x7)
         out_C[_i, 2, 2] = x0 * x3 * x5 - x6
     return out_C
 
@@ -219,15 +219,15 @@ def dcm_from_euler_yzy(angles, out_C):
         x7 = x1 * x3
         x8 = x0 * x5
         # outputs
-        out_C[_i, 0, 0] = -x2 + x3 * x4 * x5
+        out_C[_i, 0, 0] = x3 * x4 * x5 - x2
         out_C[_i, 0, 1] = x5 * x6
-        out_C[_i, 0, 2] = -x4 * x8 - x7
+        out_C[_i, 0, 2] = -(x7 + x4 * x8)
         out_C[_i, 1, 0] = -x3 * x6
         out_C[_i, 1, 1] = x4
         out_C[_i, 1, 2] = x0 * x6
-        out_C[_i, 2, 0] = x4 * x7 + x8
+        out_C[_i, 2, 0] = x8 + x4 * x7
         out_C[_i, 2, 1] = x1 * x6
-        out_C[_i, 2, 2] = -x2 * x4 + x3 * x5
+        out_C[_i, 2, 2] = x3 * x5 - x2 * x4
     return out_C
 
 
@@ -254,11 +254,11 @@ def dcm_from_euler_zyz(angles, out_C):
         x7 = x0 * x5
         x8 = math.sin(angles_1)
         # outputs
-        out_C[_i, 0, 0] = -x2 + x3 * x4 * x5
-        out_C[_i, 0, 1] = x4 * x7 + x6
+        out_C[_i, 0, 0] = x3 * x4 * x5 - x2
+        out_C[_i, 0, 1] = x6 + x4 * x7
         out_C[_i, 0, 2] = -x5 * x8
-        out_C[_i, 1, 0] = -x4 * x6 - x7
-        out_C[_i, 1, 1] = -x2 * x4 + x3 * x5
+        out_C[_i, 1, 0] = -(x7 + x4 * x6)
+        out_C[_i, 1, 1] = x3 * x5 - x2 * x4
         out_C[_i, 1, 2] = x1 * x8
         out_C[_i, 2, 0] = x3 * x8
         out_C[_i, 2, 1] = x0 * x8
@@ -294,10 +294,10 @@ def dcm_from_euler_xzx(angles, out_C):
         out_C[_i, 0, 2] = x1 * x3
         out_C[_i, 1, 0] = -x1 * x4
         out_C[_i, 1, 1] = x0 * x2 * x4 - x6
-        out_C[_i, 1, 2] = x0 * x8 + x7
+        out_C[_i, 1, 2] = x7 + x0 * x8
         out_C[_i, 2, 0] = x1 * x5
-        out_C[_i, 2, 1] = -x0 * x7 - x8
-        out_C[_i, 2, 2] = -x0 * x6 + x2 * x4
+        out_C[_i, 2, 1] = -(x8 + x0 * x7)
+        out_C[_i, 2, 2] = x2 * x4 - x0 * x6
     return out_C
 
 
@@ -326,11 +326,11 @@ def dcm_from_euler_yxy(angles, out_C):
         # outputs
         out_C[_i, 0, 0] = x0 * x1 - x2 * x5
         out_C[_i, 0, 1] = x4 * x6
-        out_C[_i, 0, 2] = -x2 * x8 - x7
+        out_C[_i, 0, 2] = -(x7 + x2 * x8)
         out_C[_i, 1, 0] = x3 * x6
         out_C[_i, 1, 1] = x2
         out_C[_i, 1, 2] = x0 * x6
-        out_C[_i, 2, 0] = x2 * x7 + x8
+        out_C[_i, 2, 0] = x8 + x2 * x7
         out_C[_i, 2, 1] = -x1 * x6
         out_C[_i, 2, 2] = x0 * x1 * x2 - x5
     return out_C
@@ -361,10 +361,10 @@ def dcm_from_euler_xyz(angles, out_C):
         # outputs
         out_C[_i, 0, 0] = x0 * x1
         out_C[_i, 0, 1] = x4 + x5 * x7
-        out_C[_i, 0, 2] = -x1 * x3 * x5 + x8
+        out_C[_i, 0, 2] = x8 - x1 * x3 * x5
         out_C[_i, 1, 0] = -x0 * x2
         out_C[_i, 1, 1] = x1 * x3 - x5 * x8
-        out_C[_i, 1, 2] = x4 * x5 + x7
+        out_C[_i, 1, 2] = x7 + x4 * x5
         out_C[_i, 2, 0] = x5
         out_C[_i, 2, 1] = -x0 * x6
         out_C[_i, 2, 2] = x0 * x3
@@ -397,10 +397,10 @@ def dcm_from_euler_yzx(angles, out_C):
         out_C[_i, 0, 0] = x0 * x1
         out_C[_i, 0, 1] = x2
         out_C[_i, 0, 2] = -x1 * x3
-        out_C[_i, 1, 0] = -x0 * x2 * x6 + x5
+        out_C[_i, 1, 0] = x5 - x0 * x2 * x6
         out_C[_i, 1, 1] = x1 * x6
-        out_C[_i, 1, 2] = x2 * x8 + x7
-        out_C[_i, 2, 0] = x2 * x7 + x8
+        out_C[_i, 1, 2] = x7 + x2 * x8
+        out_C[_i, 2, 0] = x8 + x2 * x7
         out_C[_i, 2, 1] = -x1 * x4
         out_C[_i, 2, 2] = x0 * x6 - x2 * x5
     return out_C
@@ -430,13 +430,13 @@ def dcm_from_euler_zxy(angles, out_C):
         x8 = math.cos(angles_1)
         # outputs
         out_C[_i, 0, 0] = x0 * x1 - x2 * x5
-        out_C[_i, 0, 1] = x2 * x7 + x6
+        out_C[_i, 0, 1] = x6 + x2 * x7
         out_C[_i, 0, 2] = -x4 * x8
         out_C[_i, 1, 0] = -x3 * x8
         out_C[_i, 1, 1] = x0 * x8
         out_C[_i, 1, 2] = x2
-        out_C[_i, 2, 0] = x2 * x6 + x7
-        out_C[_i, 2, 1] = -x0 * x1 * x2 + x5
+        out_C[_i, 2, 0] = x7 + x2 * x6
+        out_C[_i, 2, 1] = x5 - x0 * x1 * x2
         out_C[_i, 2, 2] = x1 * x8
     return out_C
 
@@ -466,13 +466,13 @@ def dcm_from_euler_xzy(angles, out_C):
         # outputs
         out_C[_i, 0, 0] = x0 * x1
         out_C[_i, 0, 1] = x4 + x5 * x7
-        out_C[_i, 0, 2] = -x3 * x6 + x5 * x8
+        out_C[_i, 0, 2] = x5 * x8 - x3 * x6
         out_C[_i, 1, 0] = -x5
         out_C[_i, 1, 1] = x0 * x6
         out_C[_i, 1, 2] = x0 * x2
         out_C[_i, 2, 0] = x0 * x3
         out_C[_i, 2, 1] = x3 * x5 * x6 - x8
-        out_C[_i, 2, 2] = x4 * x5 + x7
+        out_C[_i, 2, 2] = x7 + x4 * x5
     return out_C
 
 
@@ -503,10 +503,10 @@ def dcm_from_euler_zyx(angles, out_C):
         out_C[_i, 0, 1] = x1 * x2
         out_C[_i, 0, 2] = -x3
         out_C[_i, 1, 0] = x0 * x3 * x6 - x5
-        out_C[_i, 1, 1] = x3 * x8 + x7
+        out_C[_i, 1, 1] = x7 + x3 * x8
         out_C[_i, 1, 2] = x1 * x6
-        out_C[_i, 2, 0] = x3 * x7 + x8
-        out_C[_i, 2, 1] = -x0 * x6 + x3 * x5
+        out_C[_i, 2, 0] = x8 + x3 * x7
+        out_C[_i, 2, 1] = x3 * x5 - x0 * x6
         out_C[_i, 2, 2] = x1 * x4
     return out_C
 
@@ -537,9 +537,9 @@ def dcm_from_euler_yxz(angles, out_C):
         out_C[_i, 0, 0] = x2 + x3 * x6
         out_C[_i, 0, 1] = x5 * x7
         out_C[_i, 0, 2] = x0 * x3 * x5 - x8
-        out_C[_i, 1, 0] = -x0 * x5 + x3 * x8
+        out_C[_i, 1, 0] = x3 * x8 - x0 * x5
         out_C[_i, 1, 1] = x1 * x7
-        out_C[_i, 1, 2] = x2 * x3 + x6
+        out_C[_i, 1, 2] = x6 + x2 * x3
         out_C[_i, 2, 0] = x4 * x7
         out_C[_i, 2, 1] = -x3
         out_C[_i, 2, 2] = x0 * x7

@@ -41,8 +41,7 @@ def rotation_matrix_from_quat(q, out_R):
     q : array, shape (..., 4)
     out_R : array, shape (..., 3, 3)
 
-    Guard: (q_0**2 + q_1**2 + q_2**2 + q_3**2 >= 1.0e-280) & (q_0**2 + q_1**2 + q_2**2 + q_3**2 <=
-    1.0e+290) (false for a NaN or an infinity in any input)
+    Guard: (n2 >= 1.0e-280) & (n2 <= 1.0e+290) (false for a NaN or an infinity in any input)
     Returns the number of items where the guard fails (0: every output is written; otherwise the
     outputs are not valid).
     """
@@ -54,33 +53,35 @@ def rotation_matrix_from_quat(q, out_R):
         q_2 = q[_i, 2]
         q_3 = q[_i, 3]
         # guard
-        x0 = q_2**2
-        x2 = q_3**2
-        x4 = q_1**2
-        x5 = q_0**2 + x0 + x2 + x4
-        if not ((x5 >= 1.0e-280) & (x5 <= 1.0e290)):
+        n2 = q_0**2 + q_1**2 + q_2**2 + q_3**2
+        if not ((n2 >= 1.0e-280) & (n2 <= 1.0e290)):
             _failed += 1
             continue
-        # common subexpressions
-        x1 = 2 * x0
-        x3 = 2 * x2
-        x6 = 1 / x5
-        x7 = 2 * q_0
-        x8 = q_3 * x7
-        x9 = q_2 * x7
-        x10 = 2 * q_1
-        x11 = 2 * x4
-        x12 = q_1 * x7
+        # steps and common subexpressions
+        s = 2 / n2
+        u_1 = q_1 * s
+        u_2 = q_2 * s
+        u_3 = q_3 * s
+        p_22 = q_2 * u_2
+        p_33 = q_3 * u_3
+        x0 = p_33 - 1
+        p_03 = q_0 * u_3
+        p_12 = q_1 * u_2
+        p_02 = q_0 * u_2
+        p_13 = q_1 * u_3
+        p_11 = q_1 * u_1
+        p_01 = q_0 * u_1
+        p_23 = q_2 * u_3
         # outputs
-        out_R[_i, 0, 0] = x6 * (-x1 - x3) + 1
-        out_R[_i, 0, 1] = x6 * (2 * q_1 * q_2 - x8)
-        out_R[_i, 0, 2] = x6 * (q_3 * x10 + x9)
-        out_R[_i, 1, 0] = x6 * (q_2 * x10 + x8)
-        out_R[_i, 1, 1] = x6 * (-x11 - x3) + 1
-        out_R[_i, 1, 2] = x6 * (2 * q_2 * q_3 - x12)
-        out_R[_i, 2, 0] = x6 * (2 * q_1 * q_3 - x9)
-        out_R[_i, 2, 1] = x6 * (2 * q_2 * q_3 + x12)
-        out_R[_i, 2, 2] = x6 * (-x1 - x11) + 1
+        out_R[_i, 0, 0] = -(x0 + p_22)
+        out_R[_i, 0, 1] = p_12 - p_03
+        out_R[_i, 0, 2] = p_02 + p_13
+        out_R[_i, 1, 0] = p_03 + p_12
+        out_R[_i, 1, 1] = -(x0 + p_11)
+        out_R[_i, 1, 2] = p_23 - p_01
+        out_R[_i, 2, 0] = p_13 - p_02
+        out_R[_i, 2, 1] = p_01 + p_23
+        out_R[_i, 2, 2] = 1 - p_11 - p_22
     return _failed
 
 
@@ -91,8 +92,7 @@ def dcm_from_quat(q, out_C):
     q : array, shape (..., 4)
     out_C : array, shape (..., 3, 3)
 
-    Guard: (q_0**2 + q_1**2 + q_2**2 + q_3**2 >= 1.0e-280) & (q_0**2 + q_1**2 + q_2**2 + q_3**2 <=
-    1.0e+290) (false for a NaN or an infinity in any input)
+    Guard: (n2 >= 1.0e-280) & (n2 <= 1.0e+290) (false for a NaN or an infinity in any input)
     Returns the number of items where the guard fails (0: every output is written; otherwise the
     outputs are not valid).
     """
@@ -104,33 +104,35 @@ def dcm_from_quat(q, out_C):
         q_2 = q[_i, 2]
         q_3 = q[_i, 3]
         # guard
-        x0 = q_2**2
-        x2 = q_3**2
-        x4 = q_1**2
-        x5 = q_0**2 + x0 + x2 + x4
-        if not ((x5 >= 1.0e-280) & (x5 <= 1.0e290)):
+        n2 = q_0**2 + q_1**2 + q_2**2 + q_3**2
+        if not ((n2 >= 1.0e-280) & (n2 <= 1.0e290)):
             _failed += 1
             continue
-        # common subexpressions
-        x1 = 2 * x0
-        x3 = 2 * x2
-        x6 = 1 / x5
-        x7 = 2 * q_0
-        x8 = q_3 * x7
-        x9 = 2 * q_1
-        x10 = q_2 * x7
-        x11 = 2 * x4
-        x12 = q_1 * x7
+        # steps and common subexpressions
+        s = 2 / n2
+        u_1 = q_1 * s
+        u_2 = q_2 * s
+        u_3 = q_3 * s
+        p_22 = q_2 * u_2
+        p_33 = q_3 * u_3
+        x0 = p_33 - 1
+        p_03 = q_0 * u_3
+        p_12 = q_1 * u_2
+        p_02 = q_0 * u_2
+        p_13 = q_1 * u_3
+        p_11 = q_1 * u_1
+        p_01 = q_0 * u_1
+        p_23 = q_2 * u_3
         # outputs
-        out_C[_i, 0, 0] = x6 * (-x1 - x3) + 1
-        out_C[_i, 0, 1] = x6 * (q_2 * x9 + x8)
-        out_C[_i, 0, 2] = x6 * (2 * q_1 * q_3 - x10)
-        out_C[_i, 1, 0] = x6 * (2 * q_1 * q_2 - x8)
-        out_C[_i, 1, 1] = x6 * (-x11 - x3) + 1
-        out_C[_i, 1, 2] = x6 * (2 * q_2 * q_3 + x12)
-        out_C[_i, 2, 0] = x6 * (q_3 * x9 + x10)
-        out_C[_i, 2, 1] = x6 * (2 * q_2 * q_3 - x12)
-        out_C[_i, 2, 2] = x6 * (-x1 - x11) + 1
+        out_C[_i, 0, 0] = -(x0 + p_22)
+        out_C[_i, 0, 1] = p_03 + p_12
+        out_C[_i, 0, 2] = p_13 - p_02
+        out_C[_i, 1, 0] = p_12 - p_03
+        out_C[_i, 1, 1] = -(x0 + p_11)
+        out_C[_i, 1, 2] = p_01 + p_23
+        out_C[_i, 2, 0] = p_02 + p_13
+        out_C[_i, 2, 1] = p_23 - p_01
+        out_C[_i, 2, 2] = 1 - p_11 - p_22
     return _failed
 
 
@@ -159,16 +161,16 @@ def quat_from_dcm(C, out_q):
         C_22 = C[_i, 2, 2]
         # guard
         x0 = C_00 + C_11
-        x1 = C_22 + x0
+        x1 = x0 + C_22
         x2 = -C_22
         x3 = x0 + x2
         x4 = C_00 - C_11
-        x5 = C_22 + x4
-        x6 = -C_00 + C_11 + C_22
+        x5 = x4 + C_22
+        x6 = C_11 + C_22 - C_00
         x7 = (x1 >= -x3) & (x1 >= -x5) & (x1 >= -x6)
         x8 = C_12 - C_21
         x9 = (x6 <= x3) & (x6 <= x5)
-        x10 = -C_02 + C_20
+        x10 = C_20 - C_02
         x11 = x5 <= x3
         x12 = C_01 - C_10
         x13 = C_01 + C_10
@@ -177,10 +179,10 @@ def quat_from_dcm(C, out_q):
         n_0 = x12
         n_0 = x10 if x11 else n_0
         n_0 = x8 if x9 else n_0
-        n_0 = x1 + 1 if x7 else n_0
+        n_0 = 1 + x1 if x7 else n_0
         n_1 = x14
         n_1 = x13 if x11 else n_1
-        n_1 = x2 + x4 + 1 if x9 else n_1
+        n_1 = 1 + x2 + x4 if x9 else n_1
         n_1 = x8 if x7 else n_1
         n_2 = x15
         n_2 = 1 - x5 if x11 else n_2
@@ -191,7 +193,7 @@ def quat_from_dcm(C, out_q):
         n_3 = x14 if x9 else n_3
         n_3 = x12 if x7 else n_3
         nv_sq = n_1**2 + n_2**2 + n_3**2
-        n_sq = n_0**2 + nv_sq
+        n_sq = nv_sq + n_0**2
         if not (
             math.isfinite(C_00 + C_01 + C_02 + C_10 + C_11 + C_12 + C_20 + C_21 + C_22)
             and ((n_sq >= 1.0e-280) & (n_sq <= 1.0e290))
@@ -233,28 +235,28 @@ def quat_from_rotation_matrix(R, out_q):
         R_22 = R[_i, 2, 2]
         # guard
         x0 = R_00 + R_11
-        x1 = R_22 + x0
+        x1 = x0 + R_22
         x2 = -R_22
         x3 = x0 + x2
         x4 = R_00 - R_11
-        x5 = R_22 + x4
-        x6 = -R_00 + R_11 + R_22
+        x5 = x4 + R_22
+        x6 = R_11 + R_22 - R_00
         x7 = (x1 >= -x3) & (x1 >= -x5) & (x1 >= -x6)
-        x8 = -R_12 + R_21
+        x8 = R_21 - R_12
         x9 = (x6 <= x3) & (x6 <= x5)
         x10 = R_02 - R_20
         x11 = x5 <= x3
-        x12 = -R_01 + R_10
+        x12 = R_10 - R_01
         x13 = R_01 + R_10
         x14 = R_02 + R_20
         x15 = R_12 + R_21
         n_0 = x12
         n_0 = x10 if x11 else n_0
         n_0 = x8 if x9 else n_0
-        n_0 = x1 + 1 if x7 else n_0
+        n_0 = 1 + x1 if x7 else n_0
         n_1 = x14
         n_1 = x13 if x11 else n_1
-        n_1 = x2 + x4 + 1 if x9 else n_1
+        n_1 = 1 + x2 + x4 if x9 else n_1
         n_1 = x8 if x7 else n_1
         n_2 = x15
         n_2 = 1 - x5 if x11 else n_2
@@ -265,7 +267,7 @@ def quat_from_rotation_matrix(R, out_q):
         n_3 = x14 if x9 else n_3
         n_3 = x12 if x7 else n_3
         nv_sq = n_1**2 + n_2**2 + n_3**2
-        n_sq = n_0**2 + nv_sq
+        n_sq = nv_sq + n_0**2
         if not (
             math.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22)
             and ((n_sq >= 1.0e-280) & (n_sq <= 1.0e290))
@@ -307,28 +309,28 @@ def rotvec_from_rotation_matrix(R, out_r):
         R_22 = R[_i, 2, 2]
         # guard
         x0 = R_00 + R_11
-        x1 = R_22 + x0
+        x1 = x0 + R_22
         x2 = -R_22
         x3 = x0 + x2
         x4 = R_00 - R_11
-        x5 = R_22 + x4
-        x6 = -R_00 + R_11 + R_22
+        x5 = x4 + R_22
+        x6 = R_11 + R_22 - R_00
         x7 = (x1 >= -x3) & (x1 >= -x5) & (x1 >= -x6)
-        x8 = -R_12 + R_21
+        x8 = R_21 - R_12
         x9 = (x6 <= x3) & (x6 <= x5)
         x10 = R_02 - R_20
         x11 = x5 <= x3
-        x12 = -R_01 + R_10
+        x12 = R_10 - R_01
         x13 = R_01 + R_10
         x14 = R_02 + R_20
         x15 = R_12 + R_21
         n_0 = x12
         n_0 = x10 if x11 else n_0
         n_0 = x8 if x9 else n_0
-        n_0 = x1 + 1 if x7 else n_0
+        n_0 = 1 + x1 if x7 else n_0
         n_1 = x14
         n_1 = x13 if x11 else n_1
-        n_1 = x2 + x4 + 1 if x9 else n_1
+        n_1 = 1 + x2 + x4 if x9 else n_1
         n_1 = x8 if x7 else n_1
         n_2 = x15
         n_2 = 1 - x5 if x11 else n_2
@@ -339,7 +341,7 @@ def rotvec_from_rotation_matrix(R, out_r):
         n_3 = x14 if x9 else n_3
         n_3 = x12 if x7 else n_3
         nv_sq = n_1**2 + n_2**2 + n_3**2
-        n_sq = n_0**2 + nv_sq
+        n_sq = nv_sq + n_0**2
         if not (
             math.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22)
             and ((n_sq >= 1.0e-280) & (n_sq <= 1.0e290))
@@ -388,16 +390,16 @@ def quat_from_dcm_and_det(C, out_q, out_d):
         C_22 = C[_i, 2, 2]
         # guard
         x0 = C_00 + C_11
-        x1 = C_22 + x0
+        x1 = x0 + C_22
         x2 = -C_22
         x3 = x0 + x2
         x4 = C_00 - C_11
-        x5 = C_22 + x4
-        x6 = -C_00 + C_11 + C_22
+        x5 = x4 + C_22
+        x6 = C_11 + C_22 - C_00
         x7 = (x1 >= -x3) & (x1 >= -x5) & (x1 >= -x6)
         x8 = C_12 - C_21
         x9 = (x6 <= x3) & (x6 <= x5)
-        x10 = -C_02 + C_20
+        x10 = C_20 - C_02
         x11 = x5 <= x3
         x12 = C_01 - C_10
         x13 = C_01 + C_10
@@ -406,10 +408,10 @@ def quat_from_dcm_and_det(C, out_q, out_d):
         n_0 = x12
         n_0 = x10 if x11 else n_0
         n_0 = x8 if x9 else n_0
-        n_0 = x1 + 1 if x7 else n_0
+        n_0 = 1 + x1 if x7 else n_0
         n_1 = x14
         n_1 = x13 if x11 else n_1
-        n_1 = x2 + x4 + 1 if x9 else n_1
+        n_1 = 1 + x2 + x4 if x9 else n_1
         n_1 = x8 if x7 else n_1
         n_2 = x15
         n_2 = 1 - x5 if x11 else n_2
@@ -420,7 +422,7 @@ def quat_from_dcm_and_det(C, out_q, out_d):
         n_3 = x14 if x9 else n_3
         n_3 = x12 if x7 else n_3
         nv_sq = n_1**2 + n_2**2 + n_3**2
-        n_sq = n_0**2 + nv_sq
+        n_sq = nv_sq + n_0**2
         if not (
             math.isfinite(C_00 + C_01 + C_02 + C_10 + C_11 + C_12 + C_20 + C_21 + C_22)
             and ((n_sq >= 1.0e-280) & (n_sq <= 1.0e290))
@@ -431,7 +433,7 @@ def quat_from_dcm_and_det(C, out_q, out_d):
         x16 = ((-1) if (n_0 < 0) else (1)) / math.sqrt(n_sq)
         det_C = (
             C_20 * (C_01 * C_12 - C_02 * C_11)
-            + C_21 * (-C_00 * C_12 + C_02 * C_10)
+            + C_21 * (C_02 * C_10 - C_00 * C_12)
             + C_22 * (C_00 * C_11 - C_01 * C_10)
         )
         # outputs
@@ -469,28 +471,28 @@ def quat_from_rotation_matrix_and_det(R, out_q, out_d):
         R_22 = R[_i, 2, 2]
         # guard
         x0 = R_00 + R_11
-        x1 = R_22 + x0
+        x1 = x0 + R_22
         x2 = -R_22
         x3 = x0 + x2
         x4 = R_00 - R_11
-        x5 = R_22 + x4
-        x6 = -R_00 + R_11 + R_22
+        x5 = x4 + R_22
+        x6 = R_11 + R_22 - R_00
         x7 = (x1 >= -x3) & (x1 >= -x5) & (x1 >= -x6)
-        x8 = -R_12 + R_21
+        x8 = R_21 - R_12
         x9 = (x6 <= x3) & (x6 <= x5)
         x10 = R_02 - R_20
         x11 = x5 <= x3
-        x12 = -R_01 + R_10
+        x12 = R_10 - R_01
         x13 = R_01 + R_10
         x14 = R_02 + R_20
         x15 = R_12 + R_21
         n_0 = x12
         n_0 = x10 if x11 else n_0
         n_0 = x8 if x9 else n_0
-        n_0 = x1 + 1 if x7 else n_0
+        n_0 = 1 + x1 if x7 else n_0
         n_1 = x14
         n_1 = x13 if x11 else n_1
-        n_1 = x2 + x4 + 1 if x9 else n_1
+        n_1 = 1 + x2 + x4 if x9 else n_1
         n_1 = x8 if x7 else n_1
         n_2 = x15
         n_2 = 1 - x5 if x11 else n_2
@@ -501,7 +503,7 @@ def quat_from_rotation_matrix_and_det(R, out_q, out_d):
         n_3 = x14 if x9 else n_3
         n_3 = x12 if x7 else n_3
         nv_sq = n_1**2 + n_2**2 + n_3**2
-        n_sq = n_0**2 + nv_sq
+        n_sq = nv_sq + n_0**2
         if not (
             math.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22)
             and ((n_sq >= 1.0e-280) & (n_sq <= 1.0e290))
@@ -512,7 +514,7 @@ def quat_from_rotation_matrix_and_det(R, out_q, out_d):
         x16 = ((-1) if (n_0 < 0) else (1)) / math.sqrt(n_sq)
         det_C = (
             R_20 * (R_01 * R_12 - R_02 * R_11)
-            + R_21 * (-R_00 * R_12 + R_02 * R_10)
+            + R_21 * (R_02 * R_10 - R_00 * R_12)
             + R_22 * (R_00 * R_11 - R_01 * R_10)
         )
         # outputs
@@ -550,28 +552,28 @@ def rotvec_from_rotation_matrix_and_det(R, out_r, out_d):
         R_22 = R[_i, 2, 2]
         # guard
         x0 = R_00 + R_11
-        x1 = R_22 + x0
+        x1 = x0 + R_22
         x2 = -R_22
         x3 = x0 + x2
         x4 = R_00 - R_11
-        x5 = R_22 + x4
-        x6 = -R_00 + R_11 + R_22
+        x5 = x4 + R_22
+        x6 = R_11 + R_22 - R_00
         x7 = (x1 >= -x3) & (x1 >= -x5) & (x1 >= -x6)
-        x8 = -R_12 + R_21
+        x8 = R_21 - R_12
         x9 = (x6 <= x3) & (x6 <= x5)
         x10 = R_02 - R_20
         x11 = x5 <= x3
-        x12 = -R_01 + R_10
+        x12 = R_10 - R_01
         x13 = R_01 + R_10
         x14 = R_02 + R_20
         x15 = R_12 + R_21
         n_0 = x12
         n_0 = x10 if x11 else n_0
         n_0 = x8 if x9 else n_0
-        n_0 = x1 + 1 if x7 else n_0
+        n_0 = 1 + x1 if x7 else n_0
         n_1 = x14
         n_1 = x13 if x11 else n_1
-        n_1 = x2 + x4 + 1 if x9 else n_1
+        n_1 = 1 + x2 + x4 if x9 else n_1
         n_1 = x8 if x7 else n_1
         n_2 = x15
         n_2 = 1 - x5 if x11 else n_2
@@ -582,7 +584,7 @@ def rotvec_from_rotation_matrix_and_det(R, out_r, out_d):
         n_3 = x14 if x9 else n_3
         n_3 = x12 if x7 else n_3
         nv_sq = n_1**2 + n_2**2 + n_3**2
-        n_sq = n_0**2 + nv_sq
+        n_sq = nv_sq + n_0**2
         if not (
             math.isfinite(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22)
             and ((n_sq >= 1.0e-280) & (n_sq <= 1.0e290))
@@ -601,7 +603,7 @@ def rotvec_from_rotation_matrix_and_det(R, out_r, out_d):
         x18 = 2 * f_num * ((-1) if (n_0 < 0) else (1)) / f_den
         det_C = (
             R_20 * (R_01 * R_12 - R_02 * R_11)
-            + R_21 * (-R_00 * R_12 + R_02 * R_10)
+            + R_21 * (R_02 * R_10 - R_00 * R_12)
             + R_22 * (R_00 * R_11 - R_01 * R_10)
         )
         # outputs
@@ -624,15 +626,15 @@ def quat_from_dcm_pivots(C, out_t):
         C_11 = C[_i, 1, 1]
         C_22 = C[_i, 2, 2]
         # common subexpressions
-        x0 = C_00 + 1
+        x0 = 1 + C_00
         x1 = -C_11
         x2 = -C_22
         x3 = C_00 - 1
         # outputs
-        out_t[_i, 0] = C_11 + C_22 + x0
+        out_t[_i, 0] = x0 + C_11 + C_22
         out_t[_i, 1] = x0 + x1 + x2
-        out_t[_i, 2] = -C_22 - x1 - x3
-        out_t[_i, 3] = -C_11 - x2 - x3
+        out_t[_i, 2] = -(x1 + x3 + C_22)
+        out_t[_i, 3] = -(x2 + x3 + C_11)
     return out_t
 
 
@@ -654,12 +656,12 @@ def quat_from_dcm_branch0(C, out_q):
         C_21 = C[_i, 2, 1]
         C_22 = C[_i, 2, 2]
         # common subexpressions
-        x0 = math.sqrt(C_00 + C_11 + C_22 + 1)
+        x0 = math.sqrt(1 + C_00 + C_11 + C_22)
         x1 = (1 / 2) / x0
         # outputs
         out_q[_i, 0] = (1 / 2) * x0
         out_q[_i, 1] = x1 * (C_12 - C_21)
-        out_q[_i, 2] = x1 * (-C_02 + C_20)
+        out_q[_i, 2] = x1 * (C_20 - C_02)
         out_q[_i, 3] = x1 * (C_01 - C_10)
     return out_q
 
@@ -683,7 +685,7 @@ def quat_from_dcm_branch1(C, out_q):
         C_22 = C[_i, 2, 2]
         # common subexpressions
         x0 = C_12 - C_21
-        x1 = math.sqrt(C_00 - C_11 - C_22 + 1)
+        x1 = math.sqrt(1 + C_00 - C_11 - C_22)
         x2 = (1 / 2) * ((-1) if (x0 < 0) else (1))
         x3 = x2 / x1
         # outputs
@@ -713,7 +715,7 @@ def quat_from_dcm_branch2(C, out_q):
         C_22 = C[_i, 2, 2]
         # common subexpressions
         x0 = C_02 - C_20
-        x1 = math.sqrt(-C_00 + C_11 - C_22 + 1)
+        x1 = math.sqrt(1 + C_11 - C_00 - C_22)
         x2 = (1 / 2) * ((-1) if (x0 > 0) else (1))
         x3 = x2 / x1
         # outputs
@@ -743,7 +745,7 @@ def quat_from_dcm_branch3(C, out_q):
         C_22 = C[_i, 2, 2]
         # common subexpressions
         x0 = C_01 - C_10
-        x1 = math.sqrt(-C_00 - C_11 + C_22 + 1)
+        x1 = math.sqrt(1 + C_22 - C_00 - C_11)
         x2 = (1 / 2) * ((-1) if (x0 < 0) else (1))
         x3 = x2 / x1
         # outputs

@@ -41,8 +41,8 @@ def planar_motion(x, u, out_x_next):
         x1 = math.sin(x_2)
         x2 = u_2 + x_2
         # outputs
-        out_x_next[_i, 0] = u_0 * x0 - u_1 * x1 + x_0
-        out_x_next[_i, 1] = u_0 * x1 + u_1 * x0 + x_1
+        out_x_next[_i, 0] = x_0 + u_0 * x0 - u_1 * x1
+        out_x_next[_i, 1] = x_1 + u_1 * x0 + u_0 * x1
         out_x_next[_i, 2] = math.atan2(math.sin(x2), math.cos(x2))
     return out_x_next
 
@@ -67,7 +67,7 @@ def planar_motion_jacobians(x, u, out_F, out_G):
         # outputs
         out_F[_i, 0, 0] = 1
         out_F[_i, 0, 1] = 0
-        out_F[_i, 0, 2] = -u_0 * x0 - u_1 * x1
+        out_F[_i, 0, 2] = -(u_0 * x0 + u_1 * x1)
         out_F[_i, 1, 0] = 0
         out_F[_i, 1, 1] = 1
         out_F[_i, 1, 2] = u_0 * x1 - u_1 * x0
@@ -103,13 +103,13 @@ def range_bearing(x, y, out_z):
         y_0 = y[_i, 0]
         y_1 = y[_i, 1]
         # common subexpressions
-        x0 = -x_0 + y_0
-        x1 = -x_1 + y_1
+        x0 = y_0 - x_0
+        x1 = y_1 - x_1
         x2 = math.sin(x_2)
         x3 = math.cos(x_2)
         # outputs
         out_z[_i, 0] = math.sqrt(x0**2 + x1**2)
-        out_z[_i, 1] = math.atan2(-x0 * x2 + x1 * x3, x0 * x3 + x1 * x2)
+        out_z[_i, 1] = math.atan2(x1 * x3 - x0 * x2, x0 * x3 + x1 * x2)
     return out_z
 
 
@@ -129,8 +129,8 @@ def range_bearing_jacobians(x, y, out_H_x, out_H_y):
         y_0 = y[_i, 0]
         y_1 = y[_i, 1]
         # common subexpressions
-        x0 = -x_0 + y_0
-        x1 = -x_1 + y_1
+        x0 = y_0 - x_0
+        x1 = y_1 - x_1
         x2 = x0**2 + x1**2
         x3 = 1 / math.sqrt(x2)
         x4 = x0 * x3

@@ -48,8 +48,8 @@ def quat_mul(p, q, out_pq):
         # outputs
         out_pq[_i, 0] = p_0 * q_0 - p_1 * q_1 - p_2 * q_2 - p_3 * q_3
         out_pq[_i, 1] = p_0 * q_1 + p_1 * q_0 + p_2 * q_3 - p_3 * q_2
-        out_pq[_i, 2] = p_0 * q_2 - p_1 * q_3 + p_2 * q_0 + p_3 * q_1
-        out_pq[_i, 3] = p_0 * q_3 + p_1 * q_2 - p_2 * q_1 + p_3 * q_0
+        out_pq[_i, 2] = p_0 * q_2 + p_2 * q_0 + p_3 * q_1 - p_1 * q_3
+        out_pq[_i, 3] = p_0 * q_3 + p_1 * q_2 + p_3 * q_0 - p_2 * q_1
     return out_pq
 
 
@@ -87,8 +87,8 @@ def quat_mul_checked(p, q, out_pq):
         # outputs
         out_pq[_i, 0] = p_0 * q_0 - p_1 * q_1 - p_2 * q_2 - p_3 * q_3
         out_pq[_i, 1] = p_0 * q_1 + p_1 * q_0 + p_2 * q_3 - p_3 * q_2
-        out_pq[_i, 2] = p_0 * q_2 - p_1 * q_3 + p_2 * q_0 + p_3 * q_1
-        out_pq[_i, 3] = p_0 * q_3 + p_1 * q_2 - p_2 * q_1 + p_3 * q_0
+        out_pq[_i, 2] = p_0 * q_2 + p_2 * q_0 + p_3 * q_1 - p_1 * q_3
+        out_pq[_i, 3] = p_0 * q_3 + p_1 * q_2 + p_3 * q_0 - p_2 * q_1
     return _failed
 
 

@@ -106,15 +106,15 @@ def quat_rotate(q, v, out_v):
         # steps and common subexpressions
         s = 2 / n2
         c_0 = q_2 * v_2 - q_3 * v_1
-        c_1 = -q_1 * v_2 + q_3 * v_0
+        c_1 = q_3 * v_0 - q_1 * v_2
         c_2 = q_1 * v_1 - q_2 * v_0
         u_0 = c_0 * s
         u_1 = c_1 * s
         u_2 = c_2 * s
         # outputs
-        out_v[_i, 0] = q_0 * u_0 + q_2 * u_2 - q_3 * u_1 + v_0
-        out_v[_i, 1] = q_0 * u_1 - q_1 * u_2 + q_3 * u_0 + v_1
-        out_v[_i, 2] = q_0 * u_2 + q_1 * u_1 - q_2 * u_0 + v_2
+        out_v[_i, 0] = v_0 + q_0 * u_0 + q_2 * u_2 - q_3 * u_1
+        out_v[_i, 1] = v_1 + q_0 * u_1 + q_3 * u_0 - q_1 * u_2
+        out_v[_i, 2] = v_2 + q_0 * u_2 + q_1 * u_1 - q_2 * u_0
     return _failed
 
 
@@ -138,11 +138,11 @@ def quat_rotate_unit(q, v, out_v):
         # common subexpressions
         x0 = 2 * q_2
         x1 = 2 * v_1
-        x2 = -q_3 * x1 + v_2 * x0
+        x2 = v_2 * x0 - q_3 * x1
         x3 = q_1 * x1 - v_0 * x0
-        x4 = -2 * q_1 * v_2 + 2 * q_3 * v_0
+        x4 = 2 * q_3 * v_0 - 2 * q_1 * v_2
         # outputs
-        out_v[_i, 0] = q_0 * x2 + q_2 * x3 - q_3 * x4 + v_0
-        out_v[_i, 1] = q_0 * x4 - q_1 * x3 + q_3 * x2 + v_1
-        out_v[_i, 2] = q_0 * x3 + q_1 * x4 - q_2 * x2 + v_2
+        out_v[_i, 0] = v_0 + q_0 * x2 + q_2 * x3 - q_3 * x4
+        out_v[_i, 1] = v_1 + q_3 * x2 + q_0 * x4 - q_1 * x3
+        out_v[_i, 2] = v_2 + q_0 * x3 + q_1 * x4 - q_2 * x2
     return out_v

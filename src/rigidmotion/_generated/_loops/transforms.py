@@ -86,15 +86,15 @@ def transform_inv(R, t, out_T_inv):
         out_T_inv[_i, 0, 0] = R_00
         out_T_inv[_i, 0, 1] = R_10
         out_T_inv[_i, 0, 2] = R_20
-        out_T_inv[_i, 0, 3] = -R_00 * t_0 - R_10 * t_1 - R_20 * t_2
+        out_T_inv[_i, 0, 3] = -(R_00 * t_0 + R_10 * t_1 + R_20 * t_2)
         out_T_inv[_i, 1, 0] = R_01
         out_T_inv[_i, 1, 1] = R_11
         out_T_inv[_i, 1, 2] = R_21
-        out_T_inv[_i, 1, 3] = -R_01 * t_0 - R_11 * t_1 - R_21 * t_2
+        out_T_inv[_i, 1, 3] = -(R_01 * t_0 + R_11 * t_1 + R_21 * t_2)
         out_T_inv[_i, 2, 0] = R_02
         out_T_inv[_i, 2, 1] = R_12
         out_T_inv[_i, 2, 2] = R_22
-        out_T_inv[_i, 2, 3] = -R_02 * t_0 - R_12 * t_1 - R_22 * t_2
+        out_T_inv[_i, 2, 3] = -(R_02 * t_0 + R_12 * t_1 + R_22 * t_2)
         out_T_inv[_i, 3, 0] = 0
         out_T_inv[_i, 3, 1] = 0
         out_T_inv[_i, 3, 2] = 0
@@ -128,7 +128,7 @@ def transform_point(R, t, p, out_q):
         p_1 = p[_i, 1]
         p_2 = p[_i, 2]
         # outputs
-        out_q[_i, 0] = R_00 * p_0 + R_01 * p_1 + R_02 * p_2 + t_0
-        out_q[_i, 1] = R_10 * p_0 + R_11 * p_1 + R_12 * p_2 + t_1
-        out_q[_i, 2] = R_20 * p_0 + R_21 * p_1 + R_22 * p_2 + t_2
+        out_q[_i, 0] = t_0 + R_00 * p_0 + R_01 * p_1 + R_02 * p_2
+        out_q[_i, 1] = t_1 + R_10 * p_0 + R_11 * p_1 + R_12 * p_2
+        out_q[_i, 2] = t_2 + R_20 * p_0 + R_21 * p_1 + R_22 * p_2
     return out_q
