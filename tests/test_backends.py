@@ -513,3 +513,42 @@ def test_views_from_broadcast_arrays_give_no_warning(backend, n, use):
         np.testing.assert_array_equal(rm.quat_from_dcm(C), rm.quat_from_dcm(np.array(C)))
         np.testing.assert_array_equal(rm.quat_rotate(q, v[..., 1:]),
                                       rm.quat_rotate(np.array(q), np.array(v[..., 1:])))
+
+
+def _parallel_taken(monkeypatch, load) -> bool:
+    """Whether a large call takes the parallel loop with the 1-minute load average at
+    ``load`` (this process's own average busy threads taken as none)."""
+    monkeypatch.setattr(_backend.os, "getloadavg", lambda: (load, load, load))
+    monkeypatch.setattr(_backend, "_own", [float("inf"), 0.0, 0.0])   # no update of its own
+    monkeypatch.setattr(_backend, "_threads", lambda: 2)
+    taken = []
+    real = _backend._parallel_variant
+
+    def spy(kernel):
+        taken.append(kernel)
+        return real(kernel)
+
+    monkeypatch.setattr(_backend, "_parallel_variant", spy)
+    q = _quaternions(np.random.default_rng(40), _backend.PARALLEL)
+    np.testing.assert_array_equal(rm.rotation_matrix_from_quat(q),
+                                  rm.rotation_matrix_from_quat(q[:, None])[:, 0])
+    return bool(taken)
+
+
+@needs_numba
+def test_the_parallel_loop_runs_only_with_a_core_free_for_each_thread(monkeypatch, use):
+    use("numba")
+    cores = len(_backend.os.sched_getaffinity(0))
+    assert _parallel_taken(monkeypatch, 0.0) == (cores >= 2)
+    assert not _parallel_taken(monkeypatch, float(cores))   # every core busy elsewhere
+
+
+def test_the_load_of_this_process_is_not_counted_as_other_work(monkeypatch):
+    """A process that keeps its own threads busy (load 2 on 2 cores, 2 busy threads of its
+    own) still finds its cores free; the same load from other processes does not."""
+    monkeypatch.setattr(_backend.os, "getloadavg", lambda: (2.0, 2.0, 2.0))
+    monkeypatch.setattr(_backend.os, "sched_getaffinity", lambda pid: {0, 1}, raising=False)
+    monkeypatch.setattr(_backend, "_own", [float("inf"), 0.0, 2.0])
+    assert _backend._cores_free(2)
+    monkeypatch.setattr(_backend, "_own", [float("inf"), 0.0, 0.0])
+    assert not _backend._cores_free(2)

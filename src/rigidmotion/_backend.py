@@ -18,22 +18,23 @@ each kernel exist, both printed by :mod:`rigidmotion.codegen` from the same symp
     instead: a Python loop over a few items costs less than numpy's overhead per call.
 ``numba``
     ``kernel.loop``, from ``rigidmotion._generated._loops.<module>``: one loop over the
-    flattened batch, compiled by ``numba.njit(cache=True)`` on first use and cached on disk
-    (in ``__pycache__`` beside the loop modules; where that is not writeable, as in a
-    read-only installation, numba falls back to a user-wide directory,
-    ``$XDG_CACHE_HOME/numba`` or ``~/.cache/numba``, and ``NUMBA_CACHE_DIR`` overrides
-    both). A batch whose arguments are not all C-contiguous, writeable arrays of the batch's
-    shape (a broadcast input, a strided ``out``) runs in blocks of at most :data:`CHUNK`
-    items (:func:`blocks`), each argument copied for its block only. A batch (or block) of at
-    least :data:`PARALLEL` items runs a second compilation of the same loop, with
-    ``parallel=True``, which spreads the items over numba's threads (as many as
-    ``numba.get_num_threads()``: ``NUMBA_NUM_THREADS=1`` or ``numba.set_num_threads(1)``
-    turns threads off). One parallel kernel runs at a time: a call from a second Python
-    thread meanwhile runs the serial loop, since numba's built-in ``workqueue`` threading
-    layer does not allow concurrent parallel calls. A process forked after its parent ran a
-    parallel loop runs the serial loops only (GNU OpenMP, numba's usual threading layer, is
-    not safe across ``fork``; see :func:`_parallel_allowed`). The results do not depend on the
-    number of threads: every item is computed by the same code on its own.
+    flattened batch, compiled by ``numba.njit(cache=True)`` on first use and cached on disk (in
+    ``__pycache__`` beside the loop modules; where that is not writeable, as in a read-only
+    installation, numba falls back to a user-wide directory, ``$XDG_CACHE_HOME/numba`` or
+    ``~/.cache/numba``, and ``NUMBA_CACHE_DIR`` overrides both). A batch whose arguments are not
+    all C-contiguous, writeable arrays of the batch's shape (a broadcast input, a strided
+    ``out``) runs in blocks of at most :data:`CHUNK` items (:func:`blocks`), each argument
+    copied for its block only (serially: the copies dominate such a call). A batch of at least
+    :data:`PARALLEL` items, on a machine whose load leaves a core free for each thread
+    (:func:`_cores_free`), runs a second compilation of the same loop, with ``parallel=True``,
+    which spreads the items over numba's threads (as many as ``numba.get_num_threads()``:
+    ``NUMBA_NUM_THREADS=1`` or ``numba.set_num_threads(1)`` turns threads off). One parallel
+    kernel runs at a time: a call from a second Python thread meanwhile runs the serial loop,
+    since numba's built-in ``workqueue`` threading layer does not allow concurrent parallel
+    calls. A process forked after its parent ran a parallel loop runs the serial loops only (GNU
+    OpenMP, numba's usual threading layer, is not safe across ``fork``; see
+    :func:`_parallel_allowed`). The results do not depend on the number of threads: every item
+    is computed by the same code on its own.
 
 Which path runs. ``RIGIDMOTION_BACKEND=numpy`` (or :func:`set_backend`, :func:`using`)
 forces the numpy path; ``numba`` forces the compiled path at every size (and fails if numba
@@ -59,6 +60,7 @@ import importlib.util
 import math
 import os
 import threading
+import time
 import types
 
 import numpy as np
@@ -80,8 +82,24 @@ DIRECT = 256
 #: Options of the compiled loops: cached on disk; IEEE division (inf/nan, as numpy gives)
 #: instead of Python's ZeroDivisionError.
 NJIT_OPTIONS = {"cache": True, "error_model": "numpy", "nogil": True}
-#: From this many items on, the compiled path runs the parallel loop (if there are threads).
-PARALLEL = 4096
+#: From this many items on, the compiled path runs the parallel loop, if there are threads
+#: and the machine has a core free for each of them (:func:`_cores_free`). Measured on 2
+#: cores (GNU OpenMP threading layer), forced compiled path, median time per call in us,
+#: serial/parallel, for rotation_matrix_from_quat, quat_from_rotation_matrix, quat_mul,
+#: rotation_matrix_from_rotvec, rotvec_from_rotation_matrix, quat_rotate. With one other
+#: process busy (the quietest state available; load 1.3):
+#:   N = 1e3:  57/229   89/376   57/230   92/316  136/602   65/246
+#:   N = 4e3: 141/561  243/982  146/755 358/1282 348/1112  174/345
+#:   N = 1e4:  97/127  168/103    87/63  283/200  410/350   107/79
+#:   N = 3e4: 261/187  447/385  247/161  865/616      -         -   (rv, rotate: noise)
+#:   N = 1e6: 46.7/39.3 106/85  61/51    153/131  258/235  100/90    (ms)
+#: so the parallel loop pays from about 3e4 items on a quiet machine. With the machine
+#: loaded (load 2.6-4.4: other processes on both cores, or two busy loops besides), the
+#: parallel loop was slower than one thread at every size: 1e3: 3-20 times, 1e4 and 3e4:
+#: 2-5 times, 1e5: 1.1-3 times, 1e6: 0.9-1.1 (a parallel region waits for its slowest
+#: thread, and a thread that has lost its core stalls all of it). No threshold of size alone
+#: is never slower than one thread there, hence the load check as well.
+PARALLEL = 32768
 #: In the default mode, a batch of fewer items runs on the numpy path unless the kernel's
 #: compiled loop is loaded already (see the module docstring). Measured on 2 cores, warm
 #: cache: the numpy path of the six bulk conversions (quaternion <-> matrix, rotation vector
@@ -260,10 +278,44 @@ def _parallel_allowed() -> bool:
     return owner is None or owner == os.getpid()
 
 
+#: This process's own busy threads, averaged like the 1-minute load average: [wall clock,
+#: CPU time of the process, average] at the last look (see :func:`_cores_free`).
+_own: list[float] = [time.perf_counter(), time.process_time(), 0.0]
+#: The time constant of the kernel's 1-minute load average, in seconds.
+_LOAD_WINDOW = 60.0
+
+
+def _cores_free(threads: int) -> bool:
+    """Whether ``threads`` cores are free of other processes' work, about.
+
+    The 1-minute load average (runnable tasks, ``os.getloadavg``) minus this process's own
+    busy threads averaged over the same window (its CPU time per wall-clock second, as an
+    exponential average with the load average's time constant): what the other processes
+    run. Without the correction, a program running parallel loops would count its own
+    threads as load and turn them off. Where there is no load average, the cores are free.
+    The cost is a few microseconds, once per call of at least :data:`PARALLEL` items.
+    """
+    try:
+        load = os.getloadavg()[0]
+    except (AttributeError, OSError):
+        return True
+    now, cpu = time.perf_counter(), time.process_time()
+    wall, used, own = _own
+    if now > wall:
+        keep = math.exp(-(now - wall) / _LOAD_WINDOW)
+        own = keep * own + (1.0 - keep) * (cpu - used) / (now - wall)
+        _own[:] = now, cpu, own
+    try:
+        cores = len(os.sched_getaffinity(0))
+    except AttributeError:
+        cores = os.cpu_count() or 1
+    return cores - max(load - own, 0.0) >= threads - 0.5
+
+
 def _call_compiled(kernel, variant, args, n):
     """Call the compiled loop, or its parallel variant for a large batch when possible."""
-    if (n >= PARALLEL and _parallel_allowed() and _threads() > 1
-            and _parallel_lock.acquire(blocking=False)):
+    if (n >= PARALLEL and _parallel_allowed() and (threads := _threads()) > 1
+            and _cores_free(threads) and _parallel_lock.acquire(blocking=False)):
         try:
             _parallel_pid[0] = os.getpid()
             return _parallel_variant(kernel)(*args)
@@ -517,7 +569,11 @@ def warm_up() -> int:
             if variant is not None:
                 sig = kernel.signature
                 shapes = (*sig["inputs"].values(), *sig["outputs"].values())
-                for n in (1, PARALLEL):
-                    _call_compiled(kernel, variant, [np.full((n, *s), 0.5) for s in shapes], n)
+                args = [np.full((1, *s), 0.5) for s in shapes]
+                variant(*args)
+                if _parallel_allowed() and _threads() > 1:   # whatever the load
+                    with _parallel_lock:
+                        _parallel_pid[0] = os.getpid()
+                        _parallel_variant(kernel)(*args)
             count += 1
     return count
