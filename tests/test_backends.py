@@ -29,7 +29,7 @@ GENERATED = ROOT / "src/rigidmotion/_generated"
 HAVE_NUMBA = importlib.util.find_spec("numba") is not None
 needs_numba = pytest.mark.skipif(not HAVE_NUMBA, reason="numba is not installed")
 
-#: Loop route (<= SMALL), direct numpy call (<= DIRECT), one chunk, several chunks.
+#: Loop route (<= SMALL), one chunk (a small and a large one), several chunks.
 SIZES = (1, 5, 200, 3000, 2 * _backend.CHUNK + 17)
 TOL = dict(rtol=4e-15, atol=4e-15)
 

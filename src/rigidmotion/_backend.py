@@ -9,12 +9,12 @@ each kernel exist, both printed by :mod:`rigidmotion.codegen` from the same symp
 
 ``numpy``
     ``rigidmotion._generated.<module>``: whole-array numpy code. A batch is evaluated in
-    chunks of at most :data:`CHUNK` items (the blocks of :func:`blocks`), the inputs of each
-    chunk copied into component-major buffers (every component contiguous, so the kernel's
-    temporaries stay in cache and none of them is strided) and the results written into the
-    preallocated outputs through views of their chunks. A broadcast input is read through a
-    stride-0 view and is never copied at the size of the batch: a call holds its outputs and
-    about one chunk more. For at most :data:`SMALL` items the loop variant runs uncompiled
+    chunks of at most :data:`CHUNK` items (the blocks of :func:`blocks`), so that the
+    kernel's temporaries stay in cache; the kernel reads each chunk of its inputs and writes
+    each chunk of its outputs through views (reading strided components costs less than
+    copying them into contiguous buffers first). A broadcast input is read through a stride-0
+    view and is never copied at the size of the batch: a call holds its outputs and about one
+    chunk more. For at most :data:`SMALL` items the loop variant runs uncompiled
     instead: a Python loop over a few items costs less than numpy's overhead per call.
 ``numba``
     ``kernel.loop``, from ``rigidmotion._generated._loops.<module>``: one loop over the
@@ -77,8 +77,6 @@ __all__ = ["CHUNK", "COMPILE_MIN", "PARALLEL", "available", "backend", "blocks",
 CHUNK = 8192
 #: Up to this many items the numpy path runs the uncompiled loop variant.
 SMALL = 8
-#: Up to this many items the numpy path calls the kernel on the arrays as they are.
-DIRECT = 256
 #: Options of the compiled loops: cached on disk; IEEE division (inf/nan, as numpy gives)
 #: instead of Python's ZeroDivisionError.
 NJIT_OPTIONS = {"cache": True, "error_model": "numpy", "nogil": True}
@@ -379,14 +377,6 @@ def _flat_already(args, dims, n) -> bool:
     return True
 
 
-def _component_major(item: tuple[int, ...], shape: tuple[int, ...]) -> np.ndarray:
-    """A new ``shape + item`` array whose item components are each contiguous (a view of an
-    ``item + shape`` buffer)."""
-    buf = np.empty(item + shape)
-    k, b = len(item), len(shape)
-    return np.moveaxis(buf, tuple(range(k, k + b)), tuple(range(b)))
-
-
 def run(kernel, *args):
     """Evaluate ``kernel(*args)`` (inputs, then outputs); return the outputs.
 
@@ -487,25 +477,18 @@ def _evaluate_numpy(kernel, ins, outs, batch, dims, n_in, guarded) -> int:
             returned = _run_loop(loop, ins, outs, batch, n, dims, n_in)
             if returned is not _RAISED:
                 return _count(returned, guarded)
-    if n <= DIRECT:
-        # The numpy kernel reads its inputs through views while it writes the outputs: an
-        # output that overlaps an input (out= given as one of the inputs) needs a copy first.
-        if any(np.may_share_memory(o, a) for o in outs for a in ins):
-            ins = [np.array(a) for a in ins]
+    # The kernel reads its inputs through views while it writes the outputs, block by block:
+    # an input that overlaps an output (out= given as one of the inputs) is copied first.
+    ins = _separate(ins, outs)
+    if n <= CHUNK:
         return _count(kernel(*ins, *outs), guarded)
-    # Each block's inputs are copied into component-major buffers (of one block, reused); the
-    # outputs are written in place, through their blocks (a strided store of each contiguous
-    # result costs less than a transposing copy afterwards, and a strided ``out`` needs no
-    # buffer of its size).
-    views = _broadcast(_separate(ins, outs), batch, dims)
-    items = [v.shape[len(batch):] for v in views]
-    buffers, buffered = None, None
-    for index, shape in blocks(batch, CHUNK):
-        if shape != buffered:
-            buffers, buffered = [_component_major(item, shape) for item in items], shape
-        for v, buf in zip(views, buffers, strict=True):
-            buf[...] = v[index]
-        failed = _count(kernel(*buffers, *(o[index] for o in outs)), guarded)
+    # Each block's inputs and outputs are views (a broadcast input a stride-0 one): the
+    # kernel reads its input components strided, which costs less than copying them into
+    # contiguous buffers first, and its temporaries are of one block.
+    views = _broadcast(ins, batch, dims)
+    for index, _ in blocks(batch, CHUNK):
+        failed = _count(kernel(*(v[index] for v in views), *(o[index] for o in outs)),
+                        guarded)
         if failed:
             return failed
     return 0
