@@ -153,7 +153,7 @@ def axis_angle_terms(C, out_sin_axis, out_cos_angle, out_sym):
     out_sym[..., 0, 1] = x11
     out_sym[..., 0, 2] = x12
     out_sym[..., 1, 0] = x11
-    numpy.negative(x8 + x9, out=out_sym[..., 1, 1])
+    numpy.subtract(0, x8 + x9, out=out_sym[..., 1, 1])
     out_sym[..., 1, 2] = x13
     out_sym[..., 2, 0] = x12
     out_sym[..., 2, 1] = x13
@@ -188,7 +188,7 @@ def rotation_matrix_from_rotvec(r, out_R):
     with numpy.errstate(over="ignore", invalid="ignore"):
         theta_sq = r_0**2 + r_1**2 + r_2**2
         _failed = 0
-        if not (numpy.size(theta_sq) == 0 or (numpy.max(theta_sq) <= 1e290)):
+        if not (numpy.size(theta_sq) == 0 or (numpy.maximum.reduce(theta_sq, axis=None) <= 1e290)):
             _valid = numpy.less_equal(theta_sq, 1.0e290)
             _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
@@ -218,15 +218,15 @@ def rotation_matrix_from_rotvec(r, out_R):
     x12 = sigma_1 * x9
     x14 = sigma_0 * x9
     # outputs
-    numpy.add(1, x6 * (-(x3 + x4)), out=out_R[..., 0, 0])
+    numpy.add(1, x6 * (0 - (x3 + x4)), out=out_R[..., 0, 0])
     numpy.subtract(x8, x10, out=out_R[..., 0, 1])
     numpy.add(x11, x12, out=out_R[..., 0, 2])
     numpy.add(x10, x8, out=out_R[..., 1, 0])
-    numpy.add(1, x6 * (-(x13 + x4)), out=out_R[..., 1, 1])
+    numpy.add(1, x6 * (0 - (x13 + x4)), out=out_R[..., 1, 1])
     numpy.subtract(8 * sigma_1 * sigma_2 * x5, x14, out=out_R[..., 1, 2])
     numpy.subtract(x11, x12, out=out_R[..., 2, 0])
     numpy.add(x14, sigma_1 * sigma_2 * x6, out=out_R[..., 2, 1])
-    numpy.add(1, x6 * (-(x13 + x3)), out=out_R[..., 2, 2])
+    numpy.add(1, x6 * (0 - (x13 + x3)), out=out_R[..., 2, 2])
     return 0
 
 

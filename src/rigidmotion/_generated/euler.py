@@ -157,7 +157,7 @@ def dcm_from_euler_zxz(angles, out_C):
     numpy.subtract(x0 * x1, x2 * x5, out=out_C[..., 0, 0])
     numpy.add(x6, x2 * x7, out=out_C[..., 0, 1])
     numpy.multiply(x4, x8, out=out_C[..., 0, 2])
-    numpy.negative(x7 + x2 * x6, out=out_C[..., 1, 0])
+    numpy.subtract(0, x7 + x2 * x6, out=out_C[..., 1, 0])
     numpy.subtract(x0 * x1 * x2, x5, out=out_C[..., 1, 1])
     numpy.multiply(x1, x8, out=out_C[..., 1, 2])
     numpy.multiply(x3, x8, out=out_C[..., 2, 0])
@@ -203,7 +203,7 @@ def dcm_from_euler_xyx(angles, out_C):
     numpy.subtract(x3 * x5, x0 * x6, out=out_C[..., 1, 1])
     numpy.add(x7, x0 * x8, out=out_C[..., 1, 2])
     numpy.multiply(x2, x5, out=out_C[..., 2, 0])
-    numpy.negative(x8 + x0 * x7, out=out_C[..., 2, 1])
+    numpy.subtract(0, x8 + x0 * x7, out=out_C[..., 2, 1])
     numpy.subtract(x0 * x3 * x5, x6, out=out_C[..., 2, 2])
     return out_C
 
@@ -240,7 +240,7 @@ def dcm_from_euler_yzy(angles, out_C):
     # outputs
     numpy.subtract(x3 * x4 * x5, x2, out=out_C[..., 0, 0])
     numpy.multiply(x5, x6, out=out_C[..., 0, 1])
-    numpy.negative(x7 + x4 * x8, out=out_C[..., 0, 2])
+    numpy.subtract(0, x7 + x4 * x8, out=out_C[..., 0, 2])
     numpy.multiply(-1, x3 * x6, out=out_C[..., 1, 0])
     out_C[..., 1, 1] = x4
     numpy.multiply(x0, x6, out=out_C[..., 1, 2])
@@ -283,7 +283,7 @@ def dcm_from_euler_zyz(angles, out_C):
     numpy.subtract(x3 * x4 * x5, x2, out=out_C[..., 0, 0])
     numpy.add(x6, x4 * x7, out=out_C[..., 0, 1])
     numpy.multiply(-1, x5 * x8, out=out_C[..., 0, 2])
-    numpy.negative(x7 + x4 * x6, out=out_C[..., 1, 0])
+    numpy.subtract(0, x7 + x4 * x6, out=out_C[..., 1, 0])
     numpy.subtract(x3 * x5, x2 * x4, out=out_C[..., 1, 1])
     numpy.multiply(x1, x8, out=out_C[..., 1, 2])
     numpy.multiply(x3, x8, out=out_C[..., 2, 0])
@@ -329,7 +329,7 @@ def dcm_from_euler_xzx(angles, out_C):
     numpy.subtract(x0 * x2 * x4, x6, out=out_C[..., 1, 1])
     numpy.add(x7, x0 * x8, out=out_C[..., 1, 2])
     numpy.multiply(x1, x5, out=out_C[..., 2, 0])
-    numpy.negative(x8 + x0 * x7, out=out_C[..., 2, 1])
+    numpy.subtract(0, x8 + x0 * x7, out=out_C[..., 2, 1])
     numpy.subtract(x2 * x4, x0 * x6, out=out_C[..., 2, 2])
     return out_C
 
@@ -366,7 +366,7 @@ def dcm_from_euler_yxy(angles, out_C):
     # outputs
     numpy.subtract(x0 * x1, x2 * x5, out=out_C[..., 0, 0])
     numpy.multiply(x4, x6, out=out_C[..., 0, 1])
-    numpy.negative(x7 + x2 * x8, out=out_C[..., 0, 2])
+    numpy.subtract(0, x7 + x2 * x8, out=out_C[..., 0, 2])
     numpy.multiply(x3, x6, out=out_C[..., 1, 0])
     out_C[..., 1, 1] = x2
     numpy.multiply(x0, x6, out=out_C[..., 1, 2])

@@ -52,7 +52,13 @@ def rotation_matrix_from_quat(q, out_R):
     with numpy.errstate(over="ignore", invalid="ignore"):
         n2 = q_0**2 + q_1**2 + q_2**2 + q_3**2
         _failed = 0
-        if not (numpy.size(n2) == 0 or (1e-280 <= numpy.min(n2) and numpy.max(n2) <= 1e290)):
+        if not (
+            numpy.size(n2) == 0
+            or (
+                1e-280 <= numpy.minimum.reduce(n2, axis=None)
+                and numpy.maximum.reduce(n2, axis=None) <= 1e290
+            )
+        ):
             _valid = numpy.logical_and(
                 numpy.greater_equal(n2, 1.0e-280), numpy.less_equal(n2, 1.0e290)
             )
@@ -75,11 +81,11 @@ def rotation_matrix_from_quat(q, out_R):
     p_01 = q_0 * u_1
     p_23 = q_2 * u_3
     # outputs
-    numpy.negative(x0 + p_22, out=out_R[..., 0, 0])
+    numpy.subtract(0, x0 + p_22, out=out_R[..., 0, 0])
     numpy.subtract(p_12, p_03, out=out_R[..., 0, 1])
     numpy.add(p_02, p_13, out=out_R[..., 0, 2])
     numpy.add(p_03, p_12, out=out_R[..., 1, 0])
-    numpy.negative(x0 + p_11, out=out_R[..., 1, 1])
+    numpy.subtract(0, x0 + p_11, out=out_R[..., 1, 1])
     numpy.subtract(p_23, p_01, out=out_R[..., 1, 2])
     numpy.subtract(p_13, p_02, out=out_R[..., 2, 0])
     numpy.add(p_01, p_23, out=out_R[..., 2, 1])
@@ -115,7 +121,13 @@ def dcm_from_quat(q, out_C):
     with numpy.errstate(over="ignore", invalid="ignore"):
         n2 = q_0**2 + q_1**2 + q_2**2 + q_3**2
         _failed = 0
-        if not (numpy.size(n2) == 0 or (1e-280 <= numpy.min(n2) and numpy.max(n2) <= 1e290)):
+        if not (
+            numpy.size(n2) == 0
+            or (
+                1e-280 <= numpy.minimum.reduce(n2, axis=None)
+                and numpy.maximum.reduce(n2, axis=None) <= 1e290
+            )
+        ):
             _valid = numpy.logical_and(
                 numpy.greater_equal(n2, 1.0e-280), numpy.less_equal(n2, 1.0e290)
             )
@@ -138,11 +150,11 @@ def dcm_from_quat(q, out_C):
     p_01 = q_0 * u_1
     p_23 = q_2 * u_3
     # outputs
-    numpy.negative(x0 + p_22, out=out_C[..., 0, 0])
+    numpy.subtract(0, x0 + p_22, out=out_C[..., 0, 0])
     numpy.add(p_03, p_12, out=out_C[..., 0, 1])
     numpy.subtract(p_13, p_02, out=out_C[..., 0, 2])
     numpy.subtract(p_12, p_03, out=out_C[..., 1, 0])
-    numpy.negative(x0 + p_11, out=out_C[..., 1, 1])
+    numpy.subtract(0, x0 + p_11, out=out_C[..., 1, 1])
     numpy.add(p_01, p_23, out=out_C[..., 1, 2])
     numpy.add(p_02, p_13, out=out_C[..., 2, 0])
     numpy.subtract(p_23, p_01, out=out_C[..., 2, 1])
@@ -206,7 +218,10 @@ def quat_from_dcm(C, out_q):
         if not (
             numpy.size(n_sq) == 0
             or (
-                (1e-280 <= numpy.min(n_sq) and numpy.max(n_sq) <= 1e290)
+                (
+                    1e-280 <= numpy.minimum.reduce(n_sq, axis=None)
+                    and numpy.maximum.reduce(n_sq, axis=None) <= 1e290
+                )
                 and numpy.isfinite(
                     numpy.sum(C_00 + C_01 + C_02 + C_10 + C_11 + C_12 + C_20 + C_21 + C_22)
                 )
@@ -287,7 +302,10 @@ def quat_from_rotation_matrix(R, out_q):
         if not (
             numpy.size(n_sq) == 0
             or (
-                (1e-280 <= numpy.min(n_sq) and numpy.max(n_sq) <= 1e290)
+                (
+                    1e-280 <= numpy.minimum.reduce(n_sq, axis=None)
+                    and numpy.maximum.reduce(n_sq, axis=None) <= 1e290
+                )
                 and numpy.isfinite(
                     numpy.sum(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22)
                 )
@@ -372,7 +390,10 @@ def rotvec_from_rotation_matrix(R, out_r):
         if not (
             numpy.size(n_sq) == 0
             or (
-                (1e-280 <= numpy.min(n_sq) and numpy.max(n_sq) <= 1e290)
+                (
+                    1e-280 <= numpy.minimum.reduce(n_sq, axis=None)
+                    and numpy.maximum.reduce(n_sq, axis=None) <= 1e290
+                )
                 and numpy.isfinite(
                     numpy.sum(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22)
                 )
@@ -462,7 +483,10 @@ def quat_from_dcm_and_det(C, out_q, out_d):
         if not (
             numpy.size(n_sq) == 0
             or (
-                (1e-280 <= numpy.min(n_sq) and numpy.max(n_sq) <= 1e290)
+                (
+                    1e-280 <= numpy.minimum.reduce(n_sq, axis=None)
+                    and numpy.maximum.reduce(n_sq, axis=None) <= 1e290
+                )
                 and numpy.isfinite(
                     numpy.sum(C_00 + C_01 + C_02 + C_10 + C_11 + C_12 + C_20 + C_21 + C_22)
                 )
@@ -554,7 +578,10 @@ def quat_from_rotation_matrix_and_det(R, out_q, out_d):
         if not (
             numpy.size(n_sq) == 0
             or (
-                (1e-280 <= numpy.min(n_sq) and numpy.max(n_sq) <= 1e290)
+                (
+                    1e-280 <= numpy.minimum.reduce(n_sq, axis=None)
+                    and numpy.maximum.reduce(n_sq, axis=None) <= 1e290
+                )
                 and numpy.isfinite(
                     numpy.sum(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22)
                 )
@@ -646,7 +673,10 @@ def rotvec_from_rotation_matrix_and_det(R, out_r, out_d):
         if not (
             numpy.size(n_sq) == 0
             or (
-                (1e-280 <= numpy.min(n_sq) and numpy.max(n_sq) <= 1e290)
+                (
+                    1e-280 <= numpy.minimum.reduce(n_sq, axis=None)
+                    and numpy.maximum.reduce(n_sq, axis=None) <= 1e290
+                )
                 and numpy.isfinite(
                     numpy.sum(R_00 + R_01 + R_02 + R_10 + R_11 + R_12 + R_20 + R_21 + R_22)
                 )
@@ -708,8 +738,8 @@ def quat_from_dcm_pivots(C, out_t):
     # outputs
     numpy.add(x0 + C_11, C_22, out=out_t[..., 0])
     numpy.add(x0 + x1, x2, out=out_t[..., 1])
-    numpy.negative(x1 + x3 + C_22, out=out_t[..., 2])
-    numpy.negative(x2 + x3 + C_11, out=out_t[..., 3])
+    numpy.subtract(0, x1 + x3 + C_22, out=out_t[..., 2])
+    numpy.subtract(0, x2 + x3 + C_11, out=out_t[..., 3])
     return out_t
 
 

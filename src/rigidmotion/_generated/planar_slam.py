@@ -70,7 +70,7 @@ def planar_motion_jacobians(x, u, out_F, out_G):
     # outputs
     out_F[..., 0, 0] = 1
     out_F[..., 0, 1] = 0
-    numpy.negative(u_0 * x0 + u_1 * x1, out=out_F[..., 0, 2])
+    numpy.subtract(0, u_0 * x0 + u_1 * x1, out=out_F[..., 0, 2])
     out_F[..., 1, 0] = 0
     out_F[..., 1, 1] = 1
     numpy.subtract(u_0 * x1, u_1 * x0, out=out_F[..., 1, 2])

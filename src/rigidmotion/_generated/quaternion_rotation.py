@@ -111,10 +111,16 @@ def quat_rotate(q, v, out_v):
             numpy.size(n2) == 0
             or numpy.size(x0) == 0
             or (
-                1e-280 <= numpy.min(n2)
-                and numpy.max(n2) <= 1e290
-                and numpy.max(x0) <= 1e290
-                and (1e-280 <= numpy.min(x0) or (0.25 <= numpy.min(n2) and numpy.max(n2) <= 4.0))
+                1e-280 <= numpy.minimum.reduce(n2, axis=None)
+                and numpy.maximum.reduce(n2, axis=None) <= 1e290
+                and numpy.maximum.reduce(x0, axis=None) <= 1e290
+                and (
+                    1e-280 <= numpy.minimum.reduce(x0, axis=None)
+                    or (
+                        0.25 <= numpy.minimum.reduce(n2, axis=None)
+                        and numpy.maximum.reduce(n2, axis=None) <= 4.0
+                    )
+                )
             )
         ):
             _valid = numpy.logical_and(

@@ -15,6 +15,10 @@ that the backend can also compile a parallel variant, with ``numba.prange``: eac
 its own inputs and writes its own outputs, and the only value shared between items is the
 count of refused items of a guarded kernel, a sum that numba reduces over the threads.
 
+A kernel whose input items are small (quaternions, vectors) reads and writes its arrays
+through flat views, ``_q[4 * _i + 1]`` instead of ``q[_i, 1]``, at a stride the compiler
+knows, so that it vectorises the loop (see :func:`_flat_views`).
+
 Printing
 --------
 A step or common subexpression that is a Piecewise of plain arithmetic is assigned as a
@@ -26,6 +30,7 @@ expression, finite at 0.
 
 from __future__ import annotations
 
+import math
 import re
 
 import sympy
@@ -118,8 +123,51 @@ def _assignment(printer, sym, sub) -> list[str]:
     return [f"{sym} = {printer.doprint(sub)}"]
 
 
-def _subscript(name: str, idx) -> str:
-    return name + "[_i]" if idx == () else name + "[_i, " + ", ".join(map(str, idx)) + "]"
+#: The largest input item (in components) that a kernel with flat views reads; see
+#: :func:`_flat_views`.
+FLAT_INPUT_ITEM = 4
+
+
+def _subscript(name: str, idx, shape=None) -> str:
+    """``name`` indexed at item ``_i``, component ``idx`` of an item of ``shape``: through the
+    flat view ``_<name>`` (see :func:`_flat_views`) if a ``shape`` is given, as ``size * _i +
+    offset``, the item's size and the component's offset constants of the code."""
+    if idx == ():
+        return name + "[_i]"
+    if shape is None:
+        return name + "[_i, " + ", ".join(map(str, idx)) + "]"
+    size, offset = 1, 0
+    for i, n in reversed(list(zip(idx, shape, strict=True))):
+        offset += i * size
+        size *= n
+    return f"_{name}[{size} * _i + {offset}]" if offset else f"_{name}[{size} * _i]"
+
+
+def _flat_views(inputs, outputs) -> list[str]:
+    """The flat (one-dimensional) view of each array of items, ``inputs`` and ``outputs``.
+
+    ``a[_i, j]`` of a two-dimensional array is at ``_i * a.shape[1] + j``: the item size is a
+    value the compiler only knows at run time, so a store may overlap any later load, and the
+    loop over the items is not vectorised. Through the flat view ``_a`` the same component is
+    ``_a[4 * _i + j]``, at a constant stride: the loads and stores of one item form
+    interleaved groups, and the compiler vectorises the loop over the items (the arithmetic,
+    and on AVX-512 also a guarded loop whose refused items are masked out).
+
+    Only a kernel whose input items have at most :data:`FLAT_INPUT_ITEM` components has flat
+    views: a group of 3 or 4 loads is vectorised as whole vectors and shuffles, but one of 9
+    (a 3x3 matrix) as gathers of one component at a time, and that loop is slower than the
+    scalar loop (on one thread at N = 1e5, the quaternion of a matrix 1.6 -> 2.7 ms, the
+    product of quaternions 0.79 -> 0.58 ms and the rotation matrix of a rotation vector, whose
+    9 outputs are scattered, 4.0 -> 3.5 ms). The other kernels keep the two-dimensional
+    subscripts, which the compiler does not vectorise.
+
+    An input's view is ``ravel()``: a view of a C-contiguous array, a contiguous copy of any
+    other (which is only read). An output's is ``reshape(-1)``, a view, which numba only
+    compiles for a C-contiguous array: the backend always passes such outputs, and a strided
+    one would fail to compile instead of being written through a copy.
+    """
+    return ([f"_{name} = {name}.ravel()" for name in inputs]
+            + [f"_{name} = {name}.reshape(-1)" for name in outputs])
 
 
 def kernel_lines(k: _Kernel) -> list[str]:
@@ -137,7 +185,15 @@ def kernel_lines(k: _Kernel) -> list[str]:
     def array(arg):
         return arg + "_all" if arg in scalar else arg
 
-    inputs = [f"{local} = {_subscript(array(arg), idx)}" for arg, idx, local in low.inputs]
+    shapes = {**{array(a): arr.shape for a, arr in k.inputs.items()},
+              **{"out_" + a: arr.shape for a, arr in k.outputs.items()}}
+    flat = all(math.prod(arr.shape) <= FLAT_INPUT_ITEM for arr in k.inputs.values())
+
+    def shape(name):
+        return shapes[name] if flat else None
+
+    inputs = [f"{local} = {_subscript(array(arg), idx, shape(array(arg)))}"
+              for arg, idx, local in low.inputs]
     guard, count, ret = [], [], ", ".join("out_" + a for a in k.outputs)
     if low.guard is not None:
         finite = f"math.isfinite({low.finite})"
@@ -147,14 +203,18 @@ def kernel_lines(k: _Kernel) -> list[str]:
         guard = [*assign(low.guard_steps),
                  *text.block(f"if not {_enclosed(valid)}:", ["_failed += 1", "continue"])]
         count, ret = ["_failed = 0"], "_failed"
-    outputs = [f"{_subscript('out_' + arg, idx)} = {printer.doprint(expr)}"
-               for arg, idx, expr in low.outputs]
+    outputs = [f"{_subscript('out_' + arg, idx, shape('out_' + arg))} = "
+               f"{printer.doprint(expr)}" for arg, idx, expr in low.outputs]
+    views = [] if not flat else _flat_views(
+        [a for a in dict.fromkeys(array(arg) for arg, _, _ in low.inputs) if shapes[a] != ()],
+        [a for a in dict.fromkeys("out_" + arg for arg, _, _ in low.outputs) if shapes[a] != ()])
     params = [array(a) for a in k.inputs] + ["out_" + a for a in k.outputs]
     steps = "steps and common subexpressions" if low.named_steps else "common subexpressions"
     first = next(iter(k.outputs))
     return text.block(
         f"def {k.name}({', '.join(params)}):",
         text.docstring(doc_paragraphs(k), text.LINE_LENGTH - len(text.INDENT)),
+        text.section("flat views of the arrays of items", views),
         count,
         text.block(f"for _i in prange(out_{first}.shape[0]):",
                    text.section("inputs", inputs),

@@ -112,8 +112,8 @@ def _store(printer, target: str, expr) -> str:
     args = expr.args
     if isinstance(expr, sympy.Add) and len(args) > 1:
         positive, negative = signed_terms(expr)
-        if not positive:
-            return f"numpy.negative({printer.doprint(sympy.Add(*negative))}, out={target})"
+        if not positive:   # (0 - x, not -x: +0, not -0, where x is 0; see printing)
+            return f"numpy.subtract(0, {printer.doprint(sympy.Add(*negative))}, out={target})"
         if negative:
             func, first, second = (_UFUNCS["subtract"], sympy.Add(*positive),
                                    sympy.Add(*negative))
@@ -132,11 +132,12 @@ def _store(printer, target: str, expr) -> str:
 def _extremes(guard):
     """The guard with each bound on a named value tested on the whole chunk, or ``None``.
 
-    ``x >= c`` becomes ``c <= numpy.min(x)`` and ``x <= c`` becomes ``numpy.max(x) <= c``;
-    conjunctions and disjunctions stay as they are. Both are monotone, so if the result is
-    true, the guard is true for every item of the chunk (for a conjunction of bounds, exactly
-    then). ``None`` for a guard with any other part (a bound on an expression, a bound that is
-    not a finite number).
+    ``x >= c`` becomes ``c <= min(x)`` and ``x <= c`` becomes ``max(x) <= c`` (printed as
+    ``numpy.minimum.reduce(x, axis=None)``, half the cost of ``numpy.min`` on a chunk of a
+    thousand items: no Python wrapper); conjunctions and disjunctions stay as they are. Both
+    are monotone, so if the result is true, the guard is true for every item of the chunk
+    (for a conjunction of bounds, exactly then). ``None`` for a guard with any other part (a
+    bound on an expression, a bound that is not a finite number).
     """
     if isinstance(guard, (sympy.And, sympy.Or)):
         parts = [_extremes(arg) for arg in guard.args]
@@ -149,9 +150,9 @@ def _extremes(guard):
     small, large = ((guard.rhs, guard.lhs) if isinstance(guard, sympy.GreaterThan)
                     else (guard.lhs, guard.rhs))       # small <= large
     if large.is_Symbol and small.is_Number and small.is_finite:
-        return f"{float(small)!r} <= numpy.min({large.name})"
+        return f"{float(small)!r} <= numpy.minimum.reduce({large.name}, axis=None)"
     if small.is_Symbol and large.is_Number and large.is_finite:
-        return f"numpy.max({small.name}) <= {float(large)!r}"
+        return f"numpy.maximum.reduce({small.name}, axis=None) <= {float(large)!r}"
     return None
 
 

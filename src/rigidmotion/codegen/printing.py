@@ -3,7 +3,9 @@
 sympy prints ``1 - a - b`` as ``-a - b + 1``: a negation, a subtraction and an addition. On
 the numpy target each operation is a pass over a chunk, so ``1 - a - b``, two operations, is
 cheaper; and every target must add the terms in the same order, so that the numpy kernels and
-their loop twins round alike (the tests compare them to a few ulps).
+their loop twins round alike (the tests compare them to a few ulps). A sum of negative terms
+only is subtracted from 0: ``-(a + b)`` is ``-0.0`` where ``a + b`` is 0, which a rotation
+matrix would print as ``-0.``.
 """
 
 from __future__ import annotations
@@ -30,8 +32,8 @@ class SignedSums:
 
     def _print_Add(self, expr, order=None):
         positive, negative = signed_terms(expr)
-        if not positive:
-            return "-(" + self._print(sympy.Add(*negative)) + ")"
         level = precedence(expr)
+        if not positive:   # 0 - (a + b), not -(a + b): +0, not -0, where a + b is 0
+            return "0 - " + self.parenthesize(sympy.Add(*negative), level + 1)
         text = " + ".join(self.parenthesize(t, level) for t in positive)
         return text + "".join(" - " + self.parenthesize(t, level + 1) for t in negative)

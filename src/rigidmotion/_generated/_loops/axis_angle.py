@@ -33,11 +33,14 @@ def rotation_matrix_from_axis_angle(e, phi_all, out_R):
     phi : array, shape (...)
     out_R : array, shape (..., 3, 3)
     """
+    # flat views of the arrays of items
+    _e = e.ravel()
+    _out_R = out_R.reshape(-1)
     for _i in prange(out_R.shape[0]):
         # inputs
-        e_0 = e[_i, 0]
-        e_1 = e[_i, 1]
-        e_2 = e[_i, 2]
+        e_0 = _e[3 * _i]
+        e_1 = _e[3 * _i + 1]
+        e_2 = _e[3 * _i + 2]
         phi = phi_all[_i]
         # common subexpressions
         x0 = math.cos(phi)
@@ -50,15 +53,15 @@ def rotation_matrix_from_axis_angle(e, phi_all, out_R):
         x7 = e_2 * x4
         x8 = e_0 * x2
         # outputs
-        out_R[_i, 0, 0] = x0 + e_0**2 * x1
-        out_R[_i, 0, 1] = x5 - x3
-        out_R[_i, 0, 2] = x6 + x7
-        out_R[_i, 1, 0] = x3 + x5
-        out_R[_i, 1, 1] = x0 + e_1**2 * x1
-        out_R[_i, 1, 2] = e_1 * e_2 * x1 - x8
-        out_R[_i, 2, 0] = x7 - x6
-        out_R[_i, 2, 1] = x8 + e_1 * e_2 * x1
-        out_R[_i, 2, 2] = x0 + e_2**2 * x1
+        _out_R[9 * _i] = x0 + e_0**2 * x1
+        _out_R[9 * _i + 1] = x5 - x3
+        _out_R[9 * _i + 2] = x6 + x7
+        _out_R[9 * _i + 3] = x3 + x5
+        _out_R[9 * _i + 4] = x0 + e_1**2 * x1
+        _out_R[9 * _i + 5] = e_1 * e_2 * x1 - x8
+        _out_R[9 * _i + 6] = x7 - x6
+        _out_R[9 * _i + 7] = x8 + e_1 * e_2 * x1
+        _out_R[9 * _i + 8] = x0 + e_2**2 * x1
     return out_R
 
 
@@ -70,11 +73,14 @@ def dcm_from_axis_angle(e, phi_all, out_C):
     phi : array, shape (...)
     out_C : array, shape (..., 3, 3)
     """
+    # flat views of the arrays of items
+    _e = e.ravel()
+    _out_C = out_C.reshape(-1)
     for _i in prange(out_C.shape[0]):
         # inputs
-        e_0 = e[_i, 0]
-        e_1 = e[_i, 1]
-        e_2 = e[_i, 2]
+        e_0 = _e[3 * _i]
+        e_1 = _e[3 * _i + 1]
+        e_2 = _e[3 * _i + 2]
         phi = phi_all[_i]
         # common subexpressions
         x0 = math.cos(phi)
@@ -87,15 +93,15 @@ def dcm_from_axis_angle(e, phi_all, out_C):
         x7 = e_2 * x4
         x8 = e_0 * x2
         # outputs
-        out_C[_i, 0, 0] = x0 + e_0**2 * x1
-        out_C[_i, 0, 1] = x3 + x5
-        out_C[_i, 0, 2] = x7 - x6
-        out_C[_i, 1, 0] = x5 - x3
-        out_C[_i, 1, 1] = x0 + e_1**2 * x1
-        out_C[_i, 1, 2] = x8 + e_1 * e_2 * x1
-        out_C[_i, 2, 0] = x6 + x7
-        out_C[_i, 2, 1] = e_1 * e_2 * x1 - x8
-        out_C[_i, 2, 2] = x0 + e_2**2 * x1
+        _out_C[9 * _i] = x0 + e_0**2 * x1
+        _out_C[9 * _i + 1] = x3 + x5
+        _out_C[9 * _i + 2] = x7 - x6
+        _out_C[9 * _i + 3] = x5 - x3
+        _out_C[9 * _i + 4] = x0 + e_1**2 * x1
+        _out_C[9 * _i + 5] = x8 + e_1 * e_2 * x1
+        _out_C[9 * _i + 6] = x6 + x7
+        _out_C[9 * _i + 7] = e_1 * e_2 * x1 - x8
+        _out_C[9 * _i + 8] = x0 + e_2**2 * x1
     return out_C
 
 
@@ -143,7 +149,7 @@ def axis_angle_terms(C, out_sin_axis, out_cos_angle, out_sym):
         out_sym[_i, 0, 1] = x11
         out_sym[_i, 0, 2] = x12
         out_sym[_i, 1, 0] = x11
-        out_sym[_i, 1, 1] = -(x8 + x9)
+        out_sym[_i, 1, 1] = 0 - (x8 + x9)
         out_sym[_i, 1, 2] = x13
         out_sym[_i, 2, 0] = x12
         out_sym[_i, 2, 1] = x13
@@ -162,12 +168,15 @@ def rotation_matrix_from_rotvec(r, out_R):
     Returns the number of items where the guard fails (0: every output is written; otherwise the
     outputs are not valid).
     """
+    # flat views of the arrays of items
+    _r = r.ravel()
+    _out_R = out_R.reshape(-1)
     _failed = 0
     for _i in prange(out_R.shape[0]):
         # inputs
-        r_0 = r[_i, 0]
-        r_1 = r[_i, 1]
-        r_2 = r[_i, 2]
+        r_0 = _r[3 * _i]
+        r_1 = _r[3 * _i + 1]
+        r_2 = _r[3 * _i + 2]
         # guard
         theta_sq = r_0**2 + r_1**2 + r_2**2
         if not (theta_sq <= 1.0e290):
@@ -200,13 +209,13 @@ def rotation_matrix_from_rotvec(r, out_R):
         x12 = sigma_1 * x9
         x14 = sigma_0 * x9
         # outputs
-        out_R[_i, 0, 0] = 1 + x6 * (-(x3 + x4))
-        out_R[_i, 0, 1] = x8 - x10
-        out_R[_i, 0, 2] = x11 + x12
-        out_R[_i, 1, 0] = x10 + x8
-        out_R[_i, 1, 1] = 1 + x6 * (-(x13 + x4))
-        out_R[_i, 1, 2] = 8 * sigma_1 * sigma_2 * x5 - x14
-        out_R[_i, 2, 0] = x11 - x12
-        out_R[_i, 2, 1] = x14 + sigma_1 * sigma_2 * x6
-        out_R[_i, 2, 2] = 1 + x6 * (-(x13 + x3))
+        _out_R[9 * _i] = 1 + x6 * (0 - (x3 + x4))
+        _out_R[9 * _i + 1] = x8 - x10
+        _out_R[9 * _i + 2] = x11 + x12
+        _out_R[9 * _i + 3] = x10 + x8
+        _out_R[9 * _i + 4] = 1 + x6 * (0 - (x13 + x4))
+        _out_R[9 * _i + 5] = 8 * sigma_1 * sigma_2 * x5 - x14
+        _out_R[9 * _i + 6] = x11 - x12
+        _out_R[9 * _i + 7] = x14 + sigma_1 * sigma_2 * x6
+        _out_R[9 * _i + 8] = 1 + x6 * (0 - (x13 + x3))
     return _failed

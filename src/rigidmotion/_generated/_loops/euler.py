@@ -55,6 +55,8 @@ def dcm_x(angle_all, out_C):
     angle : array, shape (...)
     out_C : array, shape (..., 3, 3)
     """
+    # flat views of the arrays of items
+    _out_C = out_C.reshape(-1)
     for _i in prange(out_C.shape[0]):
         # inputs
         angle = angle_all[_i]
@@ -62,15 +64,15 @@ def dcm_x(angle_all, out_C):
         x0 = math.cos(angle)
         x1 = math.sin(angle)
         # outputs
-        out_C[_i, 0, 0] = 1
-        out_C[_i, 0, 1] = 0
-        out_C[_i, 0, 2] = 0
-        out_C[_i, 1, 0] = 0
-        out_C[_i, 1, 1] = x0
-        out_C[_i, 1, 2] = x1
-        out_C[_i, 2, 0] = 0
-        out_C[_i, 2, 1] = -x1
-        out_C[_i, 2, 2] = x0
+        _out_C[9 * _i] = 1
+        _out_C[9 * _i + 1] = 0
+        _out_C[9 * _i + 2] = 0
+        _out_C[9 * _i + 3] = 0
+        _out_C[9 * _i + 4] = x0
+        _out_C[9 * _i + 5] = x1
+        _out_C[9 * _i + 6] = 0
+        _out_C[9 * _i + 7] = -x1
+        _out_C[9 * _i + 8] = x0
     return out_C
 
 
@@ -81,6 +83,8 @@ def dcm_y(angle_all, out_C):
     angle : array, shape (...)
     out_C : array, shape (..., 3, 3)
     """
+    # flat views of the arrays of items
+    _out_C = out_C.reshape(-1)
     for _i in prange(out_C.shape[0]):
         # inputs
         angle = angle_all[_i]
@@ -88,15 +92,15 @@ def dcm_y(angle_all, out_C):
         x0 = math.cos(angle)
         x1 = math.sin(angle)
         # outputs
-        out_C[_i, 0, 0] = x0
-        out_C[_i, 0, 1] = 0
-        out_C[_i, 0, 2] = -x1
-        out_C[_i, 1, 0] = 0
-        out_C[_i, 1, 1] = 1
-        out_C[_i, 1, 2] = 0
-        out_C[_i, 2, 0] = x1
-        out_C[_i, 2, 1] = 0
-        out_C[_i, 2, 2] = x0
+        _out_C[9 * _i] = x0
+        _out_C[9 * _i + 1] = 0
+        _out_C[9 * _i + 2] = -x1
+        _out_C[9 * _i + 3] = 0
+        _out_C[9 * _i + 4] = 1
+        _out_C[9 * _i + 5] = 0
+        _out_C[9 * _i + 6] = x1
+        _out_C[9 * _i + 7] = 0
+        _out_C[9 * _i + 8] = x0
     return out_C
 
 
@@ -107,6 +111,8 @@ def dcm_z(angle_all, out_C):
     angle : array, shape (...)
     out_C : array, shape (..., 3, 3)
     """
+    # flat views of the arrays of items
+    _out_C = out_C.reshape(-1)
     for _i in prange(out_C.shape[0]):
         # inputs
         angle = angle_all[_i]
@@ -114,15 +120,15 @@ def dcm_z(angle_all, out_C):
         x0 = math.cos(angle)
         x1 = math.sin(angle)
         # outputs
-        out_C[_i, 0, 0] = x0
-        out_C[_i, 0, 1] = x1
-        out_C[_i, 0, 2] = 0
-        out_C[_i, 1, 0] = -x1
-        out_C[_i, 1, 1] = x0
-        out_C[_i, 1, 2] = 0
-        out_C[_i, 2, 0] = 0
-        out_C[_i, 2, 1] = 0
-        out_C[_i, 2, 2] = 1
+        _out_C[9 * _i] = x0
+        _out_C[9 * _i + 1] = x1
+        _out_C[9 * _i + 2] = 0
+        _out_C[9 * _i + 3] = -x1
+        _out_C[9 * _i + 4] = x0
+        _out_C[9 * _i + 5] = 0
+        _out_C[9 * _i + 6] = 0
+        _out_C[9 * _i + 7] = 0
+        _out_C[9 * _i + 8] = 1
     return out_C
 
 
@@ -133,11 +139,14 @@ def dcm_from_euler_zxz(angles, out_C):
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
+    # flat views of the arrays of items
+    _angles = angles.ravel()
+    _out_C = out_C.reshape(-1)
     for _i in prange(out_C.shape[0]):
         # inputs
-        angles_0 = angles[_i, 0]
-        angles_1 = angles[_i, 1]
-        angles_2 = angles[_i, 2]
+        angles_0 = _angles[3 * _i]
+        angles_1 = _angles[3 * _i + 1]
+        angles_2 = _angles[3 * _i + 2]
         # common subexpressions
         x0 = math.cos(angles_0)
         x1 = math.cos(angles_2)
@@ -149,15 +158,15 @@ def dcm_from_euler_zxz(angles, out_C):
         x7 = x0 * x4
         x8 = math.sin(angles_1)
         # outputs
-        out_C[_i, 0, 0] = x0 * x1 - x2 * x5
-        out_C[_i, 0, 1] = x6 + x2 * x7
-        out_C[_i, 0, 2] = x4 * x8
-        out_C[_i, 1, 0] = -(x7 + x2 * x6)
-        out_C[_i, 1, 1] = x0 * x1 * x2 - x5
-        out_C[_i, 1, 2] = x1 * x8
-        out_C[_i, 2, 0] = x3 * x8
-        out_C[_i, 2, 1] = -x0 * x8
-        out_C[_i, 2, 2] = x2
+        _out_C[9 * _i] = x0 * x1 - x2 * x5
+        _out_C[9 * _i + 1] = x6 + x2 * x7
+        _out_C[9 * _i + 2] = x4 * x8
+        _out_C[9 * _i + 3] = 0 - (x7 + x2 * x6)
+        _out_C[9 * _i + 4] = x0 * x1 * x2 - x5
+        _out_C[9 * _i + 5] = x1 * x8
+        _out_C[9 * _i + 6] = x3 * x8
+        _out_C[9 * _i + 7] = -x0 * x8
+        _out_C[9 * _i + 8] = x2
     return out_C
 
 
@@ -168,11 +177,14 @@ def dcm_from_euler_xyx(angles, out_C):
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
+    # flat views of the arrays of items
+    _angles = angles.ravel()
+    _out_C = out_C.reshape(-1)
     for _i in prange(out_C.shape[0]):
         # inputs
-        angles_0 = angles[_i, 0]
-        angles_1 = angles[_i, 1]
-        angles_2 = angles[_i, 2]
+        angles_0 = _angles[3 * _i]
+        angles_1 = _angles[3 * _i + 1]
+        angles_2 = _angles[3 * _i + 2]
         # common subexpressions
         x0 = math.cos(angles_1)
         x1 = math.sin(angles_0)
@@ -184,15 +196,15 @@ def dcm_from_euler_xyx(angles, out_C):
         x7 = x1 * x5
         x8 = x3 * x4
         # outputs
-        out_C[_i, 0, 0] = x0
-        out_C[_i, 0, 1] = x1 * x2
-        out_C[_i, 0, 2] = -x2 * x3
-        out_C[_i, 1, 0] = x2 * x4
-        out_C[_i, 1, 1] = x3 * x5 - x0 * x6
-        out_C[_i, 1, 2] = x7 + x0 * x8
-        out_C[_i, 2, 0] = x2 * x5
-        out_C[_i, 2, 1] = -(x8 + x0 * x7)
-        out_C[_i, 2, 2] = x0 * x3 * x5 - x6
+        _out_C[9 * _i] = x0
+        _out_C[9 * _i + 1] = x1 * x2
+        _out_C[9 * _i + 2] = -x2 * x3
+        _out_C[9 * _i + 3] = x2 * x4
+        _out_C[9 * _i + 4] = x3 * x5 - x0 * x6
+        _out_C[9 * _i + 5] = x7 + x0 * x8
+        _out_C[9 * _i + 6] = x2 * x5
+        _out_C[9 * _i + 7] = 0 - (x8 + x0 * x7)
+        _out_C[9 * _i + 8] = x0 * x3 * x5 - x6
     return out_C
 
 
@@ -203,11 +215,14 @@ def dcm_from_euler_yzy(angles, out_C):
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
+    # flat views of the arrays of items
+    _angles = angles.ravel()
+    _out_C = out_C.reshape(-1)
     for _i in prange(out_C.shape[0]):
         # inputs
-        angles_0 = angles[_i, 0]
-        angles_1 = angles[_i, 1]
-        angles_2 = angles[_i, 2]
+        angles_0 = _angles[3 * _i]
+        angles_1 = _angles[3 * _i + 1]
+        angles_2 = _angles[3 * _i + 2]
         # common subexpressions
         x0 = math.sin(angles_0)
         x1 = math.sin(angles_2)
@@ -219,15 +234,15 @@ def dcm_from_euler_yzy(angles, out_C):
         x7 = x1 * x3
         x8 = x0 * x5
         # outputs
-        out_C[_i, 0, 0] = x3 * x4 * x5 - x2
-        out_C[_i, 0, 1] = x5 * x6
-        out_C[_i, 0, 2] = -(x7 + x4 * x8)
-        out_C[_i, 1, 0] = -x3 * x6
-        out_C[_i, 1, 1] = x4
-        out_C[_i, 1, 2] = x0 * x6
-        out_C[_i, 2, 0] = x8 + x4 * x7
-        out_C[_i, 2, 1] = x1 * x6
-        out_C[_i, 2, 2] = x3 * x5 - x2 * x4
+        _out_C[9 * _i] = x3 * x4 * x5 - x2
+        _out_C[9 * _i + 1] = x5 * x6
+        _out_C[9 * _i + 2] = 0 - (x7 + x4 * x8)
+        _out_C[9 * _i + 3] = -x3 * x6
+        _out_C[9 * _i + 4] = x4
+        _out_C[9 * _i + 5] = x0 * x6
+        _out_C[9 * _i + 6] = x8 + x4 * x7
+        _out_C[9 * _i + 7] = x1 * x6
+        _out_C[9 * _i + 8] = x3 * x5 - x2 * x4
     return out_C
 
 
@@ -238,11 +253,14 @@ def dcm_from_euler_zyz(angles, out_C):
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
+    # flat views of the arrays of items
+    _angles = angles.ravel()
+    _out_C = out_C.reshape(-1)
     for _i in prange(out_C.shape[0]):
         # inputs
-        angles_0 = angles[_i, 0]
-        angles_1 = angles[_i, 1]
-        angles_2 = angles[_i, 2]
+        angles_0 = _angles[3 * _i]
+        angles_1 = _angles[3 * _i + 1]
+        angles_2 = _angles[3 * _i + 2]
         # common subexpressions
         x0 = math.sin(angles_0)
         x1 = math.sin(angles_2)
@@ -254,15 +272,15 @@ def dcm_from_euler_zyz(angles, out_C):
         x7 = x0 * x5
         x8 = math.sin(angles_1)
         # outputs
-        out_C[_i, 0, 0] = x3 * x4 * x5 - x2
-        out_C[_i, 0, 1] = x6 + x4 * x7
-        out_C[_i, 0, 2] = -x5 * x8
-        out_C[_i, 1, 0] = -(x7 + x4 * x6)
-        out_C[_i, 1, 1] = x3 * x5 - x2 * x4
-        out_C[_i, 1, 2] = x1 * x8
-        out_C[_i, 2, 0] = x3 * x8
-        out_C[_i, 2, 1] = x0 * x8
-        out_C[_i, 2, 2] = x4
+        _out_C[9 * _i] = x3 * x4 * x5 - x2
+        _out_C[9 * _i + 1] = x6 + x4 * x7
+        _out_C[9 * _i + 2] = -x5 * x8
+        _out_C[9 * _i + 3] = 0 - (x7 + x4 * x6)
+        _out_C[9 * _i + 4] = x3 * x5 - x2 * x4
+        _out_C[9 * _i + 5] = x1 * x8
+        _out_C[9 * _i + 6] = x3 * x8
+        _out_C[9 * _i + 7] = x0 * x8
+        _out_C[9 * _i + 8] = x4
     return out_C
 
 
@@ -273,11 +291,14 @@ def dcm_from_euler_xzx(angles, out_C):
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
+    # flat views of the arrays of items
+    _angles = angles.ravel()
+    _out_C = out_C.reshape(-1)
     for _i in prange(out_C.shape[0]):
         # inputs
-        angles_0 = angles[_i, 0]
-        angles_1 = angles[_i, 1]
-        angles_2 = angles[_i, 2]
+        angles_0 = _angles[3 * _i]
+        angles_1 = _angles[3 * _i + 1]
+        angles_2 = _angles[3 * _i + 2]
         # common subexpressions
         x0 = math.cos(angles_1)
         x1 = math.sin(angles_1)
@@ -289,15 +310,15 @@ def dcm_from_euler_xzx(angles, out_C):
         x7 = x2 * x5
         x8 = x3 * x4
         # outputs
-        out_C[_i, 0, 0] = x0
-        out_C[_i, 0, 1] = x1 * x2
-        out_C[_i, 0, 2] = x1 * x3
-        out_C[_i, 1, 0] = -x1 * x4
-        out_C[_i, 1, 1] = x0 * x2 * x4 - x6
-        out_C[_i, 1, 2] = x7 + x0 * x8
-        out_C[_i, 2, 0] = x1 * x5
-        out_C[_i, 2, 1] = -(x8 + x0 * x7)
-        out_C[_i, 2, 2] = x2 * x4 - x0 * x6
+        _out_C[9 * _i] = x0
+        _out_C[9 * _i + 1] = x1 * x2
+        _out_C[9 * _i + 2] = x1 * x3
+        _out_C[9 * _i + 3] = -x1 * x4
+        _out_C[9 * _i + 4] = x0 * x2 * x4 - x6
+        _out_C[9 * _i + 5] = x7 + x0 * x8
+        _out_C[9 * _i + 6] = x1 * x5
+        _out_C[9 * _i + 7] = 0 - (x8 + x0 * x7)
+        _out_C[9 * _i + 8] = x2 * x4 - x0 * x6
     return out_C
 
 
@@ -308,11 +329,14 @@ def dcm_from_euler_yxy(angles, out_C):
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
+    # flat views of the arrays of items
+    _angles = angles.ravel()
+    _out_C = out_C.reshape(-1)
     for _i in prange(out_C.shape[0]):
         # inputs
-        angles_0 = angles[_i, 0]
-        angles_1 = angles[_i, 1]
-        angles_2 = angles[_i, 2]
+        angles_0 = _angles[3 * _i]
+        angles_1 = _angles[3 * _i + 1]
+        angles_2 = _angles[3 * _i + 2]
         # common subexpressions
         x0 = math.cos(angles_0)
         x1 = math.cos(angles_2)
@@ -324,15 +348,15 @@ def dcm_from_euler_yxy(angles, out_C):
         x7 = x1 * x3
         x8 = x0 * x4
         # outputs
-        out_C[_i, 0, 0] = x0 * x1 - x2 * x5
-        out_C[_i, 0, 1] = x4 * x6
-        out_C[_i, 0, 2] = -(x7 + x2 * x8)
-        out_C[_i, 1, 0] = x3 * x6
-        out_C[_i, 1, 1] = x2
-        out_C[_i, 1, 2] = x0 * x6
-        out_C[_i, 2, 0] = x8 + x2 * x7
-        out_C[_i, 2, 1] = -x1 * x6
-        out_C[_i, 2, 2] = x0 * x1 * x2 - x5
+        _out_C[9 * _i] = x0 * x1 - x2 * x5
+        _out_C[9 * _i + 1] = x4 * x6
+        _out_C[9 * _i + 2] = 0 - (x7 + x2 * x8)
+        _out_C[9 * _i + 3] = x3 * x6
+        _out_C[9 * _i + 4] = x2
+        _out_C[9 * _i + 5] = x0 * x6
+        _out_C[9 * _i + 6] = x8 + x2 * x7
+        _out_C[9 * _i + 7] = -x1 * x6
+        _out_C[9 * _i + 8] = x0 * x1 * x2 - x5
     return out_C
 
 
@@ -343,11 +367,14 @@ def dcm_from_euler_xyz(angles, out_C):
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
+    # flat views of the arrays of items
+    _angles = angles.ravel()
+    _out_C = out_C.reshape(-1)
     for _i in prange(out_C.shape[0]):
         # inputs
-        angles_0 = angles[_i, 0]
-        angles_1 = angles[_i, 1]
-        angles_2 = angles[_i, 2]
+        angles_0 = _angles[3 * _i]
+        angles_1 = _angles[3 * _i + 1]
+        angles_2 = _angles[3 * _i + 2]
         # common subexpressions
         x0 = math.cos(angles_1)
         x1 = math.cos(angles_2)
@@ -359,15 +386,15 @@ def dcm_from_euler_xyz(angles, out_C):
         x7 = x1 * x6
         x8 = x2 * x6
         # outputs
-        out_C[_i, 0, 0] = x0 * x1
-        out_C[_i, 0, 1] = x4 + x5 * x7
-        out_C[_i, 0, 2] = x8 - x1 * x3 * x5
-        out_C[_i, 1, 0] = -x0 * x2
-        out_C[_i, 1, 1] = x1 * x3 - x5 * x8
-        out_C[_i, 1, 2] = x7 + x4 * x5
-        out_C[_i, 2, 0] = x5
-        out_C[_i, 2, 1] = -x0 * x6
-        out_C[_i, 2, 2] = x0 * x3
+        _out_C[9 * _i] = x0 * x1
+        _out_C[9 * _i + 1] = x4 + x5 * x7
+        _out_C[9 * _i + 2] = x8 - x1 * x3 * x5
+        _out_C[9 * _i + 3] = -x0 * x2
+        _out_C[9 * _i + 4] = x1 * x3 - x5 * x8
+        _out_C[9 * _i + 5] = x7 + x4 * x5
+        _out_C[9 * _i + 6] = x5
+        _out_C[9 * _i + 7] = -x0 * x6
+        _out_C[9 * _i + 8] = x0 * x3
     return out_C
 
 
@@ -378,11 +405,14 @@ def dcm_from_euler_yzx(angles, out_C):
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
+    # flat views of the arrays of items
+    _angles = angles.ravel()
+    _out_C = out_C.reshape(-1)
     for _i in prange(out_C.shape[0]):
         # inputs
-        angles_0 = angles[_i, 0]
-        angles_1 = angles[_i, 1]
-        angles_2 = angles[_i, 2]
+        angles_0 = _angles[3 * _i]
+        angles_1 = _angles[3 * _i + 1]
+        angles_2 = _angles[3 * _i + 2]
         # common subexpressions
         x0 = math.cos(angles_0)
         x1 = math.cos(angles_1)
@@ -394,15 +424,15 @@ def dcm_from_euler_yzx(angles, out_C):
         x7 = x0 * x4
         x8 = x3 * x6
         # outputs
-        out_C[_i, 0, 0] = x0 * x1
-        out_C[_i, 0, 1] = x2
-        out_C[_i, 0, 2] = -x1 * x3
-        out_C[_i, 1, 0] = x5 - x0 * x2 * x6
-        out_C[_i, 1, 1] = x1 * x6
-        out_C[_i, 1, 2] = x7 + x2 * x8
-        out_C[_i, 2, 0] = x8 + x2 * x7
-        out_C[_i, 2, 1] = -x1 * x4
-        out_C[_i, 2, 2] = x0 * x6 - x2 * x5
+        _out_C[9 * _i] = x0 * x1
+        _out_C[9 * _i + 1] = x2
+        _out_C[9 * _i + 2] = -x1 * x3
+        _out_C[9 * _i + 3] = x5 - x0 * x2 * x6
+        _out_C[9 * _i + 4] = x1 * x6
+        _out_C[9 * _i + 5] = x7 + x2 * x8
+        _out_C[9 * _i + 6] = x8 + x2 * x7
+        _out_C[9 * _i + 7] = -x1 * x4
+        _out_C[9 * _i + 8] = x0 * x6 - x2 * x5
     return out_C
 
 
@@ -413,11 +443,14 @@ def dcm_from_euler_zxy(angles, out_C):
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
+    # flat views of the arrays of items
+    _angles = angles.ravel()
+    _out_C = out_C.reshape(-1)
     for _i in prange(out_C.shape[0]):
         # inputs
-        angles_0 = angles[_i, 0]
-        angles_1 = angles[_i, 1]
-        angles_2 = angles[_i, 2]
+        angles_0 = _angles[3 * _i]
+        angles_1 = _angles[3 * _i + 1]
+        angles_2 = _angles[3 * _i + 2]
         # common subexpressions
         x0 = math.cos(angles_0)
         x1 = math.cos(angles_2)
@@ -429,15 +462,15 @@ def dcm_from_euler_zxy(angles, out_C):
         x7 = x0 * x4
         x8 = math.cos(angles_1)
         # outputs
-        out_C[_i, 0, 0] = x0 * x1 - x2 * x5
-        out_C[_i, 0, 1] = x6 + x2 * x7
-        out_C[_i, 0, 2] = -x4 * x8
-        out_C[_i, 1, 0] = -x3 * x8
-        out_C[_i, 1, 1] = x0 * x8
-        out_C[_i, 1, 2] = x2
-        out_C[_i, 2, 0] = x7 + x2 * x6
-        out_C[_i, 2, 1] = x5 - x0 * x1 * x2
-        out_C[_i, 2, 2] = x1 * x8
+        _out_C[9 * _i] = x0 * x1 - x2 * x5
+        _out_C[9 * _i + 1] = x6 + x2 * x7
+        _out_C[9 * _i + 2] = -x4 * x8
+        _out_C[9 * _i + 3] = -x3 * x8
+        _out_C[9 * _i + 4] = x0 * x8
+        _out_C[9 * _i + 5] = x2
+        _out_C[9 * _i + 6] = x7 + x2 * x6
+        _out_C[9 * _i + 7] = x5 - x0 * x1 * x2
+        _out_C[9 * _i + 8] = x1 * x8
     return out_C
 
 
@@ -448,11 +481,14 @@ def dcm_from_euler_xzy(angles, out_C):
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
+    # flat views of the arrays of items
+    _angles = angles.ravel()
+    _out_C = out_C.reshape(-1)
     for _i in prange(out_C.shape[0]):
         # inputs
-        angles_0 = angles[_i, 0]
-        angles_1 = angles[_i, 1]
-        angles_2 = angles[_i, 2]
+        angles_0 = _angles[3 * _i]
+        angles_1 = _angles[3 * _i + 1]
+        angles_2 = _angles[3 * _i + 2]
         # common subexpressions
         x0 = math.cos(angles_1)
         x1 = math.cos(angles_2)
@@ -464,15 +500,15 @@ def dcm_from_euler_xzy(angles, out_C):
         x7 = x1 * x6
         x8 = x1 * x2
         # outputs
-        out_C[_i, 0, 0] = x0 * x1
-        out_C[_i, 0, 1] = x4 + x5 * x7
-        out_C[_i, 0, 2] = x5 * x8 - x3 * x6
-        out_C[_i, 1, 0] = -x5
-        out_C[_i, 1, 1] = x0 * x6
-        out_C[_i, 1, 2] = x0 * x2
-        out_C[_i, 2, 0] = x0 * x3
-        out_C[_i, 2, 1] = x3 * x5 * x6 - x8
-        out_C[_i, 2, 2] = x7 + x4 * x5
+        _out_C[9 * _i] = x0 * x1
+        _out_C[9 * _i + 1] = x4 + x5 * x7
+        _out_C[9 * _i + 2] = x5 * x8 - x3 * x6
+        _out_C[9 * _i + 3] = -x5
+        _out_C[9 * _i + 4] = x0 * x6
+        _out_C[9 * _i + 5] = x0 * x2
+        _out_C[9 * _i + 6] = x0 * x3
+        _out_C[9 * _i + 7] = x3 * x5 * x6 - x8
+        _out_C[9 * _i + 8] = x7 + x4 * x5
     return out_C
 
 
@@ -483,11 +519,14 @@ def dcm_from_euler_zyx(angles, out_C):
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
+    # flat views of the arrays of items
+    _angles = angles.ravel()
+    _out_C = out_C.reshape(-1)
     for _i in prange(out_C.shape[0]):
         # inputs
-        angles_0 = angles[_i, 0]
-        angles_1 = angles[_i, 1]
-        angles_2 = angles[_i, 2]
+        angles_0 = _angles[3 * _i]
+        angles_1 = _angles[3 * _i + 1]
+        angles_2 = _angles[3 * _i + 2]
         # common subexpressions
         x0 = math.cos(angles_0)
         x1 = math.cos(angles_1)
@@ -499,15 +538,15 @@ def dcm_from_euler_zyx(angles, out_C):
         x7 = x0 * x4
         x8 = x2 * x6
         # outputs
-        out_C[_i, 0, 0] = x0 * x1
-        out_C[_i, 0, 1] = x1 * x2
-        out_C[_i, 0, 2] = -x3
-        out_C[_i, 1, 0] = x0 * x3 * x6 - x5
-        out_C[_i, 1, 1] = x7 + x3 * x8
-        out_C[_i, 1, 2] = x1 * x6
-        out_C[_i, 2, 0] = x8 + x3 * x7
-        out_C[_i, 2, 1] = x3 * x5 - x0 * x6
-        out_C[_i, 2, 2] = x1 * x4
+        _out_C[9 * _i] = x0 * x1
+        _out_C[9 * _i + 1] = x1 * x2
+        _out_C[9 * _i + 2] = -x3
+        _out_C[9 * _i + 3] = x0 * x3 * x6 - x5
+        _out_C[9 * _i + 4] = x7 + x3 * x8
+        _out_C[9 * _i + 5] = x1 * x6
+        _out_C[9 * _i + 6] = x8 + x3 * x7
+        _out_C[9 * _i + 7] = x3 * x5 - x0 * x6
+        _out_C[9 * _i + 8] = x1 * x4
     return out_C
 
 
@@ -518,11 +557,14 @@ def dcm_from_euler_yxz(angles, out_C):
     angles : array, shape (..., 3)
     out_C : array, shape (..., 3, 3)
     """
+    # flat views of the arrays of items
+    _angles = angles.ravel()
+    _out_C = out_C.reshape(-1)
     for _i in prange(out_C.shape[0]):
         # inputs
-        angles_0 = angles[_i, 0]
-        angles_1 = angles[_i, 1]
-        angles_2 = angles[_i, 2]
+        angles_0 = _angles[3 * _i]
+        angles_1 = _angles[3 * _i + 1]
+        angles_2 = _angles[3 * _i + 2]
         # common subexpressions
         x0 = math.cos(angles_0)
         x1 = math.cos(angles_2)
@@ -534,15 +576,15 @@ def dcm_from_euler_yxz(angles, out_C):
         x7 = math.cos(angles_1)
         x8 = x1 * x4
         # outputs
-        out_C[_i, 0, 0] = x2 + x3 * x6
-        out_C[_i, 0, 1] = x5 * x7
-        out_C[_i, 0, 2] = x0 * x3 * x5 - x8
-        out_C[_i, 1, 0] = x3 * x8 - x0 * x5
-        out_C[_i, 1, 1] = x1 * x7
-        out_C[_i, 1, 2] = x6 + x2 * x3
-        out_C[_i, 2, 0] = x4 * x7
-        out_C[_i, 2, 1] = -x3
-        out_C[_i, 2, 2] = x0 * x7
+        _out_C[9 * _i] = x2 + x3 * x6
+        _out_C[9 * _i + 1] = x5 * x7
+        _out_C[9 * _i + 2] = x0 * x3 * x5 - x8
+        _out_C[9 * _i + 3] = x3 * x8 - x0 * x5
+        _out_C[9 * _i + 4] = x1 * x7
+        _out_C[9 * _i + 5] = x6 + x2 * x3
+        _out_C[9 * _i + 6] = x4 * x7
+        _out_C[9 * _i + 7] = -x3
+        _out_C[9 * _i + 8] = x0 * x7
     return out_C
 
 

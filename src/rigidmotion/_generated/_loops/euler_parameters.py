@@ -45,13 +45,16 @@ def rotation_matrix_from_quat(q, out_R):
     Returns the number of items where the guard fails (0: every output is written; otherwise the
     outputs are not valid).
     """
+    # flat views of the arrays of items
+    _q = q.ravel()
+    _out_R = out_R.reshape(-1)
     _failed = 0
     for _i in prange(out_R.shape[0]):
         # inputs
-        q_0 = q[_i, 0]
-        q_1 = q[_i, 1]
-        q_2 = q[_i, 2]
-        q_3 = q[_i, 3]
+        q_0 = _q[4 * _i]
+        q_1 = _q[4 * _i + 1]
+        q_2 = _q[4 * _i + 2]
+        q_3 = _q[4 * _i + 3]
         # guard
         n2 = q_0**2 + q_1**2 + q_2**2 + q_3**2
         if not ((n2 >= 1.0e-280) & (n2 <= 1.0e290)):
@@ -73,15 +76,15 @@ def rotation_matrix_from_quat(q, out_R):
         p_01 = q_0 * u_1
         p_23 = q_2 * u_3
         # outputs
-        out_R[_i, 0, 0] = -(x0 + p_22)
-        out_R[_i, 0, 1] = p_12 - p_03
-        out_R[_i, 0, 2] = p_02 + p_13
-        out_R[_i, 1, 0] = p_03 + p_12
-        out_R[_i, 1, 1] = -(x0 + p_11)
-        out_R[_i, 1, 2] = p_23 - p_01
-        out_R[_i, 2, 0] = p_13 - p_02
-        out_R[_i, 2, 1] = p_01 + p_23
-        out_R[_i, 2, 2] = 1 - p_11 - p_22
+        _out_R[9 * _i] = 0 - (x0 + p_22)
+        _out_R[9 * _i + 1] = p_12 - p_03
+        _out_R[9 * _i + 2] = p_02 + p_13
+        _out_R[9 * _i + 3] = p_03 + p_12
+        _out_R[9 * _i + 4] = 0 - (x0 + p_11)
+        _out_R[9 * _i + 5] = p_23 - p_01
+        _out_R[9 * _i + 6] = p_13 - p_02
+        _out_R[9 * _i + 7] = p_01 + p_23
+        _out_R[9 * _i + 8] = 1 - p_11 - p_22
     return _failed
 
 
@@ -96,13 +99,16 @@ def dcm_from_quat(q, out_C):
     Returns the number of items where the guard fails (0: every output is written; otherwise the
     outputs are not valid).
     """
+    # flat views of the arrays of items
+    _q = q.ravel()
+    _out_C = out_C.reshape(-1)
     _failed = 0
     for _i in prange(out_C.shape[0]):
         # inputs
-        q_0 = q[_i, 0]
-        q_1 = q[_i, 1]
-        q_2 = q[_i, 2]
-        q_3 = q[_i, 3]
+        q_0 = _q[4 * _i]
+        q_1 = _q[4 * _i + 1]
+        q_2 = _q[4 * _i + 2]
+        q_3 = _q[4 * _i + 3]
         # guard
         n2 = q_0**2 + q_1**2 + q_2**2 + q_3**2
         if not ((n2 >= 1.0e-280) & (n2 <= 1.0e290)):
@@ -124,15 +130,15 @@ def dcm_from_quat(q, out_C):
         p_01 = q_0 * u_1
         p_23 = q_2 * u_3
         # outputs
-        out_C[_i, 0, 0] = -(x0 + p_22)
-        out_C[_i, 0, 1] = p_03 + p_12
-        out_C[_i, 0, 2] = p_13 - p_02
-        out_C[_i, 1, 0] = p_12 - p_03
-        out_C[_i, 1, 1] = -(x0 + p_11)
-        out_C[_i, 1, 2] = p_01 + p_23
-        out_C[_i, 2, 0] = p_02 + p_13
-        out_C[_i, 2, 1] = p_23 - p_01
-        out_C[_i, 2, 2] = 1 - p_11 - p_22
+        _out_C[9 * _i] = 0 - (x0 + p_22)
+        _out_C[9 * _i + 1] = p_03 + p_12
+        _out_C[9 * _i + 2] = p_13 - p_02
+        _out_C[9 * _i + 3] = p_12 - p_03
+        _out_C[9 * _i + 4] = 0 - (x0 + p_11)
+        _out_C[9 * _i + 5] = p_01 + p_23
+        _out_C[9 * _i + 6] = p_02 + p_13
+        _out_C[9 * _i + 7] = p_23 - p_01
+        _out_C[9 * _i + 8] = 1 - p_11 - p_22
     return _failed
 
 
@@ -633,8 +639,8 @@ def quat_from_dcm_pivots(C, out_t):
         # outputs
         out_t[_i, 0] = x0 + C_11 + C_22
         out_t[_i, 1] = x0 + x1 + x2
-        out_t[_i, 2] = -(x1 + x3 + C_22)
-        out_t[_i, 3] = -(x2 + x3 + C_11)
+        out_t[_i, 2] = 0 - (x1 + x3 + C_22)
+        out_t[_i, 3] = 0 - (x2 + x3 + C_11)
     return out_t
 
 

@@ -28,22 +28,26 @@ def planar_motion(x, u, out_x_next):
     u : array, shape (..., 3)
     out_x_next : array, shape (..., 3)
     """
+    # flat views of the arrays of items
+    _x = x.ravel()
+    _u = u.ravel()
+    _out_x_next = out_x_next.reshape(-1)
     for _i in prange(out_x_next.shape[0]):
         # inputs
-        x_0 = x[_i, 0]
-        x_1 = x[_i, 1]
-        x_2 = x[_i, 2]
-        u_0 = u[_i, 0]
-        u_1 = u[_i, 1]
-        u_2 = u[_i, 2]
+        x_0 = _x[3 * _i]
+        x_1 = _x[3 * _i + 1]
+        x_2 = _x[3 * _i + 2]
+        u_0 = _u[3 * _i]
+        u_1 = _u[3 * _i + 1]
+        u_2 = _u[3 * _i + 2]
         # common subexpressions
         x0 = math.cos(x_2)
         x1 = math.sin(x_2)
         x2 = u_2 + x_2
         # outputs
-        out_x_next[_i, 0] = x_0 + u_0 * x0 - u_1 * x1
-        out_x_next[_i, 1] = x_1 + u_1 * x0 + u_0 * x1
-        out_x_next[_i, 2] = math.atan2(math.sin(x2), math.cos(x2))
+        _out_x_next[3 * _i] = x_0 + u_0 * x0 - u_1 * x1
+        _out_x_next[3 * _i + 1] = x_1 + u_1 * x0 + u_0 * x1
+        _out_x_next[3 * _i + 2] = math.atan2(math.sin(x2), math.cos(x2))
     return out_x_next
 
 
@@ -56,33 +60,38 @@ def planar_motion_jacobians(x, u, out_F, out_G):
     out_F : array, shape (..., 3, 3)
     out_G : array, shape (..., 3, 3)
     """
+    # flat views of the arrays of items
+    _x = x.ravel()
+    _u = u.ravel()
+    _out_F = out_F.reshape(-1)
+    _out_G = out_G.reshape(-1)
     for _i in prange(out_F.shape[0]):
         # inputs
-        x_2 = x[_i, 2]
-        u_0 = u[_i, 0]
-        u_1 = u[_i, 1]
+        x_2 = _x[3 * _i + 2]
+        u_0 = _u[3 * _i]
+        u_1 = _u[3 * _i + 1]
         # common subexpressions
         x0 = math.sin(x_2)
         x1 = math.cos(x_2)
         # outputs
-        out_F[_i, 0, 0] = 1
-        out_F[_i, 0, 1] = 0
-        out_F[_i, 0, 2] = -(u_0 * x0 + u_1 * x1)
-        out_F[_i, 1, 0] = 0
-        out_F[_i, 1, 1] = 1
-        out_F[_i, 1, 2] = u_0 * x1 - u_1 * x0
-        out_F[_i, 2, 0] = 0
-        out_F[_i, 2, 1] = 0
-        out_F[_i, 2, 2] = 1
-        out_G[_i, 0, 0] = x1
-        out_G[_i, 0, 1] = -x0
-        out_G[_i, 0, 2] = 0
-        out_G[_i, 1, 0] = x0
-        out_G[_i, 1, 1] = x1
-        out_G[_i, 1, 2] = 0
-        out_G[_i, 2, 0] = 0
-        out_G[_i, 2, 1] = 0
-        out_G[_i, 2, 2] = 1
+        _out_F[9 * _i] = 1
+        _out_F[9 * _i + 1] = 0
+        _out_F[9 * _i + 2] = 0 - (u_0 * x0 + u_1 * x1)
+        _out_F[9 * _i + 3] = 0
+        _out_F[9 * _i + 4] = 1
+        _out_F[9 * _i + 5] = u_0 * x1 - u_1 * x0
+        _out_F[9 * _i + 6] = 0
+        _out_F[9 * _i + 7] = 0
+        _out_F[9 * _i + 8] = 1
+        _out_G[9 * _i] = x1
+        _out_G[9 * _i + 1] = -x0
+        _out_G[9 * _i + 2] = 0
+        _out_G[9 * _i + 3] = x0
+        _out_G[9 * _i + 4] = x1
+        _out_G[9 * _i + 5] = 0
+        _out_G[9 * _i + 6] = 0
+        _out_G[9 * _i + 7] = 0
+        _out_G[9 * _i + 8] = 1
     return out_F, out_G
 
 
@@ -95,21 +104,25 @@ def range_bearing(x, y, out_z):
     y : array, shape (..., 2)
     out_z : array, shape (..., 2)
     """
+    # flat views of the arrays of items
+    _x = x.ravel()
+    _y = y.ravel()
+    _out_z = out_z.reshape(-1)
     for _i in prange(out_z.shape[0]):
         # inputs
-        x_0 = x[_i, 0]
-        x_1 = x[_i, 1]
-        x_2 = x[_i, 2]
-        y_0 = y[_i, 0]
-        y_1 = y[_i, 1]
+        x_0 = _x[3 * _i]
+        x_1 = _x[3 * _i + 1]
+        x_2 = _x[3 * _i + 2]
+        y_0 = _y[2 * _i]
+        y_1 = _y[2 * _i + 1]
         # common subexpressions
         x0 = y_0 - x_0
         x1 = y_1 - x_1
         x2 = math.sin(x_2)
         x3 = math.cos(x_2)
         # outputs
-        out_z[_i, 0] = math.sqrt(x0**2 + x1**2)
-        out_z[_i, 1] = math.atan2(x1 * x3 - x0 * x2, x0 * x3 + x1 * x2)
+        _out_z[2 * _i] = math.sqrt(x0**2 + x1**2)
+        _out_z[2 * _i + 1] = math.atan2(x1 * x3 - x0 * x2, x0 * x3 + x1 * x2)
     return out_z
 
 
@@ -122,12 +135,17 @@ def range_bearing_jacobians(x, y, out_H_x, out_H_y):
     out_H_x : array, shape (..., 2, 3)
     out_H_y : array, shape (..., 2, 2)
     """
+    # flat views of the arrays of items
+    _x = x.ravel()
+    _y = y.ravel()
+    _out_H_x = out_H_x.reshape(-1)
+    _out_H_y = out_H_y.reshape(-1)
     for _i in prange(out_H_x.shape[0]):
         # inputs
-        x_0 = x[_i, 0]
-        x_1 = x[_i, 1]
-        y_0 = y[_i, 0]
-        y_1 = y[_i, 1]
+        x_0 = _x[3 * _i]
+        x_1 = _x[3 * _i + 1]
+        y_0 = _y[2 * _i]
+        y_1 = _y[2 * _i + 1]
         # common subexpressions
         x0 = y_0 - x_0
         x1 = y_1 - x_1
@@ -139,14 +157,14 @@ def range_bearing_jacobians(x, y, out_H_x, out_H_y):
         x7 = x1 * x6
         x8 = x0 * x6
         # outputs
-        out_H_x[_i, 0, 0] = -x4
-        out_H_x[_i, 0, 1] = -x5
-        out_H_x[_i, 0, 2] = 0
-        out_H_x[_i, 1, 0] = x7
-        out_H_x[_i, 1, 1] = -x8
-        out_H_x[_i, 1, 2] = -1
-        out_H_y[_i, 0, 0] = x4
-        out_H_y[_i, 0, 1] = x5
-        out_H_y[_i, 1, 0] = -x7
-        out_H_y[_i, 1, 1] = x8
+        _out_H_x[6 * _i] = -x4
+        _out_H_x[6 * _i + 1] = -x5
+        _out_H_x[6 * _i + 2] = 0
+        _out_H_x[6 * _i + 3] = x7
+        _out_H_x[6 * _i + 4] = -x8
+        _out_H_x[6 * _i + 5] = -1
+        _out_H_y[4 * _i] = x4
+        _out_H_y[4 * _i + 1] = x5
+        _out_H_y[4 * _i + 2] = -x7
+        _out_H_y[4 * _i + 3] = x8
     return out_H_x, out_H_y

@@ -35,21 +35,25 @@ def quat_mul(p, q, out_pq):
     q : array, shape (..., 4)
     out_pq : array, shape (..., 4)
     """
+    # flat views of the arrays of items
+    _p = p.ravel()
+    _q = q.ravel()
+    _out_pq = out_pq.reshape(-1)
     for _i in prange(out_pq.shape[0]):
         # inputs
-        p_0 = p[_i, 0]
-        p_1 = p[_i, 1]
-        p_2 = p[_i, 2]
-        p_3 = p[_i, 3]
-        q_0 = q[_i, 0]
-        q_1 = q[_i, 1]
-        q_2 = q[_i, 2]
-        q_3 = q[_i, 3]
+        p_0 = _p[4 * _i]
+        p_1 = _p[4 * _i + 1]
+        p_2 = _p[4 * _i + 2]
+        p_3 = _p[4 * _i + 3]
+        q_0 = _q[4 * _i]
+        q_1 = _q[4 * _i + 1]
+        q_2 = _q[4 * _i + 2]
+        q_3 = _q[4 * _i + 3]
         # outputs
-        out_pq[_i, 0] = p_0 * q_0 - p_1 * q_1 - p_2 * q_2 - p_3 * q_3
-        out_pq[_i, 1] = p_0 * q_1 + p_1 * q_0 + p_2 * q_3 - p_3 * q_2
-        out_pq[_i, 2] = p_0 * q_2 + p_2 * q_0 + p_3 * q_1 - p_1 * q_3
-        out_pq[_i, 3] = p_0 * q_3 + p_1 * q_2 + p_3 * q_0 - p_2 * q_1
+        _out_pq[4 * _i] = p_0 * q_0 - p_1 * q_1 - p_2 * q_2 - p_3 * q_3
+        _out_pq[4 * _i + 1] = p_0 * q_1 + p_1 * q_0 + p_2 * q_3 - p_3 * q_2
+        _out_pq[4 * _i + 2] = p_0 * q_2 + p_2 * q_0 + p_3 * q_1 - p_1 * q_3
+        _out_pq[4 * _i + 3] = p_0 * q_3 + p_1 * q_2 + p_3 * q_0 - p_2 * q_1
     return out_pq
 
 
@@ -66,17 +70,21 @@ def quat_mul_checked(p, q, out_pq):
     Returns the number of items where the guard fails (0: every output is written; otherwise the
     outputs are not valid).
     """
+    # flat views of the arrays of items
+    _p = p.ravel()
+    _q = q.ravel()
+    _out_pq = out_pq.reshape(-1)
     _failed = 0
     for _i in prange(out_pq.shape[0]):
         # inputs
-        p_0 = p[_i, 0]
-        p_1 = p[_i, 1]
-        p_2 = p[_i, 2]
-        p_3 = p[_i, 3]
-        q_0 = q[_i, 0]
-        q_1 = q[_i, 1]
-        q_2 = q[_i, 2]
-        q_3 = q[_i, 3]
+        p_0 = _p[4 * _i]
+        p_1 = _p[4 * _i + 1]
+        p_2 = _p[4 * _i + 2]
+        p_3 = _p[4 * _i + 3]
+        q_0 = _q[4 * _i]
+        q_1 = _q[4 * _i + 1]
+        q_2 = _q[4 * _i + 2]
+        q_3 = _q[4 * _i + 3]
         # guard
         if not (
             (p_0**2 + p_1**2 + p_2**2 + p_3**2 <= 1.0e300)
@@ -85,10 +93,10 @@ def quat_mul_checked(p, q, out_pq):
             _failed += 1
             continue
         # outputs
-        out_pq[_i, 0] = p_0 * q_0 - p_1 * q_1 - p_2 * q_2 - p_3 * q_3
-        out_pq[_i, 1] = p_0 * q_1 + p_1 * q_0 + p_2 * q_3 - p_3 * q_2
-        out_pq[_i, 2] = p_0 * q_2 + p_2 * q_0 + p_3 * q_1 - p_1 * q_3
-        out_pq[_i, 3] = p_0 * q_3 + p_1 * q_2 + p_3 * q_0 - p_2 * q_1
+        _out_pq[4 * _i] = p_0 * q_0 - p_1 * q_1 - p_2 * q_2 - p_3 * q_3
+        _out_pq[4 * _i + 1] = p_0 * q_1 + p_1 * q_0 + p_2 * q_3 - p_3 * q_2
+        _out_pq[4 * _i + 2] = p_0 * q_2 + p_2 * q_0 + p_3 * q_1 - p_1 * q_3
+        _out_pq[4 * _i + 3] = p_0 * q_3 + p_1 * q_2 + p_3 * q_0 - p_2 * q_1
     return _failed
 
 
@@ -98,17 +106,20 @@ def quat_conj(q, out_q_conj):
     q : array, shape (..., 4)
     out_q_conj : array, shape (..., 4)
     """
+    # flat views of the arrays of items
+    _q = q.ravel()
+    _out_q_conj = out_q_conj.reshape(-1)
     for _i in prange(out_q_conj.shape[0]):
         # inputs
-        q_0 = q[_i, 0]
-        q_1 = q[_i, 1]
-        q_2 = q[_i, 2]
-        q_3 = q[_i, 3]
+        q_0 = _q[4 * _i]
+        q_1 = _q[4 * _i + 1]
+        q_2 = _q[4 * _i + 2]
+        q_3 = _q[4 * _i + 3]
         # outputs
-        out_q_conj[_i, 0] = q_0
-        out_q_conj[_i, 1] = -q_1
-        out_q_conj[_i, 2] = -q_2
-        out_q_conj[_i, 3] = -q_3
+        _out_q_conj[4 * _i] = q_0
+        _out_q_conj[4 * _i + 1] = -q_1
+        _out_q_conj[4 * _i + 2] = -q_2
+        _out_q_conj[4 * _i + 3] = -q_3
     return out_q_conj
 
 
@@ -118,12 +129,14 @@ def quat_norm(q, out_norm):
     q : array, shape (..., 4)
     out_norm : array, shape (...)
     """
+    # flat views of the arrays of items
+    _q = q.ravel()
     for _i in prange(out_norm.shape[0]):
         # inputs
-        q_0 = q[_i, 0]
-        q_1 = q[_i, 1]
-        q_2 = q[_i, 2]
-        q_3 = q[_i, 3]
+        q_0 = _q[4 * _i]
+        q_1 = _q[4 * _i + 1]
+        q_2 = _q[4 * _i + 2]
+        q_3 = _q[4 * _i + 3]
         # outputs
         out_norm[_i] = math.sqrt(q_0**2 + q_1**2 + q_2**2 + q_3**2)
     return out_norm
@@ -135,19 +148,22 @@ def quat_inv(q, out_q_inv):
     q : array, shape (..., 4)
     out_q_inv : array, shape (..., 4)
     """
+    # flat views of the arrays of items
+    _q = q.ravel()
+    _out_q_inv = out_q_inv.reshape(-1)
     for _i in prange(out_q_inv.shape[0]):
         # inputs
-        q_0 = q[_i, 0]
-        q_1 = q[_i, 1]
-        q_2 = q[_i, 2]
-        q_3 = q[_i, 3]
+        q_0 = _q[4 * _i]
+        q_1 = _q[4 * _i + 1]
+        q_2 = _q[4 * _i + 2]
+        q_3 = _q[4 * _i + 3]
         # common subexpressions
         x0 = 1 / (q_0**2 + q_1**2 + q_2**2 + q_3**2)
         # outputs
-        out_q_inv[_i, 0] = q_0 * x0
-        out_q_inv[_i, 1] = -q_1 * x0
-        out_q_inv[_i, 2] = -q_2 * x0
-        out_q_inv[_i, 3] = -q_3 * x0
+        _out_q_inv[4 * _i] = q_0 * x0
+        _out_q_inv[4 * _i + 1] = -q_1 * x0
+        _out_q_inv[4 * _i + 2] = -q_2 * x0
+        _out_q_inv[4 * _i + 3] = -q_3 * x0
     return out_q_inv
 
 
@@ -157,33 +173,36 @@ def quat_left(q, out_L):
     q : array, shape (..., 4)
     out_L : array, shape (..., 4, 4)
     """
+    # flat views of the arrays of items
+    _q = q.ravel()
+    _out_L = out_L.reshape(-1)
     for _i in prange(out_L.shape[0]):
         # inputs
-        q_0 = q[_i, 0]
-        q_1 = q[_i, 1]
-        q_2 = q[_i, 2]
-        q_3 = q[_i, 3]
+        q_0 = _q[4 * _i]
+        q_1 = _q[4 * _i + 1]
+        q_2 = _q[4 * _i + 2]
+        q_3 = _q[4 * _i + 3]
         # common subexpressions
         x0 = -q_1
         x1 = -q_2
         x2 = -q_3
         # outputs
-        out_L[_i, 0, 0] = q_0
-        out_L[_i, 0, 1] = x0
-        out_L[_i, 0, 2] = x1
-        out_L[_i, 0, 3] = x2
-        out_L[_i, 1, 0] = q_1
-        out_L[_i, 1, 1] = q_0
-        out_L[_i, 1, 2] = x2
-        out_L[_i, 1, 3] = q_2
-        out_L[_i, 2, 0] = q_2
-        out_L[_i, 2, 1] = q_3
-        out_L[_i, 2, 2] = q_0
-        out_L[_i, 2, 3] = x0
-        out_L[_i, 3, 0] = q_3
-        out_L[_i, 3, 1] = x1
-        out_L[_i, 3, 2] = q_1
-        out_L[_i, 3, 3] = q_0
+        _out_L[16 * _i] = q_0
+        _out_L[16 * _i + 1] = x0
+        _out_L[16 * _i + 2] = x1
+        _out_L[16 * _i + 3] = x2
+        _out_L[16 * _i + 4] = q_1
+        _out_L[16 * _i + 5] = q_0
+        _out_L[16 * _i + 6] = x2
+        _out_L[16 * _i + 7] = q_2
+        _out_L[16 * _i + 8] = q_2
+        _out_L[16 * _i + 9] = q_3
+        _out_L[16 * _i + 10] = q_0
+        _out_L[16 * _i + 11] = x0
+        _out_L[16 * _i + 12] = q_3
+        _out_L[16 * _i + 13] = x1
+        _out_L[16 * _i + 14] = q_1
+        _out_L[16 * _i + 15] = q_0
     return out_L
 
 
@@ -193,31 +212,34 @@ def quat_right(q, out_R):
     q : array, shape (..., 4)
     out_R : array, shape (..., 4, 4)
     """
+    # flat views of the arrays of items
+    _q = q.ravel()
+    _out_R = out_R.reshape(-1)
     for _i in prange(out_R.shape[0]):
         # inputs
-        q_0 = q[_i, 0]
-        q_1 = q[_i, 1]
-        q_2 = q[_i, 2]
-        q_3 = q[_i, 3]
+        q_0 = _q[4 * _i]
+        q_1 = _q[4 * _i + 1]
+        q_2 = _q[4 * _i + 2]
+        q_3 = _q[4 * _i + 3]
         # common subexpressions
         x0 = -q_1
         x1 = -q_2
         x2 = -q_3
         # outputs
-        out_R[_i, 0, 0] = q_0
-        out_R[_i, 0, 1] = x0
-        out_R[_i, 0, 2] = x1
-        out_R[_i, 0, 3] = x2
-        out_R[_i, 1, 0] = q_1
-        out_R[_i, 1, 1] = q_0
-        out_R[_i, 1, 2] = q_3
-        out_R[_i, 1, 3] = x1
-        out_R[_i, 2, 0] = q_2
-        out_R[_i, 2, 1] = x2
-        out_R[_i, 2, 2] = q_0
-        out_R[_i, 2, 3] = q_1
-        out_R[_i, 3, 0] = q_3
-        out_R[_i, 3, 1] = q_2
-        out_R[_i, 3, 2] = x0
-        out_R[_i, 3, 3] = q_0
+        _out_R[16 * _i] = q_0
+        _out_R[16 * _i + 1] = x0
+        _out_R[16 * _i + 2] = x1
+        _out_R[16 * _i + 3] = x2
+        _out_R[16 * _i + 4] = q_1
+        _out_R[16 * _i + 5] = q_0
+        _out_R[16 * _i + 6] = q_3
+        _out_R[16 * _i + 7] = x1
+        _out_R[16 * _i + 8] = q_2
+        _out_R[16 * _i + 9] = x2
+        _out_R[16 * _i + 10] = q_0
+        _out_R[16 * _i + 11] = q_1
+        _out_R[16 * _i + 12] = q_3
+        _out_R[16 * _i + 13] = q_2
+        _out_R[16 * _i + 14] = x0
+        _out_R[16 * _i + 15] = q_0
     return out_R

@@ -28,20 +28,23 @@ def quat_from_axis_angle(axis, angle_all, out_q):
     angle : array, shape (...)
     out_q : array, shape (..., 4)
     """
+    # flat views of the arrays of items
+    _axis = axis.ravel()
+    _out_q = out_q.reshape(-1)
     for _i in prange(out_q.shape[0]):
         # inputs
-        axis_0 = axis[_i, 0]
-        axis_1 = axis[_i, 1]
-        axis_2 = axis[_i, 2]
+        axis_0 = _axis[3 * _i]
+        axis_1 = _axis[3 * _i + 1]
+        axis_2 = _axis[3 * _i + 2]
         angle = angle_all[_i]
         # common subexpressions
         x0 = (1 / 2) * angle
         x1 = math.sin(x0)
         # outputs
-        out_q[_i, 0] = math.cos(x0)
-        out_q[_i, 1] = axis_0 * x1
-        out_q[_i, 2] = axis_1 * x1
-        out_q[_i, 3] = axis_2 * x1
+        _out_q[4 * _i] = math.cos(x0)
+        _out_q[4 * _i + 1] = axis_0 * x1
+        _out_q[4 * _i + 2] = axis_1 * x1
+        _out_q[4 * _i + 3] = axis_2 * x1
     return out_q
 
 
@@ -53,19 +56,22 @@ def axis_angle_from_quat(q, out_axis, out_angle):
     out_axis : array, shape (..., 3)
     out_angle : array, shape (...)
     """
+    # flat views of the arrays of items
+    _q = q.ravel()
+    _out_axis = out_axis.reshape(-1)
     for _i in prange(out_axis.shape[0]):
         # inputs
-        q_0 = q[_i, 0]
-        q_1 = q[_i, 1]
-        q_2 = q[_i, 2]
-        q_3 = q[_i, 3]
+        q_0 = _q[4 * _i]
+        q_1 = _q[4 * _i + 1]
+        q_2 = _q[4 * _i + 2]
+        q_3 = _q[4 * _i + 3]
         # common subexpressions
         x0 = math.sqrt(q_1**2 + q_2**2 + q_3**2)
         x1 = 1 / x0
         # outputs
-        out_axis[_i, 0] = q_1 * x1
-        out_axis[_i, 1] = q_2 * x1
-        out_axis[_i, 2] = q_3 * x1
+        _out_axis[3 * _i] = q_1 * x1
+        _out_axis[3 * _i + 1] = q_2 * x1
+        _out_axis[3 * _i + 2] = q_3 * x1
         out_angle[_i] = 2 * math.atan2(x0, q_0)
     return out_axis, out_angle
 
@@ -82,16 +88,20 @@ def quat_rotate(q, v, out_v):
     Returns the number of items where the guard fails (0: every output is written; otherwise the
     outputs are not valid).
     """
+    # flat views of the arrays of items
+    _q = q.ravel()
+    _v = v.ravel()
+    _out_v = out_v.reshape(-1)
     _failed = 0
     for _i in prange(out_v.shape[0]):
         # inputs
-        q_0 = q[_i, 0]
-        q_1 = q[_i, 1]
-        q_2 = q[_i, 2]
-        q_3 = q[_i, 3]
-        v_0 = v[_i, 0]
-        v_1 = v[_i, 1]
-        v_2 = v[_i, 2]
+        q_0 = _q[4 * _i]
+        q_1 = _q[4 * _i + 1]
+        q_2 = _q[4 * _i + 2]
+        q_3 = _q[4 * _i + 3]
+        v_0 = _v[3 * _i]
+        v_1 = _v[3 * _i + 1]
+        v_2 = _v[3 * _i + 2]
         # guard
         x0 = v_0**2 + v_1**2 + v_2**2
         n2 = q_0**2 + q_1**2 + q_2**2 + q_3**2
@@ -112,9 +122,9 @@ def quat_rotate(q, v, out_v):
         u_1 = c_1 * s
         u_2 = c_2 * s
         # outputs
-        out_v[_i, 0] = v_0 + q_0 * u_0 + q_2 * u_2 - q_3 * u_1
-        out_v[_i, 1] = v_1 + q_0 * u_1 + q_3 * u_0 - q_1 * u_2
-        out_v[_i, 2] = v_2 + q_0 * u_2 + q_1 * u_1 - q_2 * u_0
+        _out_v[3 * _i] = v_0 + q_0 * u_0 + q_2 * u_2 - q_3 * u_1
+        _out_v[3 * _i + 1] = v_1 + q_0 * u_1 + q_3 * u_0 - q_1 * u_2
+        _out_v[3 * _i + 2] = v_2 + q_0 * u_2 + q_1 * u_1 - q_2 * u_0
     return _failed
 
 
@@ -126,15 +136,19 @@ def quat_rotate_unit(q, v, out_v):
     v : array, shape (..., 3)
     out_v : array, shape (..., 3)
     """
+    # flat views of the arrays of items
+    _q = q.ravel()
+    _v = v.ravel()
+    _out_v = out_v.reshape(-1)
     for _i in prange(out_v.shape[0]):
         # inputs
-        q_0 = q[_i, 0]
-        q_1 = q[_i, 1]
-        q_2 = q[_i, 2]
-        q_3 = q[_i, 3]
-        v_0 = v[_i, 0]
-        v_1 = v[_i, 1]
-        v_2 = v[_i, 2]
+        q_0 = _q[4 * _i]
+        q_1 = _q[4 * _i + 1]
+        q_2 = _q[4 * _i + 2]
+        q_3 = _q[4 * _i + 3]
+        v_0 = _v[3 * _i]
+        v_1 = _v[3 * _i + 1]
+        v_2 = _v[3 * _i + 2]
         # common subexpressions
         x0 = 2 * q_2
         x1 = 2 * v_1
@@ -142,7 +156,7 @@ def quat_rotate_unit(q, v, out_v):
         x3 = q_1 * x1 - v_0 * x0
         x4 = 2 * q_3 * v_0 - 2 * q_1 * v_2
         # outputs
-        out_v[_i, 0] = v_0 + q_0 * x2 + q_2 * x3 - q_3 * x4
-        out_v[_i, 1] = v_1 + q_3 * x2 + q_0 * x4 - q_1 * x3
-        out_v[_i, 2] = v_2 + q_0 * x3 + q_1 * x4 - q_2 * x2
+        _out_v[3 * _i] = v_0 + q_0 * x2 + q_2 * x3 - q_3 * x4
+        _out_v[3 * _i + 1] = v_1 + q_3 * x2 + q_0 * x4 - q_1 * x3
+        _out_v[3 * _i + 2] = v_2 + q_0 * x3 + q_1 * x4 - q_2 * x2
     return out_v

@@ -24,21 +24,24 @@ def skew(u, out_S):
     u : array, shape (..., 3)
     out_S : array, shape (..., 3, 3)
     """
+    # flat views of the arrays of items
+    _u = u.ravel()
+    _out_S = out_S.reshape(-1)
     for _i in prange(out_S.shape[0]):
         # inputs
-        u_0 = u[_i, 0]
-        u_1 = u[_i, 1]
-        u_2 = u[_i, 2]
+        u_0 = _u[3 * _i]
+        u_1 = _u[3 * _i + 1]
+        u_2 = _u[3 * _i + 2]
         # outputs
-        out_S[_i, 0, 0] = 0
-        out_S[_i, 0, 1] = -u_2
-        out_S[_i, 0, 2] = u_1
-        out_S[_i, 1, 0] = u_2
-        out_S[_i, 1, 1] = 0
-        out_S[_i, 1, 2] = -u_0
-        out_S[_i, 2, 0] = -u_1
-        out_S[_i, 2, 1] = u_0
-        out_S[_i, 2, 2] = 0
+        _out_S[9 * _i] = 0
+        _out_S[9 * _i + 1] = -u_2
+        _out_S[9 * _i + 2] = u_1
+        _out_S[9 * _i + 3] = u_2
+        _out_S[9 * _i + 4] = 0
+        _out_S[9 * _i + 5] = -u_0
+        _out_S[9 * _i + 6] = -u_1
+        _out_S[9 * _i + 7] = u_0
+        _out_S[9 * _i + 8] = 0
     return out_S
 
 
