@@ -1,12 +1,14 @@
 """Peak memory of a call: at most 1.2 times its output, plus one chunk (both paths).
 
-A broadcast argument is never materialised at the size of the batch: the numpy path copies
-each chunk of the inputs into buffers of one chunk, the compiled path runs over the batch in
-blocks and copies an argument only for its block, and the careful path gets its chunks the
-same way (``rigidmotion._backend.blocks``). numpy's allocations are visible to
-``tracemalloc``, the compiled loops allocate nothing, so the traced peak of a call is what
-it holds at once. Each case also checks the result against the same call on inputs
-broadcast explicitly (``np.broadcast_to(...).copy()``) or against a plain numpy reference.
+A broadcast argument is never materialised at the size of the batch: the numpy path reads
+each chunk of the inputs through views, the compiled path runs over the batch in blocks and
+copies an argument only for its block, and the careful path gets its chunks the same way
+(``rigidmotion._backend.blocks``). A kernel's extra outputs (the determinant of the matrix
+conversions) are allocated per block too (``rigidmotion._runner.EXTRA_BLOCK``). numpy's
+allocations are visible to ``tracemalloc``, the compiled loops allocate nothing, so the
+traced peak of a call is what it holds at once. Each case also checks the result against the
+same call on inputs broadcast explicitly (``np.broadcast_to(...).copy()``) or against a
+plain numpy reference.
 """
 
 from __future__ import annotations
@@ -20,7 +22,7 @@ import numpy as np
 import pytest
 
 import rigidmotion as rm
-from rigidmotion import _backend
+from rigidmotion import _backend, _runner
 from rigidmotion._generated import euler_parameters as _ep
 from rigidmotion._generated import quaternion as _quat
 from rigidmotion._generated import quaternion_rotation as _rot
@@ -45,18 +47,19 @@ def _locals(kernel) -> int:
 def _chunk_bytes(kernel, backend: str, careful: bool = False) -> int:
     """What a call may hold besides its output, at most (derived, not measured).
 
-    numpy path, per chunk of ``CHUNK`` items: the component-major copies of the inputs
-    (``c`` = the inputs' components per item), every local of the kernel (at most one
-    chunk-long array each; the views of input components are counted too, so this is an upper
-    bound) and at most 3 unnamed temporaries in flight within one expression:
-    ``CHUNK * (c + locals + 3)`` floats. Compiled path: the block copies of the inputs,
-    ``CHUNK * c`` floats (the loop itself allocates nothing). The careful path (a refused
-    batch) runs per chunk of ``CHUNK`` items: its inputs (a copy of one chunk at most, ``c``),
-    the normalisation of ``numerics.unit_rows`` on an extreme chunk (``n2``, the mask, the
-    indices, the exponents and ``sqrt``: 5 arrays of one float per item; ``x[items]`` twice,
-    ``scaled``, ``x.copy()`` and the quotient: 5 of ``c`` floats), then the kernel on the unit
-    rows as on the numpy path: ``CHUNK * (6 c + 5)`` floats more than the numpy path. The
-    one pass before it (refused) frees what it held before the careful path starts.
+    numpy path, per chunk of ``CHUNK`` items: a copy of the inputs' chunk (``c`` = the
+    inputs' components per item; the kernel reads views, so this is a margin), every local
+    of the kernel (at most one chunk-long array each; the views of input components are
+    counted too, so this is an upper bound) and at most 3 unnamed temporaries in flight
+    within one expression: ``CHUNK * (c + locals + 3)`` floats. Compiled path: the block
+    copies of the inputs, ``CHUNK * c`` floats (the loop itself allocates nothing). The
+    careful path (a refused batch) runs per chunk of ``CHUNK`` items: its inputs (a copy of
+    one chunk at most, ``c``), the normalisation of ``numerics.unit_rows`` on an extreme
+    chunk (``n2``, the mask, the indices, the exponents and ``sqrt``: 5 arrays of one float
+    per item; ``x[items]`` twice, ``scaled``, ``x.copy()`` and the quotient: 5 of ``c``
+    floats), then the kernel on the unit rows as on the numpy path: ``CHUNK * (6 c + 5)``
+    floats more than the numpy path. The one pass before it (refused) frees what it held
+    before the careful path starts.
     """
     c = _components(kernel)
     numpy_path = _backend.CHUNK * (c + _locals(kernel) + 3)
@@ -167,3 +170,21 @@ def test_out_overlapping_a_broadcast_input(backend):
     got = rm.quat_mul(q, p, out=p)
     assert got is p
     np.testing.assert_array_equal(got, expected)
+
+
+@pytest.mark.parametrize("func", ["quat_from_rotation_matrix", "rotvec_from_rotation_matrix"])
+def test_a_matrix_conversion_holds_one_block_of_determinants(backend, func):
+    """The one pass of a matrix conversion also computes each matrix's determinant (for the
+    window of rotations it accepts): an array of one float per item, allocated for a block of
+    ``EXTRA_BLOCK`` items at a time, not for the batch."""
+    q = _unit(np.random.default_rng(8), (1_000_000, 4))
+    R = rm.rotation_matrix_from_quat(q)
+    kernel = getattr(_ep, func + "_and_det")
+    result, peak = _peak(lambda: getattr(rm, func)(R))
+    bound = (1.2 * result.nbytes + _chunk_bytes(kernel, backend)
+             + F8 * _runner.EXTRA_BLOCK)
+    assert peak <= bound, f"peak {peak / 1e6:.2f} MB > {bound / 1e6:.2f} MB"
+    assert len(q) > 2 * _runner.EXTRA_BLOCK   # several blocks
+    back = (rm.rotation_matrix_from_quat if func.startswith("quat")
+            else rm.rotation_matrix_from_rotvec)
+    np.testing.assert_allclose(back(result), R, rtol=0, atol=4e-15)

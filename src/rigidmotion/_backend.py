@@ -69,12 +69,16 @@ __all__ = ["CHUNK", "COMPILE_MIN", "PARALLEL", "available", "backend", "blocks",
            "run_guarded", "set_backend", "using", "warm_up"]
 
 #: Items per chunk on the numpy path, and per block of the compiled path when an argument
-#: needs a copy (broadcast, strided or read-only). A chunk of one 3x3 matrix per item is
-#: 576 kB; with the kernel's temporaries it stays within a 1-2 MB L2 cache. Larger blocks do
-#: not help the compiled path: the copies, not the loop, dominate a broadcast call (quat_mul
-#: of (1000, 1, 4) x (1, 1000, 4), 2 cores: 14-16 ms with blocks of 8192 items, serial or
-#: parallel, against 15-38 ms with 65536; 9.4 ms for the same product of full arrays).
-CHUNK = 8192
+#: needs a copy (broadcast, strided or read-only). The numpy kernels keep a dozen or more
+#: temporaries of a chunk alive at once; at 4096 items each is 32 kB and together they stay
+#: in a core's L2 cache (1.25 MB here), at 8192 they spill. Measured on the numpy path at
+#: N = 1e5 (2 cores, best of 7, ms; 1024 / 2048 / 4096 / 8192): rotation_matrix_from_quat
+#: 10.1 / 9.3 / 7.5 / 7.7, quat_mul 12.8 / 9.3 / 5.2 / 6.9, rotation_matrix_from_rotvec
+#: 16.7 / 10.6 / 10.2 / 10.2, the three others level from 4096; smaller chunks pay numpy's
+#: cost per call more often. Larger blocks do not help the compiled path either: the copies,
+#: not the loop, dominate a broadcast call (quat_mul of (1000, 1, 4) x (1, 1000, 4): 14-16
+#: ms with blocks of 8192 items, serial or parallel, against 15-38 ms with 65536).
+CHUNK = 4096
 #: Up to this many items the numpy path runs the uncompiled loop variant.
 SMALL = 8
 #: Options of the compiled loops: cached on disk; IEEE division (inf/nan, as numpy gives)

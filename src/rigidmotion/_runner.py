@@ -165,18 +165,17 @@ def one_pass(func: str, kernel, inputs: dict, out, careful, *, accept=None):
         The careful path of one chunk (see the module docstring), valid for every finite input.
     accept : callable, optional
         For a kernel with more outputs than ``out`` (a determinant, say): the runner allocates
-        them, and ``accept(*extra)`` says whether the one pass may stand. If not, the careful
-        path runs as for a refusal.
+        them for a block of at most :data:`EXTRA_BLOCK` items at a time, and ``accept(*extra)``
+        says whether the one pass may stand for that block. If not, the careful path runs as
+        for a refusal.
     """
     outs = out if type(out) is tuple else (out,)
     arrays = apart(outs, *inputs.values())
     if accept is None:
         if not _backend.run_guarded(kernel, *arrays, *outs):
             return out
-    else:
-        extra = _extra_outputs(kernel, outs)
-        if not _backend.run_guarded(kernel, *arrays, *outs, *extra) and accept(*extra):
-            return out
+    elif _with_extra_outputs(kernel, arrays, outs, accept):
+        return out
     # Refused: strict validation first (raises for NaN and infinity, naming the argument).
     item_in, item_out = _items(kernel)
     if len(item_in) != len(arrays):
@@ -195,16 +194,36 @@ def _items(kernel) -> tuple[list[int], list[int]]:
     return ([len(s) for s in sig["inputs"].values()], [len(s) for s in sig["outputs"].values()])
 
 
-_extra_shapes: dict = {}   # (kernel, number of outputs given) -> (item ndim of the first, shapes)
+#: Items per pass of a kernel with outputs beyond the caller's (a determinant): each pass
+#: allocates them for its items only, so that a call holds no array of them for the whole
+#: batch (a determinant per item is a quarter of a quaternion's output). A multiple of the
+#: parallel threshold, so that the compiled path still runs each pass on all cores.
+EXTRA_BLOCK = 2 * _backend.PARALLEL
+
+_extra_shapes: dict = {}   # (kernel, number of outputs given) -> (item ndims, extra shapes)
 
 
-def _extra_outputs(kernel, outs) -> tuple:
-    """New arrays for the outputs of ``kernel`` beyond ``outs`` (a determinant, say)."""
+def _with_extra_outputs(kernel, arrays, outs, accept) -> bool:
+    """The one pass of ``kernel``, whose outputs beyond ``outs`` are allocated per block of
+    at most :data:`EXTRA_BLOCK` items; whether no item was refused and ``accept`` took every
+    block's extra outputs."""
     key = (kernel, len(outs))
     try:
-        first, shapes = _extra_shapes[key]
+        items_in, first, shapes = _extra_shapes[key]
     except KeyError:
-        items = list(kernel.signature["outputs"].values())
-        first, shapes = _extra_shapes[key] = (len(items[0]), [tuple(s) for s in items[len(outs):]])
+        sig = kernel.signature
+        items = list(sig["outputs"].values())
+        _extra_shapes[key] = (items_in, first, shapes) = (
+            [len(s) for s in sig["inputs"].values()], len(items[0]),
+            [tuple(s) for s in items[len(outs):]])
     batch = outs[0].shape[:outs[0].ndim - first]
-    return tuple([np.empty(batch + s) for s in shapes])
+    if math.prod(batch) <= EXTRA_BLOCK:
+        extra = [np.empty(batch + s) for s in shapes]
+        return not _backend.run_guarded(kernel, *arrays, *outs, *extra) and accept(*extra)
+    views = _backend._broadcast(arrays, batch, items_in)
+    for index, shape in _backend.blocks(batch, EXTRA_BLOCK):
+        extra = [np.empty(shape + s) for s in shapes]
+        if (_backend.run_guarded(kernel, *(v[index] for v in views), *(o[index] for o in outs),
+                                 *extra) or not accept(*extra)):
+            return False
+    return True
