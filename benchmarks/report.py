@@ -135,7 +135,8 @@ def missed_lines(targets: list[dict], name: str) -> list[str]:
 
 def threads_lines(one: dict | None, allc: dict | None) -> list[str]:
     """All cores never slower than one thread: per task, the one-thread file's time over the
-    all-core file's at each N (above 1: all cores faster); missed ones named."""
+    all-core file's at each N (above 1: all cores faster); missed ones named (below the
+    parallel threshold the ratio is information: both runs run the same serial loop)."""
     if one is None or allc is None:
         return ["not measured: all cores against one thread across the two runs needs both "
                 "results-numba-1thread.json and results-numba.json"]
@@ -144,7 +145,7 @@ def threads_lines(one: dict | None, allc: dict | None) -> list[str]:
     for task in results_tasks(one):
         cells = [t for t in rows if t["task"] == task]
         out.append(f"{task:<8s}" + "  ".join(
-            f"N={fmt_n(t['n'])} {t['value']:.2f}{'' if t['met'] else ' MISSED'}"
+            f"N={fmt_n(t['n'])} {t['value']:.2f}{' MISSED' if t['met'] is False else ''}"
             for t in cells))
     out.extend(line for line in missed_lines(rows, "all cores against one thread")
                if not line.endswith("every target met"))

@@ -160,6 +160,7 @@ def main(argv=None):
         "libraries": info,
         "rigidmotion_backend": rm_backend,
         "numba_threads": threads,
+        "parallel_threshold": _backend.PARALLEL,
         "path": path,
         "load_average": {"start": load_start, "end": None},
         "package_source": dict(source, changed_during_run=package_source() != source),

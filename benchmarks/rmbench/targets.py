@@ -217,13 +217,23 @@ def memory_targets(memory, path):
 
 def threads_targets(one, allc):
     """All cores never slower than one thread, from two results files (the one-thread run and
-    the all-core run): per task and N, the one-thread file's time over the all-core file's."""
+    the all-core run): per task and N, the one-thread file's time over the all-core file's.
+
+    Below the package's parallel threshold (``parallel_threshold`` of the all-core file) both
+    runs execute the same serial loop: their ratio is the variation from one run to the
+    next, not a cost of threads, and is given for information."""
     out = []
     sizes = [n for n in one["settings"]["sizes"] if n in allc["settings"]["sizes"]]
+    threshold = allc.get("parallel_threshold", 0)
     for task in TASKS:
         for n in sizes:
             t1 = one["summary"][task][str(n)]["rigidmotion_s"]
             ta = allc["summary"][task][str(n)]["rigidmotion_s"]
+            if n < threshold:
+                out.append(_row("all cores", task, n,
+                                "same serial loop in both runs (run-to-run variation)",
+                                t1 / ta, None, info=True))
+                continue
             out.append(_row("all cores", task, n, "never slower than one thread (two runs)",
                             t1 / ta, t1 / ta >= 1 / TIE))
     return out

@@ -100,8 +100,12 @@ NJIT_OPTIONS = {"cache": True, "error_model": "numpy", "nogil": True}
 #: parallel loop was slower than one thread at every size: 1e3: 3-20 times, 1e4 and 3e4:
 #: 2-5 times, 1e5: 1.1-3 times, 1e6: 0.9-1.1 (a parallel region waits for its slowest
 #: thread, and a thread that has lost its core stalls all of it). No threshold of size alone
-#: is never slower than one thread there, hence the load check as well.
-PARALLEL = 32768
+#: is never slower than one thread there, hence the load check as well. The benchmark's
+#: six tasks at 1e5 items, after the loops over small items were vectorised (all cores over
+#: one thread, in one run): the product 0.86 and rotating vectors 0.81, slower, the other
+#: four 1.2-1.6; at 1e6 all six 1.0-2.0. The cheap loops are bound by memory, and two
+#: threads only add their start-up there: the threshold is above 1e5.
+PARALLEL = 131072
 #: In the default mode, a batch of fewer items runs on the numpy path unless the kernel's
 #: compiled loop is loaded already (see the module docstring). Measured on 2 cores, warm
 #: cache: the numpy path of the six bulk conversions (quaternion <-> matrix, rotation vector
