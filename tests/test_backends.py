@@ -364,10 +364,12 @@ def test_a_bad_backend_name_is_refused(use):
 @pytest.mark.slow
 def test_numba_is_imported_only_at_the_first_kernel_call():
     """Even with the compiled path forced, ``import rigidmotion`` does not import numba (in
-    the default mode a small call does not either: see tests/test_first_call.py)."""
+    the default mode a small call does not either: see tests/test_first_call.py). Without
+    numba, where it cannot be forced, the default mode runs without it."""
     code = ("import sys, rigidmotion as rm; a = 'numba' in sys.modules; "
             "rm.skew([1.0, 2.0, 3.0]); print(a, 'numba' in sys.modules)")
-    assert _python(code, RIGIDMOTION_BACKEND="numba") == f"False {HAVE_NUMBA}"
+    forced = {"RIGIDMOTION_BACKEND": "numba"} if HAVE_NUMBA else {}
+    assert _python(code, **forced) == f"False {HAVE_NUMBA}"
 
 
 @needs_numba
