@@ -1,4 +1,6 @@
-# Every numbered item of chapters 1-3 of the notes and where the book checks it.
+# Every numbered item of chapters 1-3 of the notes and where the book checks it (ledger), and
+# the book's own results beyond the notes (book): each by the label of its displayed equation,
+# with the references it follows.
 # Checked by tests/test_ledger.py. marker: the first line of the code cell(s) of `chapter`
 # (book/<chapter>.ipynb) that check the item; null for not applicable. see: for an item that
 # prints another item's error, the item whose errata record covers it.
@@ -894,3 +896,6 @@ ledger:
   chapter: quaternion_rotation
   marker: '# notes: figure 2.11'
   note: Half-angle products seen along the axis.
+# The book's own results, beyond the notes: item is the label of the displayed equation;
+# marker is the first line, '# book: (<label>, ...)', of the code cell(s) that check it.
+book: []
