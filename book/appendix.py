@@ -23,8 +23,9 @@ from typing import NamedTuple
 import yaml
 from docutils.nodes import make_id
 
-__all__ = ["HERE", "Section", "chapter_title", "load", "marked_cells", "notes_chapter",
-           "notes_refs", "section_link", "section_of", "text", "math"]
+__all__ = ["BOOK_CITATION", "HERE", "Section", "book_labels", "book_results", "chapter_title",
+           "load", "marked_cells", "notes_chapter", "notes_refs", "section_link", "section_of",
+           "text", "math"]
 
 #: The directory of the book's sources (this file sits there).
 HERE = pathlib.Path(__file__).resolve().parent
@@ -32,6 +33,23 @@ HERE = pathlib.Path(__file__).resolve().parent
 _ITEM = r"(?:\(\d\.\d+\)|(?:definition|theorem|lemma|table|figure) \d\.\d+(?!\d)|§\d(?:\.\d+)*)"
 #: A run of the notes' references: "(2.89), (2.90)", "(3.15)-(3.17)", "lemma 3.3".
 _RUN = re.compile(rf"(?<![\w.]){_ITEM}(?:(?:, | and |-|–){_ITEM})*")
+
+
+def book_results():
+    """The book's own results beyond the notes (the ``book`` list of ledger.yml), as dicts."""
+    return yaml.safe_load((HERE / "ledger.yml").read_text(encoding="utf-8")).get("book") or []
+
+
+#: A docstring's citation of the book's own equations: "(book: se3-exp, se3-V)".
+BOOK_CITATION = re.compile(r"\(book: ([a-z0-9-]+(?:, [a-z0-9-]+)*)\)")
+
+
+def book_labels(doc):
+    """The labels of the book's equations that a docstring cites, in order, once each."""
+    found = []
+    for run in BOOK_CITATION.findall(doc):
+        found += [label for label in run.split(", ") if label not in found]
+    return found
 
 
 def load():

@@ -20,7 +20,11 @@ import yaml
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 BOOK = ROOT / "book"
-LEDGER = yaml.safe_load((BOOK / "ledger.yml").read_text(encoding="utf-8"))["ledger"]
+LEDGER_FILE = yaml.safe_load((BOOK / "ledger.yml").read_text(encoding="utf-8"))
+LEDGER = LEDGER_FILE["ledger"]
+BOOK_RESULTS = LEDGER_FILE.get("book") or []
+BIB_KEYS = set(re.findall(r"^@\w+\{([^,\s]+),",
+                          (BOOK / "references.bib").read_text(encoding="utf-8"), re.MULTILINE))
 ERRATA_FILE = yaml.safe_load((BOOK / "errata.yml").read_text(encoding="utf-8"))
 ERRATA = ERRATA_FILE["errata"]
 UNCHECKED = ERRATA_FILE.get("unchecked", [])
@@ -234,3 +238,70 @@ def test_the_check_fails_on_a_missing_marker():
     entry = {"item": "(2.1)", "chapter": "vectors", "marker": "# notes: (2.1) -- no such cell"}
     with pytest.raises(AssertionError):
         _check_pointer(entry)
+
+
+# The book's own results, beyond the notes: each is a labelled equation of a chapter, checked
+# by a marked cell, with the references it follows.
+
+BOOK_MARKER = re.compile(r"^# book: \(([a-z0-9-]+(?:, [a-z0-9-]+)*)\)(?: -- .*)?$")
+
+
+def _labels(chapter):
+    """The labels of the displayed equations (``:label:`` lines) of a chapter's Markdown."""
+    nb = json.loads((BOOK / f"{chapter}.ipynb").read_text(encoding="utf-8"))
+    return {m for cell in nb["cells"] if cell["cell_type"] == "markdown"
+            for m in re.findall(r"^:label: ([\w-]+)\s*$", "".join(cell["source"]), re.MULTILINE)}
+
+
+def _check_book_pointer(entry):
+    chapter, marker, item = entry["chapter"], entry["marker"], entry["item"]
+    assert (BOOK / f"{chapter}.ipynb").exists(), f"{item}: book/{chapter}.ipynb does not exist"
+    m = BOOK_MARKER.match(marker or "")
+    assert m and item in m.group(1).split(", "), (
+        f"{item}: marker {marker!r} is not a '# book: (<labels>)' line that lists it")
+    assert item in _labels(chapter), f"{item}: no displayed equation of {chapter} has this label"
+    cells = _marked_cells(chapter, marker)
+    assert cells, f"{item}: no code cell of {chapter}.ipynb starts with {marker!r}"
+    for cell in cells:
+        assert isinstance(cell["execution_count"], int), f"{item}: its cell is stored unexecuted"
+        assert "assert" in "".join(cell["source"]) or cell.get("outputs"), (
+            f"{item}: the cell marked {marker!r} neither asserts nor shows anything")
+
+
+@pytest.mark.parametrize("entry", BOOK_RESULTS, ids=lambda e: e["item"])
+def test_book_result(entry):
+    assert set(entry) == {"item", "status", "chapter", "marker", "references", "note"}, entry
+    assert entry["status"] == "derived", f"{entry['item']}: status {entry['status']!r}"
+    assert isinstance(entry["note"], str) and entry["note"].strip(), f"{entry['item']}: no note"
+    refs = entry["references"]
+    assert refs and set(refs) <= BIB_KEYS, (
+        f"{entry['item']}: references {refs} not all keys of book/references.bib")
+    _check_book_pointer(entry)
+
+
+def test_book_results_are_listed_once_and_apart_from_the_notes():
+    counts = Counter(e["item"] for e in BOOK_RESULTS)
+    assert not [i for i, n in counts.items() if n > 1], "book results listed twice"
+    assert not set(counts) & set(EXPECTED)
+
+
+def test_every_book_equation_a_function_cites_is_in_the_ledger():
+    import inspect
+
+    import rigidmotion
+
+    listed = {e["item"] for e in BOOK_RESULTS}
+    cited = {}
+    for name in rigidmotion.__all__:
+        doc = inspect.getdoc(getattr(rigidmotion, name)).split("Parameters\n")[0]
+        for run in re.findall(r"\(book: ([a-z0-9-]+(?:, [a-z0-9-]+)*)\)", doc):
+            for label in run.split(", "):
+                cited.setdefault(label, name)
+    missing = {label: name for label, name in cited.items() if label not in listed}
+    assert not missing, f"book equations cited by docstrings but not in ledger.yml: {missing}"
+
+
+def test_the_book_pointer_check_fails_on_a_wrong_label():
+    entry = {"item": "no-such-label", "chapter": "vectors", "marker": "# book: (no-such-label)"}
+    with pytest.raises(AssertionError):
+        _check_book_pointer(entry)
