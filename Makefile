@@ -15,7 +15,7 @@ SOPHUS_PYTHON ?= $(shell command -v python3.11 || echo $(PYTHON))
 PIP_PIN := pip==26.3
 
 .PHONY: all venv book test quick unit notebooks lint export clean browser-check chromium bench \
-        portability unit-without-numba unit-other-pythons
+        portability unit-without-numba unit-other-pythons cpp-deps
 
 all: book
 
@@ -43,7 +43,7 @@ lint: $(STAMP)
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check src/rigidmotion/_generated
 
-unit: $(STAMP)
+unit: $(STAMP) cpp-deps
 	$(BIN)/pytest tests
 
 notebooks: $(STAMP)
@@ -54,7 +54,7 @@ quick: $(STAMP)
 	$(MAKE) lint
 	$(BIN)/pytest tests -m "not slow" -q
 
-test: $(STAMP)
+test: $(STAMP) cpp-deps
 	$(MAKE) lint
 	$(BIN)/pytest
 	$(MAKE) portability
@@ -125,6 +125,16 @@ chromium:
 	  if [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
 	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null; \
 	  else echo "The browser check needs Debian's chromium: sudo apt-get install chromium"; exit 1; fi; }
+
+# The C++ headers' tests (tests/test_cpp.py) build cpp/ with CMake, a C++17 compiler and Eigen:
+# Debian's g++, cmake and libeigen3-dev are installed if missing (as root, with apt-get).
+CPP_DEPS_PRESENT := command -v g++ >/dev/null && command -v cmake >/dev/null \
+	&& test -f /usr/share/eigen3/cmake/Eigen3Config.cmake
+cpp-deps:
+	@$(CPP_DEPS_PRESENT) || { \
+	  if [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq g++ cmake libeigen3-dev >/dev/null; \
+	  else echo "The C++ tests need g++, cmake and Eigen: sudo apt-get install g++ cmake libeigen3-dev"; exit 1; fi; }
 
 # The whole book as one PDF: a single-page build, printed by headless Chromium once MathJax has
 # typeset it (tools/print_pdf.py).

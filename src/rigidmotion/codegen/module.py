@@ -12,8 +12,13 @@ test suite (nbval) instead of passing silently. With the environment variable
 ``RIGIDMOTION_EXPORT=1`` (``make export``) it writes the files instead. Both the numpy
 module and its loop variant (``_loops/<name>.py``) are written or checked.
 
-``RIGIDMOTION_GENERATED_DIR`` points the exporter at another directory; the test suite uses
-it to check the drift check itself on a copy of the generated files.
+The C++ header of the module (``cpp/include/rigidmotion/<name>.hpp``,
+:mod:`rigidmotion.codegen.emit_cpp`) is written or checked in the same way, after the two
+Python files; it is not installed into anything.
+
+``RIGIDMOTION_GENERATED_DIR`` points the exporter at another directory (and the C++ header at
+its subdirectory ``cpp``); the test suite uses it to check the drift check itself on a copy of
+the generated files.
 
 Installation
 ------------
@@ -48,7 +53,7 @@ import os
 import pathlib
 import sys
 
-from rigidmotion.codegen import emit_loop, emit_numpy
+from rigidmotion.codegen import emit_cpp, emit_loop, emit_numpy
 from rigidmotion.codegen.kernel import _Kernel, make_kernel
 
 #: The one command that regenerates every generated module from its notebook.
@@ -67,6 +72,15 @@ def generated_dir() -> pathlib.Path:
     if override:
         return pathlib.Path(override)
     return pathlib.Path(__file__).resolve().parents[1] / "_generated"
+
+
+def cpp_dir() -> pathlib.Path:
+    """Directory that holds the generated C++ headers (``<generated_dir>/cpp`` under an
+    override of :func:`generated_dir`, so that a test's export stays in its directory)."""
+    override = os.environ.get("RIGIDMOTION_GENERATED_DIR")
+    if override:
+        return pathlib.Path(override) / "cpp"
+    return pathlib.Path(__file__).resolve().parents[3] / "cpp" / "include" / "rigidmotion"
 
 
 def install(module_name: str, source: str, path) -> bool:
@@ -152,6 +166,11 @@ class GeneratedModule:
         return emit_loop.module_source(self.name, self.notebook, self.title, self._kernels,
                                        REGENERATE_COMMAND)
 
+    def cpp_source(self) -> str:
+        """The full text of the C++ header of the module."""
+        return emit_cpp.module_source(self.name, self.notebook, self.title, self._kernels,
+                                      REGENERATE_COMMAND)
+
     # -- writing or checking, then installing -----------------------------------------------
 
     def path(self) -> pathlib.Path:
@@ -160,10 +179,14 @@ class GeneratedModule:
     def loop_path(self) -> pathlib.Path:
         return generated_dir() / "_loops" / f"{self.name}.py"
 
+    def cpp_path(self) -> pathlib.Path:
+        return cpp_dir() / f"{self.name}.hpp"
+
     def export(self) -> str:
         """Write the module (under ``make export``) or check it, then install it.
 
-        Both the numpy module and its loop variant (``_loops/<name>.py``) are written, with
+        The numpy module, its loop variant (``_loops/<name>.py``) and the C++ header
+        (``cpp/include/rigidmotion/<name>.hpp``) are written, with
         ``RIGIDMOTION_EXPORT=1``, or else checked against the committed files; either way
         they are then installed into the live modules (see "Installation" in
         :mod:`rigidmotion.codegen.module`), so the package runs what the notebook derived.
@@ -176,7 +199,9 @@ class GeneratedModule:
         # The loop variant first: the numpy module imports it (``kernel.loop``).
         files = [(self.loop_path(), f"src/rigidmotion/_generated/_loops/{self.name}.py",
                   self.loop_source(), loops),
-                 (self.path(), rel, self.source(), f"{PACKAGE}.{self.name}")]
+                 (self.path(), rel, self.source(), f"{PACKAGE}.{self.name}"),
+                 (self.cpp_path(), f"cpp/include/rigidmotion/{self.name}.hpp",
+                  self.cpp_source(), None)]
         if os.environ.get("RIGIDMOTION_EXPORT") == "1":
             for path, _, new, _ in files:
                 old = path.read_text(encoding="utf-8") if path.exists() else ""
@@ -199,5 +224,6 @@ class GeneratedModule:
                         f"`{REGENERATE_COMMAND}` and commit the result.\n"
                         f"{diff or '(file is missing)'}")
         for path, _, new, module_name in files:
-            install(module_name, new, path)
+            if module_name is not None:
+                install(module_name, new, path)
         return f"{rel}: {len(self._kernels)} kernels, as derived here"
