@@ -1,5 +1,7 @@
-# The generated, header-only C++17 library of the book: cpp/include/rigidmotion/*.hpp, printed
-# by rigidmotion.codegen from the chapters' derivations (`make export` regenerates them).
+# The header-only C++17 library of the book: cpp/include/rigidmotion/*.hpp, printed by
+# rigidmotion.codegen from the chapters' derivations (`make export` regenerates them), and
+# cpp/include/rigidmotion.hpp, which includes them all and adds the functions that handle
+# invalid input as the Python package does.
 #
 #   cmake -S cpp -B build && cmake --install build --prefix <prefix>
 #
@@ -27,6 +29,7 @@ target_link_libraries(rigidmotion INTERFACE Eigen3::Eigen)
 
 install(DIRECTORY include/rigidmotion DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         FILES_MATCHING PATTERN "*.hpp")
+install(FILES include/rigidmotion.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS rigidmotion EXPORT rigidmotionTargets)
 set(RIGIDMOTION_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/rigidmotion/cmake)
 install(EXPORT rigidmotionTargets NAMESPACE rigidmotion:: DESTINATION ${RIGIDMOTION_CMAKE_DIR})

@@ -22,6 +22,7 @@ import importlib.util
 import math
 import pathlib
 import pkgutil
+import re
 import shutil
 import subprocess
 import sys
@@ -42,10 +43,19 @@ NEEDS = ("the C++ tests need a C++17 compiler (g++), CMake and Debian's libeigen
 RANDOM_ITEMS = 200
 #: Tolerance, in units of the double's epsilon, relative to the largest output component of
 #: the item (and at least 1): libm's and numpy's sin, cos, atan2 and sqrt may differ by an
-#: ulp, and the numpy kernels add some sums in another order than the loops.
-ULPS = 16
+#: ulp, and the numpy kernels add some sums in another order than the loops. (Measured with
+#: g++ 12 on x86-64: the compiled loops agree bit for bit, numpy within 1.8.)
+ULPS = 4
 
 pytestmark = pytest.mark.slow
+
+#: The functions of ``cpp/include/rigidmotion.hpp`` (namespace ``rigidmotion``): each one's
+#: inputs and outputs, with the item shapes of the Python function of the same name.
+WRAPPERS = {
+    "rotation_matrix_from_quat": ({"q": (4,)}, {"R": (3, 3)}),
+    "dcm_from_quat": ({"q": (4,)}, {"C": (3, 3)}),
+    "quat_rotate": ({"q": (4,), "v": (3,)}, {"v": (3,)}),
+}
 
 
 def modules() -> dict:
@@ -68,7 +78,7 @@ def _type(shape, scalar="double") -> str:
 
 def kernel_table(mods) -> str:
     """The text of ``kernels.inc``: the headers, and ``evaluate`` with a branch per kernel."""
-    lines = [f"#include <rigidmotion/{name}.hpp>" for name in mods]
+    lines = [f"#include <rigidmotion/{name}.hpp>" for name in mods] + ["#include <rigidmotion.hpp>"]
     lines += ["", "namespace {", "",
               "bool evaluate(const std::string& kernel, long items, std::istream& in) {",
               "  namespace g = rigidmotion::generated;"]
@@ -97,6 +107,15 @@ def kernel_table(mods) -> str:
             lines.append('      std::printf("1");')
             lines += [f"      write(out_{a});" for a in outs]
             lines += ['      std::printf("\\n");', "    }", "    return true;", "  }"]
+    for name, (ins, _) in WRAPPERS.items():
+        lines.append(f'  if (kernel == "rigidmotion::{name}") {{')
+        lines += [f"    {_type(shape)} {a}{{}};" for a, shape in ins.items()]
+        lines.append("    for (long i = 0; i < items; ++i) {")
+        lines += [f"      read(in, {a});" for a in ins]
+        lines += [f"      const auto result = rigidmotion::{name}({', '.join(ins)});",
+                  "      if (!result) {", '        std::printf("0\\n");', "        continue;",
+                  "      }", '      std::printf("1");', "      write(*result);",
+                  '      std::printf("\\n");', "    }", "    return true;", "  }"]
     lines += ["  return false;", "}", "", "}  // namespace", ""]
     return "\n".join(lines)
 
@@ -199,11 +218,16 @@ def cases(seed=16):
     return out
 
 
+def _name(k) -> str:
+    """The name of a case's function in the test program: a kernel's, or a wrapper's."""
+    return k if isinstance(k, str) else k.__name__
+
+
 def write_cases(path, cases_):
     lines = []
     for _, k, ins in cases_:
         n = len(ins[0])
-        lines.append(f"{k.__name__} {n}")
+        lines.append(f"{_name(k)} {n}")
         flat = np.concatenate([np.reshape(a, (n, -1)) for a in ins], axis=1)
         lines += [" ".join(float(x).hex() for x in row) for row in flat]
     path.write_text("\n".join(lines) + "\n", encoding="utf-8")
@@ -216,7 +240,7 @@ def read_results(text, cases_):
     for _, k, ins in cases_:
         head = next(lines).split()
         n = len(ins[0])
-        assert head == [k.__name__, str(n)], head
+        assert head == [_name(k), str(n)], head
         written, values = [], []
         for _ in range(n):
             words = next(lines).split()
@@ -230,6 +254,8 @@ def read_results(text, cases_):
 def evaluated(program, tmp_path_factory):
     where = tmp_path_factory.mktemp("cases")
     cases_ = cases()
+    cases_ += [(label, "rigidmotion::" + k.__name__, ins) for label, k, ins in cases_
+               if k.__name__ in WRAPPERS]
     write_cases(where / "cases.txt", cases_)
     done = _run([str(program), str(where / "cases.txt")])
     return cases_, read_results(done.stdout, cases_)
@@ -289,7 +315,8 @@ def compare(label, k, ins, written, values, path):
 
 @pytest.mark.parametrize("path", ["numpy", "loop"])
 def test_every_cpp_kernel_computes_what_the_python_kernels_compute(evaluated, path):
-    cases_, results = evaluated
+    pairs = [(c, r) for c, r in zip(*evaluated, strict=True) if not isinstance(c[1], str)]
+    cases_, results = zip(*pairs, strict=True)
     assert {k.__name__ for _, k, _ in cases_} == {k.__name__ for ks in modules().values()
                                                   for k in ks}
     problems = []
@@ -298,12 +325,48 @@ def test_every_cpp_kernel_computes_what_the_python_kernels_compute(evaluated, pa
     assert not problems, "\n".join(problems)
 
 
+@pytest.mark.parametrize("path", ["numpy", "numba"])
+def test_the_cpp_functions_handle_invalid_input_as_the_python_functions(evaluated, path):
+    """Where a guard refuses an item, ``rigidmotion.hpp`` does what the Python function does:
+    std::nullopt exactly where it raises ValueError (zero, NaN, infinity), else its result."""
+    import rigidmotion as rm
+
+    problems = []
+    with _backend.using(path if path in _backend.available() else "numpy"):
+        for (label, name, ins), (written, values) in zip(*evaluated, strict=True):
+            if not isinstance(name, str):
+                continue
+            func = getattr(rm, name.removeprefix("rigidmotion::"))
+            for i in range(len(ins[0])):
+                args = [a[i] for a in ins]
+                try:
+                    expected = np.ravel(func(*args))
+                except ValueError:
+                    expected = None
+                if expected is None or not written[i]:
+                    if (expected is None) != (not written[i]):
+                        problems.append(f"{name} ({label}, item {i}): "
+                                        f"{'nullopt' if not written[i] else 'a result'} in C++, "
+                                        f"{'ValueError' if expected is None else 'a result'} in "
+                                        f"Python, for {[a.tolist() for a in args]}")
+                    continue
+                got = np.array(values[i])
+                scale = max(1.0, float(np.max(np.abs(expected))))
+                if not np.all(np.abs(got - expected) <= ULPS * np.finfo(float).eps * scale):
+                    problems.append(f"{name} ({label}, item {i}): C++ {got.tolist()}, Python "
+                                    f"{expected.tolist()}, for {[a.tolist() for a in args]}")
+    assert not problems, "\n".join(problems[:20])
+
+
 def test_every_generated_module_has_its_header():
     headers = {p.stem for p in (CPP / "include" / "rigidmotion").glob("*.hpp")}
     assert headers == set(modules()), "regenerate with `make export`"
     for path in (CPP / "include" / "rigidmotion").glob("*.hpp"):
         head = path.read_text(encoding="utf-8").splitlines()[0]
         assert "do not edit" in head and ".ipynb" in head, path
+    umbrella = (CPP / "include" / "rigidmotion.hpp").read_text(encoding="utf-8")
+    included = set(re.findall(r"#include <rigidmotion/(\w+)\.hpp>", umbrella))
+    assert included == headers, "cpp/include/rigidmotion.hpp includes every generated header"
 
 
 def test_a_flipped_sign_in_a_header_fails(tmp_path):
@@ -371,3 +434,31 @@ def test_an_installed_package_is_found_by_a_consumer_project(tmp_path):
     ok, w, r01, r10 = done.stdout.split()
     assert ok == "1" and float(w) == -0.5
     assert (float(r01), float(r10)) == (0.0, 1.0)   # R z-> ... x -> y: R(1, 0) = 1
+
+
+def test_a_hand_edited_header_is_drift(tmp_path, monkeypatch):
+    """The drift check covers the C++ header as it covers the two Python files."""
+    import sympy as sp
+
+    from rigidmotion import codegen
+
+    def module():
+        a = sp.Matrix(sp.symbols("a0:3", real=True))
+        m = codegen.GeneratedModule("demo", notebook="book/demo.ipynb", title="Demo kernels.")
+        m.add("norm", inputs={"a": a}, outputs={"n": sp.sqrt(a.dot(a))}, equations="(0.1)",
+              doc="Test kernel.")
+        return m
+
+    monkeypatch.setenv("RIGIDMOTION_GENERATED_DIR", str(tmp_path))
+    monkeypatch.setenv("RIGIDMOTION_EXPORT", "1")
+    module().export()
+    header = tmp_path / "cpp" / "demo.hpp"
+    text = header.read_text(encoding="utf-8")
+    assert "out_n = std::sqrt((a_0*a_0) + (a_1*a_1) + (a_2*a_2));" in text
+    header.write_text(text.replace("(a_0*a_0) + ", ""), encoding="utf-8")
+    monkeypatch.delenv("RIGIDMOTION_EXPORT")
+    with pytest.raises(codegen.GeneratedCodeDrift, match="cpp/include/rigidmotion/demo.hpp"):
+        module().export()
+    header.unlink()
+    with pytest.raises(codegen.GeneratedCodeDrift, match=r"@@ -0,0 \+1,"):   # all new
+        module().export()
