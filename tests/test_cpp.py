@@ -402,16 +402,16 @@ target_link_libraries(consumer PRIVATE rigidmotion::rigidmotion)
 CONSUMER_MAIN = """\
 #include <cstdio>
 
-#include <rigidmotion/euler_parameters.hpp>
-#include <rigidmotion/quaternion.hpp>
+#include <rigidmotion.hpp>
 
 int main() {
   const Eigen::Vector4d q(0.5, 0.5, 0.5, 0.5);   // [w, x, y, z]: a third of a turn
   Eigen::Vector4d qq;
   rigidmotion::generated::quat_mul(q, q, qq);
-  Eigen::Matrix3d R;
-  const bool ok = rigidmotion::generated::rotation_matrix_from_quat(q, R);
-  std::printf("%d %.17g %.17g %.17g\\n", ok, qq(0), R(0, 1), R(1, 0));
+  const auto R = rigidmotion::rotation_matrix_from_quat(q);
+  const auto zero = rigidmotion::rotation_matrix_from_quat(Eigen::Vector4d(0, 0, 0, 0));
+  std::printf("%d %.17g %.17g %.17g %d\\n", R.has_value(), qq(0), (*R)(0, 1), (*R)(1, 0),
+              zero.has_value());
   return 0;
 }
 """
@@ -431,8 +431,8 @@ def test_an_installed_package_is_found_by_a_consumer_project(tmp_path):
           f"-DCMAKE_PREFIX_PATH={tmp_path / 'prefix'}", "-DCMAKE_CXX_FLAGS=-Wall -Wextra -Werror"])
     _run(["cmake", "--build", str(project / "build")])
     done = _run([str(project / "build" / "consumer")])
-    ok, w, r01, r10 = done.stdout.split()
-    assert ok == "1" and float(w) == -0.5
+    ok, w, r01, r10, zero = done.stdout.split()
+    assert ok == "1" and float(w) == -0.5 and zero == "0"
     assert (float(r01), float(r10)) == (0.0, 1.0)   # R z-> ... x -> y: R(1, 0) = 1
 
 

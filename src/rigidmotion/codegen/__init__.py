@@ -3,10 +3,12 @@
 This is the one place where the derivations meet the package. A notebook derives an
 expression in sympy, hands it to a :class:`GeneratedModule` together with the symbols that
 stand for the inputs, and ends with :meth:`GeneratedModule.export`. The exporter prints each
-kernel twice from one shared description and writes (or checks) two modules:
-``rigidmotion._generated.<name>``, functions that take numpy arrays with any leading
-(batch) dimensions, and ``rigidmotion._generated._loops.<name>``, the same kernels as loops
-over a flattened batch, which :mod:`rigidmotion._backend` compiles with numba.
+kernel three times from one shared description and writes (or checks) two modules and a
+header: ``rigidmotion._generated.<name>``, functions that take numpy arrays with any leading
+(batch) dimensions, ``rigidmotion._generated._loops.<name>``, the same kernels as loops
+over a flattened batch, which :mod:`rigidmotion._backend` compiles with numba, and
+``cpp/include/rigidmotion/<name>.hpp``, the same kernels as C++17 function templates over
+Eigen types.
 
 The package, in the order a kernel passes through it:
 
@@ -20,6 +22,8 @@ The package, in the order a kernel passes through it:
 :mod:`~rigidmotion.codegen.emit_numpy`, :mod:`~rigidmotion.codegen.emit_loop`
     One emitter per target, each a printer and a template over the lowered code; another
     target is one more such file.
+:mod:`~rigidmotion.codegen.emit_cpp`
+    The C++ target, one more such file: header-only function templates over Eigen types.
 :mod:`~rigidmotion.codegen.text`
     Lines and blocks of generated source, and the formatter (ruff) that finishes them.
 :mod:`~rigidmotion.codegen.module`
