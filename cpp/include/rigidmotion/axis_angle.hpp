@@ -113,26 +113,26 @@ void axis_angle_terms(const Eigen::Matrix<Scalar, 3, 3>& C,
   const Scalar C_21 = C(2, 1);
   const Scalar C_22 = C(2, 2);
   // common subexpressions
-  const Scalar x0 = ((Scalar(1)/Scalar(2)))*C_12;
-  const Scalar x1 = ((Scalar(1)/Scalar(2)))*C_21;
-  const Scalar x2 = ((Scalar(1)/Scalar(2)))*C_02;
-  const Scalar x3 = ((Scalar(1)/Scalar(2)))*C_01;
-  const Scalar x4 = ((Scalar(1)/Scalar(2)))*C_10;
-  const Scalar x5 = ((Scalar(1)/Scalar(2)))*C_11;
-  const Scalar x6 = ((Scalar(1)/Scalar(2)))*C_00;
-  const Scalar x7 = ((Scalar(1)/Scalar(2)))*C_22;
-  const Scalar x8 = x6 + x7 - (Scalar(1)/Scalar(2));
+  const Scalar x0 = (Scalar(1)/Scalar(2))*C_12;
+  const Scalar x1 = (Scalar(1)/Scalar(2))*C_21;
+  const Scalar x2 = (Scalar(1)/Scalar(2))*C_02;
+  const Scalar x3 = (Scalar(1)/Scalar(2))*C_01;
+  const Scalar x4 = (Scalar(1)/Scalar(2))*C_10;
+  const Scalar x5 = (Scalar(1)/Scalar(2))*C_11;
+  const Scalar x6 = (Scalar(1)/Scalar(2))*C_00;
+  const Scalar x7 = (Scalar(1)/Scalar(2))*C_22;
+  const Scalar x8 = x6 + x7 - Scalar(1)/Scalar(2);
   const Scalar x9 = -x5;
   const Scalar x10 = x6 - x7;
   const Scalar x11 = x3 + x4;
-  const Scalar x12 = x2 + ((Scalar(1)/Scalar(2)))*C_20;
+  const Scalar x12 = x2 + (Scalar(1)/Scalar(2))*C_20;
   const Scalar x13 = x0 + x1;
   // outputs
   out_sin_axis(0) = x0 - x1;
-  out_sin_axis(1) = ((Scalar(1)/Scalar(2)))*C_20 - x2;
+  out_sin_axis(1) = (Scalar(1)/Scalar(2))*C_20 - x2;
   out_sin_axis(2) = x3 - x4;
   out_cos_angle = x5 + x8;
-  out_sym(0, 0) = (Scalar(1)/Scalar(2)) + x10 + x9;
+  out_sym(0, 0) = Scalar(1)/Scalar(2) + x10 + x9;
   out_sym(0, 1) = x11;
   out_sym(0, 2) = x12;
   out_sym(1, 0) = x11;
@@ -140,7 +140,7 @@ void axis_angle_terms(const Eigen::Matrix<Scalar, 3, 3>& C,
   out_sym(1, 2) = x13;
   out_sym(2, 0) = x12;
   out_sym(2, 1) = x13;
-  out_sym(2, 2) = (Scalar(1)/Scalar(2)) - x10 - x5;
+  out_sym(2, 2) = Scalar(1)/Scalar(2) - x10 - x5;
 }
 
 // Active rotation matrix R_ba of the rotation vector r = Phi e (e = r/|r|, Phi = |r|). Notes eq.
@@ -170,7 +170,7 @@ bool rotation_matrix_from_rotvec(const Eigen::Matrix<Scalar, 3, 1>& r,
   // steps and common subexpressions
   const Scalar theta = std::sqrt(theta_sq);
   const bool x0 = (theta > 0);
-  const Scalar t = std::tan(((Scalar(1)/Scalar(4)))*theta);
+  const Scalar t = std::tan((Scalar(1)/Scalar(4))*theta);
   const Scalar x2 = (t*t);
   const Scalar u_num = (x0 ? t : 1);
   const Scalar u_den = (x0 ? theta : 4);

@@ -561,9 +561,9 @@ void quat_from_dcm_branch0(const Eigen::Matrix<Scalar, 3, 3>& C,
   const Scalar C_22 = C(2, 2);
   // common subexpressions
   const Scalar x0 = std::sqrt(1 + C_00 + C_11 + C_22);
-  const Scalar x1 = ((Scalar(1)/Scalar(2)))/x0;
+  const Scalar x1 = (Scalar(1)/Scalar(2))/x0;
   // outputs
-  out_q(0) = ((Scalar(1)/Scalar(2)))*x0;
+  out_q(0) = (Scalar(1)/Scalar(2))*x0;
   out_q(1) = x1*(C_12 - C_21);
   out_q(2) = x1*(C_20 - C_02);
   out_q(3) = x1*(C_01 - C_10);
@@ -589,7 +589,7 @@ void quat_from_dcm_branch1(const Eigen::Matrix<Scalar, 3, 3>& C,
   // common subexpressions
   const Scalar x0 = C_12 - C_21;
   const Scalar x1 = std::sqrt(1 + C_00 - C_11 - C_22);
-  const Scalar x2 = ((Scalar(1)/Scalar(2)))*((x0 < 0) ? -1 : 1);
+  const Scalar x2 = (Scalar(1)/Scalar(2))*((x0 < 0) ? -1 : 1);
   const Scalar x3 = x2/x1;
   // outputs
   out_q(0) = x0*x3;
@@ -618,7 +618,7 @@ void quat_from_dcm_branch2(const Eigen::Matrix<Scalar, 3, 3>& C,
   // common subexpressions
   const Scalar x0 = C_02 - C_20;
   const Scalar x1 = std::sqrt(1 + C_11 - C_00 - C_22);
-  const Scalar x2 = ((Scalar(1)/Scalar(2)))*((x0 > 0) ? -1 : 1);
+  const Scalar x2 = (Scalar(1)/Scalar(2))*((x0 > 0) ? -1 : 1);
   const Scalar x3 = x2/x1;
   // outputs
   out_q(0) = -x0*x3;
@@ -647,7 +647,7 @@ void quat_from_dcm_branch3(const Eigen::Matrix<Scalar, 3, 3>& C,
   // common subexpressions
   const Scalar x0 = C_01 - C_10;
   const Scalar x1 = std::sqrt(1 + C_22 - C_00 - C_11);
-  const Scalar x2 = ((Scalar(1)/Scalar(2)))*((x0 < 0) ? -1 : 1);
+  const Scalar x2 = (Scalar(1)/Scalar(2))*((x0 < 0) ? -1 : 1);
   const Scalar x3 = x2/x1;
   // outputs
   out_q(0) = x0*x3;

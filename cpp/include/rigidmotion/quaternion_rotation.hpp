@@ -35,7 +35,7 @@ void quat_from_axis_angle(const Eigen::Matrix<Scalar, 3, 1>& axis, const Scalar 
   const Scalar axis_1 = axis(1);
   const Scalar axis_2 = axis(2);
   // common subexpressions
-  const Scalar x0 = ((Scalar(1)/Scalar(2)))*angle;
+  const Scalar x0 = (Scalar(1)/Scalar(2))*angle;
   const Scalar x1 = std::sin(x0);
   // outputs
   out_q(0) = std::cos(x0);

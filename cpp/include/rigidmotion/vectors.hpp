@@ -56,9 +56,9 @@ void vee(const Eigen::Matrix<Scalar, 3, 3>& S, Eigen::Matrix<Scalar, 3, 1>& out_
   const Scalar S_20 = S(2, 0);
   const Scalar S_21 = S(2, 1);
   // outputs
-  out_u(0) = ((Scalar(1)/Scalar(2)))*S_21 - ((Scalar(1)/Scalar(2)))*S_12;
-  out_u(1) = ((Scalar(1)/Scalar(2)))*S_02 - ((Scalar(1)/Scalar(2)))*S_20;
-  out_u(2) = ((Scalar(1)/Scalar(2)))*S_10 - ((Scalar(1)/Scalar(2)))*S_01;
+  out_u(0) = (Scalar(1)/Scalar(2))*S_21 - (Scalar(1)/Scalar(2))*S_12;
+  out_u(1) = (Scalar(1)/Scalar(2))*S_02 - (Scalar(1)/Scalar(2))*S_20;
+  out_u(2) = (Scalar(1)/Scalar(2))*S_10 - (Scalar(1)/Scalar(2))*S_01;
 }
 
 }  // namespace rigidmotion::generated

@@ -105,7 +105,7 @@ class _CppPrinter(SignedSums, CXX17CodePrinter):
         return str(expr.p)
 
     def _print_Rational(self, expr):
-        return f"(Scalar({expr.p})/Scalar({expr.q}))"
+        return f"Scalar({expr.p})/Scalar({expr.q})"   # parenthesised by its precedence
 
     def _print_Float(self, expr):
         return f"Scalar({float(expr)!r})"
