@@ -462,3 +462,23 @@ def test_a_hand_edited_header_is_drift(tmp_path, monkeypatch):
     header.unlink()
     with pytest.raises(codegen.GeneratedCodeDrift, match=r"@@ -0,0 \+1,"):   # all new
         module().export()
+
+
+def test_a_kernel_whose_guard_is_for_double_does_not_compile_for_float(tmp_path):
+    """The bounds of a guard are a double's: ``float`` fails at compile time, with the reason
+    (an expected failure, its diagnostic checked); ``double`` compiles."""
+    _tools()
+    eigen = _run(["cmake", "--find-package", "-DNAME=Eigen3", "-DCOMPILER_ID=GNU",
+                  "-DLANGUAGE=CXX", "-DMODE=COMPILE"], f" ({NEEDS})").stdout.split()
+    source = tmp_path / "float.cpp"
+    for scalar, compiles in (("double", True), ("float", False)):
+        source.write_text("#include <rigidmotion/euler_parameters.hpp>\n"
+                          f"template bool rigidmotion::generated::rotation_matrix_from_quat"
+                          f"<{scalar}>(const Eigen::Matrix<{scalar}, 4, 1>&, "
+                          f"Eigen::Matrix<{scalar}, 3, 3>&) noexcept;\n", encoding="utf-8")
+        done = subprocess.run(["c++", "-std=c++17", "-Wall", "-Wextra", "-Werror", "-fsyntax-only",
+                               f"-I{CPP / 'include'}", *eigen, str(source)],
+                              capture_output=True, text=True, check=False)
+        assert (done.returncode == 0) == compiles, done.stderr
+        if not compiles:
+            assert "its guard's bounds are for double or wider" in done.stderr
