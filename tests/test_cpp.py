@@ -82,14 +82,18 @@ def kernel_table(mods) -> str:
     lines += ["", "namespace {", "",
               "bool evaluate(const std::string& kernel, long items, std::istream& in) {",
               "  namespace g = rigidmotion::generated;"]
+    for_double = set()
+    for name in mods:
+        header = (CPP / "include" / "rigidmotion" / f"{name}.hpp").read_text(encoding="utf-8")
+        for_double |= set(re.findall(r'"(\w+): its bounds are for double or wider"', header))
     for kernels in mods.values():
         for k in kernels:
             sig = k.signature
             ins, outs = sig["inputs"], sig["outputs"]
-            # the template compiles for another scalar type too: float where no guard bounds
-            # it to double, long double (wider) everywhere
+            # the template compiles for another scalar type too: float where no bound ties it
+            # to double (see emit_cpp), long double (wider) everywhere
             lines.append(f"  static_cast<void>(&g::{k.__name__}<long double>);")
-            if not sig["guarded"]:
+            if k.__name__ not in for_double:
                 lines.append(f"  static_cast<void>(&g::{k.__name__}<float>);")
             lines.append(f'  if (kernel == "{k.__name__}") {{')
             for a, shape in ins.items():
@@ -481,4 +485,4 @@ def test_a_kernel_whose_guard_is_for_double_does_not_compile_for_float(tmp_path)
                               capture_output=True, text=True, check=False)
         assert (done.returncode == 0) == compiles, done.stderr
         if not compiles:
-            assert "its guard's bounds are for double or wider" in done.stderr
+            assert "its bounds are for double or wider" in done.stderr

@@ -157,7 +157,7 @@ bool rotation_matrix_from_rotvec(const Eigen::Matrix<Scalar, 3, 1>& r,
   static_assert(std::numeric_limits<Scalar>::digits >= std::numeric_limits<double>::digits &&
       std::numeric_limits<Scalar>::max_exponent >= std::numeric_limits<double>::max_exponent &&
       std::numeric_limits<Scalar>::min_exponent <= std::numeric_limits<double>::min_exponent,
-      "rotation_matrix_from_rotvec: its guard's bounds are for double or wider");
+      "rotation_matrix_from_rotvec: its bounds are for double or wider");
   // inputs
   const Scalar r_0 = r(0);
   const Scalar r_1 = r(1);

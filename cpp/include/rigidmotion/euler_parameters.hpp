@@ -35,7 +35,7 @@ bool rotation_matrix_from_quat(const Eigen::Matrix<Scalar, 4, 1>& q,
   static_assert(std::numeric_limits<Scalar>::digits >= std::numeric_limits<double>::digits &&
       std::numeric_limits<Scalar>::max_exponent >= std::numeric_limits<double>::max_exponent &&
       std::numeric_limits<Scalar>::min_exponent <= std::numeric_limits<double>::min_exponent,
-      "rotation_matrix_from_quat: its guard's bounds are for double or wider");
+      "rotation_matrix_from_quat: its bounds are for double or wider");
   // inputs
   const Scalar q_0 = q(0);
   const Scalar q_1 = q(1);
@@ -87,7 +87,7 @@ bool dcm_from_quat(const Eigen::Matrix<Scalar, 4, 1>& q,
   static_assert(std::numeric_limits<Scalar>::digits >= std::numeric_limits<double>::digits &&
       std::numeric_limits<Scalar>::max_exponent >= std::numeric_limits<double>::max_exponent &&
       std::numeric_limits<Scalar>::min_exponent <= std::numeric_limits<double>::min_exponent,
-      "dcm_from_quat: its guard's bounds are for double or wider");
+      "dcm_from_quat: its bounds are for double or wider");
   // inputs
   const Scalar q_0 = q(0);
   const Scalar q_1 = q(1);
@@ -140,7 +140,7 @@ bool quat_from_dcm(const Eigen::Matrix<Scalar, 3, 3>& C,
   static_assert(std::numeric_limits<Scalar>::digits >= std::numeric_limits<double>::digits &&
       std::numeric_limits<Scalar>::max_exponent >= std::numeric_limits<double>::max_exponent &&
       std::numeric_limits<Scalar>::min_exponent <= std::numeric_limits<double>::min_exponent,
-      "quat_from_dcm: its guard's bounds are for double or wider");
+      "quat_from_dcm: its bounds are for double or wider");
   // inputs
   const Scalar C_00 = C(0, 0);
   const Scalar C_01 = C(0, 1);
@@ -202,7 +202,7 @@ bool quat_from_rotation_matrix(const Eigen::Matrix<Scalar, 3, 3>& R,
   static_assert(std::numeric_limits<Scalar>::digits >= std::numeric_limits<double>::digits &&
       std::numeric_limits<Scalar>::max_exponent >= std::numeric_limits<double>::max_exponent &&
       std::numeric_limits<Scalar>::min_exponent <= std::numeric_limits<double>::min_exponent,
-      "quat_from_rotation_matrix: its guard's bounds are for double or wider");
+      "quat_from_rotation_matrix: its bounds are for double or wider");
   // inputs
   const Scalar R_00 = R(0, 0);
   const Scalar R_01 = R(0, 1);
@@ -264,7 +264,7 @@ bool rotvec_from_rotation_matrix(const Eigen::Matrix<Scalar, 3, 3>& R,
   static_assert(std::numeric_limits<Scalar>::digits >= std::numeric_limits<double>::digits &&
       std::numeric_limits<Scalar>::max_exponent >= std::numeric_limits<double>::max_exponent &&
       std::numeric_limits<Scalar>::min_exponent <= std::numeric_limits<double>::min_exponent,
-      "rotvec_from_rotation_matrix: its guard's bounds are for double or wider");
+      "rotvec_from_rotation_matrix: its bounds are for double or wider");
   // inputs
   const Scalar R_00 = R(0, 0);
   const Scalar R_01 = R(0, 1);
@@ -331,7 +331,7 @@ bool quat_from_dcm_and_det(const Eigen::Matrix<Scalar, 3, 3>& C, Eigen::Matrix<S
   static_assert(std::numeric_limits<Scalar>::digits >= std::numeric_limits<double>::digits &&
       std::numeric_limits<Scalar>::max_exponent >= std::numeric_limits<double>::max_exponent &&
       std::numeric_limits<Scalar>::min_exponent <= std::numeric_limits<double>::min_exponent,
-      "quat_from_dcm_and_det: its guard's bounds are for double or wider");
+      "quat_from_dcm_and_det: its bounds are for double or wider");
   // inputs
   const Scalar C_00 = C(0, 0);
   const Scalar C_01 = C(0, 1);
@@ -397,7 +397,7 @@ bool quat_from_rotation_matrix_and_det(const Eigen::Matrix<Scalar, 3, 3>& R,
   static_assert(std::numeric_limits<Scalar>::digits >= std::numeric_limits<double>::digits &&
       std::numeric_limits<Scalar>::max_exponent >= std::numeric_limits<double>::max_exponent &&
       std::numeric_limits<Scalar>::min_exponent <= std::numeric_limits<double>::min_exponent,
-      "quat_from_rotation_matrix_and_det: its guard's bounds are for double or wider");
+      "quat_from_rotation_matrix_and_det: its bounds are for double or wider");
   // inputs
   const Scalar R_00 = R(0, 0);
   const Scalar R_01 = R(0, 1);
@@ -463,7 +463,7 @@ bool rotvec_from_rotation_matrix_and_det(const Eigen::Matrix<Scalar, 3, 3>& R,
   static_assert(std::numeric_limits<Scalar>::digits >= std::numeric_limits<double>::digits &&
       std::numeric_limits<Scalar>::max_exponent >= std::numeric_limits<double>::max_exponent &&
       std::numeric_limits<Scalar>::min_exponent <= std::numeric_limits<double>::min_exponent,
-      "rotvec_from_rotation_matrix_and_det: its guard's bounds are for double or wider");
+      "rotvec_from_rotation_matrix_and_det: its bounds are for double or wider");
   // inputs
   const Scalar R_00 = R(0, 0);
   const Scalar R_01 = R(0, 1);

@@ -60,7 +60,7 @@ bool quat_mul_checked(const Eigen::Matrix<Scalar, 4, 1>& p, const Eigen::Matrix<
   static_assert(std::numeric_limits<Scalar>::digits >= std::numeric_limits<double>::digits &&
       std::numeric_limits<Scalar>::max_exponent >= std::numeric_limits<double>::max_exponent &&
       std::numeric_limits<Scalar>::min_exponent <= std::numeric_limits<double>::min_exponent,
-      "quat_mul_checked: its guard's bounds are for double or wider");
+      "quat_mul_checked: its bounds are for double or wider");
   // inputs
   const Scalar p_0 = p(0);
   const Scalar p_1 = p(1);

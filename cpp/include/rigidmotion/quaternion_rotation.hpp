@@ -83,7 +83,7 @@ bool quat_rotate(const Eigen::Matrix<Scalar, 4, 1>& q, const Eigen::Matrix<Scala
   static_assert(std::numeric_limits<Scalar>::digits >= std::numeric_limits<double>::digits &&
       std::numeric_limits<Scalar>::max_exponent >= std::numeric_limits<double>::max_exponent &&
       std::numeric_limits<Scalar>::min_exponent <= std::numeric_limits<double>::min_exponent,
-      "quat_rotate: its guard's bounds are for double or wider");
+      "quat_rotate: its bounds are for double or wider");
   // inputs
   const Scalar q_0 = q(0);
   const Scalar q_1 = q(1);

@@ -32,9 +32,11 @@ printed; a caller decides what an invalid item means to it. An unguarded kernel 
 ``void``.
 
 The bounds that guards test are those of :mod:`rigidmotion.numerics`, chosen for
-``double``: a kernel whose guard has such bounds asserts at compile time (``static_assert``)
-that its ``Scalar`` has at least the range and the precision of ``double``, so ``float``
-fails to compile there with a message instead of overflowing inside the guard's range.
+``double``, and so is the point where a choice switches from a closed form to its series: a
+kernel that compares a value with a number other than 0 (in its guard or in a choice) asserts
+at compile time (``static_assert``) that its ``Scalar`` has at least the range and the
+precision of ``double``, so ``float`` fails to compile there with a message instead of
+overflowing inside the guard's range or switching at the wrong point.
 
 Printing
 --------
@@ -60,7 +62,7 @@ from sympy.printing.cxx import CXX17CodePrinter
 from sympy.printing.precedence import precedence
 
 from rigidmotion.codegen import text
-from rigidmotion.codegen.kernel import _Kernel
+from rigidmotion.codegen.kernel import _Kernel, components
 from rigidmotion.codegen.lowering import doc_paragraphs, finite_sum, lower, renaming
 from rigidmotion.codegen.printing import SignedSums
 
@@ -221,11 +223,18 @@ def _element(name: str, idx) -> str:
     return name if idx == () else f"{name}({', '.join(map(str, idx))})"
 
 
-def _bounded(guard) -> bool:
-    """Whether a guard tests a bound given as a number other than 0 (a double's)."""
-    return guard is not None and guard != sympy.true and any(
-        isinstance(n, sympy.Float) or (n.is_Rational and not n.is_zero)
-        for n in guard.atoms(sympy.Number))
+def _for_double(k: _Kernel) -> bool:
+    """Whether the kernel compares a value with a number other than 0: a guard's bound, or the
+    switch point of a choice (from a closed form to its series, say), chosen for a double's
+    range and rounding."""
+    exprs = [sympy.sympify(e) for e in (k.steps or {}).values()]
+    exprs += [sympy.sympify(c) for arr in k.outputs.values() for _, c in components(arr)]
+    if k.guard is not None and k.guard != sympy.true:
+        exprs.append(k.guard)
+    # a relation ``a < b`` with a number in ``a - b`` (``n_sq - 1e-280``), not one of signs or
+    # of two values (``x < 0``, ``a - b < 0``, ``x <= y``)
+    return any(not sympy.expand(rel.lhs - rel.rhs).as_coeff_Add()[0].is_zero
+               for e in exprs for rel in e.atoms(sympy.core.relational.Relational))
 
 
 def _doc(k: _Kernel) -> list[list[str]]:
@@ -290,14 +299,14 @@ def kernel_lines(k: _Kernel) -> list[str]:
     outputs = [f"{_element('out_' + arg, idx)} = {printer.doprint(expr)};"
                for arg, idx, expr in low.outputs]
     static = []
-    if _bounded(k.guard):
+    if _for_double(k):
         static = ["static_assert(std::numeric_limits<Scalar>::digits >= "
                   "std::numeric_limits<double>::digits &&",
                   INDENT * 2 + "std::numeric_limits<Scalar>::max_exponent >= "
                   "std::numeric_limits<double>::max_exponent &&",
                   INDENT * 2 + "std::numeric_limits<Scalar>::min_exponent <= "
                   "std::numeric_limits<double>::min_exponent,",
-                  INDENT * 2 + f'"{k.name}: its guard\'s bounds are for double or wider");']
+                  INDENT * 2 + f'"{k.name}: its bounds are for double or wider");']
     steps = "steps and common subexpressions" if low.named_steps else "common subexpressions"
     body = [*static,
             *_section("inputs", inputs),
