@@ -486,3 +486,39 @@ def test_a_kernel_whose_guard_is_for_double_does_not_compile_for_float(tmp_path)
         assert (done.returncode == 0) == compiles, done.stderr
         if not compiles:
             assert "its bounds are for double or wider" in done.stderr
+
+
+def test_what_the_chapters_do_not_use_yet_compiles_too(tmp_path, monkeypatch):
+    """Printing that no chapter's kernel needs yet (a choice without a last branch, sinc, a
+    power that is not a square, a named step, a guard of finiteness only) compiles for double
+    and float, without a warning."""
+    import sympy as sp
+
+    from rigidmotion import codegen
+
+    _tools()
+    x, y = sp.symbols("x y", real=True)
+    a = sp.Matrix(sp.symbols("a0:2", real=True))
+    s = sp.Symbol("s", real=True)
+    m = codegen.GeneratedModule("demo_printing", notebook="book/demo.ipynb", title="Demo.")
+    m.add("choices", inputs={"x": x, "y": y},
+          outputs={"c": sp.Piecewise((x, x > y), (y, x < y)), "d": sp.sinc(x) + x ** 3 * y ** 5,
+                   "e": sp.sqrt(x ** 2 + 1) ** 3 + sp.atan2(y, x) + sp.Rational(1, 3) * y},
+          equations="(0)", doc="Demo.")
+    m.add("step", inputs={"a": a}, outputs={"n": s * a}, steps={s: 1 / (1 + a.dot(a))},
+          guard=sp.true, equations="(0)", doc="Demo.")
+    monkeypatch.setenv("RIGIDMOTION_GENERATED_DIR", str(tmp_path))
+    monkeypatch.setenv("RIGIDMOTION_EXPORT", "1")
+    m.export()
+    eigen = _run(["cmake", "--find-package", "-DNAME=Eigen3", "-DCOMPILER_ID=GNU",
+                  "-DLANGUAGE=CXX", "-DMODE=COMPILE"], f" ({NEEDS})").stdout.split()
+    source = tmp_path / "use.cpp"
+    uses = []
+    for scalar in ("double", "float"):
+        uses += [f"template void rigidmotion::generated::choices<{scalar}>({scalar}, {scalar}, "
+                 f"{scalar}&, {scalar}&, {scalar}&) noexcept;",
+                 f"template bool rigidmotion::generated::step<{scalar}>("
+                 f"const Eigen::Matrix<{scalar}, 2, 1>&, Eigen::Matrix<{scalar}, 2, 1>&) noexcept;"]
+    source.write_text('#include "demo_printing.hpp"\n' + "\n".join(uses) + "\n", encoding="utf-8")
+    _run(["c++", "-std=c++17", "-Wall", "-Wextra", "-Werror", "-fsyntax-only",
+          f"-I{tmp_path / 'cpp'}", *eigen, str(source)])

@@ -41,15 +41,17 @@ overflowing inside the guard's range or switching at the wrong point.
 Printing
 --------
 Sums are written as every target writes them (:mod:`rigidmotion.codegen.printing`), the
-positive terms first, so that C++ adds in the same order as the numpy kernels; a positive
-integer power is a product (``x*x``, as numpy and numba compute ``x**2``), a reciprocal a
-division, a square root ``std::sqrt``. Piecewise expressions are nested conditional
-expressions (``c ? a : b``), conditions ``&&`` and ``||`` of comparisons (every operand a
-value already computed), functions those of ``<cmath>`` (``std::atan2``, ``std::sin``...). A
-number is a ``Scalar``: ``Scalar(1)/Scalar(2)`` for a rational, ``Scalar(1e-280)`` for a
-float. The lines are wrapped at the repository's line length by :func:`wrap` (between
-tokens; no formatter is needed to regenerate the headers, so the drift check does not
-depend on a tool's version).
+positive terms first, so that C++ adds in the order of the loop kernels; a positive integer
+power is a product (``x*x``, as numpy and numba compute ``x**2``), a reciprocal a division, a
+square root ``std::sqrt``. (Compiled with g++ at ``-O2``, the kernels agree with the loops
+compiled by numba bit for bit, and with the numpy kernels to two units in the last place.)
+Piecewise expressions are nested conditional expressions (``c ? a : b``), conditions ``&&``
+and ``||`` of comparisons (every operand a value already computed), functions those of
+``<cmath>`` (``std::atan2``, ``std::sin``...). A rational is ``Scalar(1)/Scalar(2)``, a float
+``Scalar(1e-280)`` (its shortest round trip); an integer stays an ``int``, which the
+arithmetic it is in converts. The lines are wrapped at the repository's line length by
+:func:`wrap` (between tokens; no formatter is needed to regenerate the headers, so the drift
+check does not depend on a tool's version).
 """
 
 from __future__ import annotations
