@@ -124,11 +124,17 @@ def kernel_table(mods) -> str:
     return "\n".join(lines)
 
 
-def _run(command, hint=""):
-    done = subprocess.run(command, capture_output=True, text=True, check=False)
+def _run(command, hint="", cwd=None):
+    done = subprocess.run(command, capture_output=True, text=True, check=False, cwd=cwd)
     if done.returncode != 0:
         pytest.fail(f"{' '.join(map(str, command))} failed{hint}:\n{done.stdout}\n{done.stderr}")
     return done
+
+
+def _eigen_flags(where) -> list[str]:
+    """The compiler flags of Eigen, as CMake finds it (run in ``where``: it leaves files)."""
+    return _run(["cmake", "--find-package", "-DNAME=Eigen3", "-DCOMPILER_ID=GNU",
+                 "-DLANGUAGE=CXX", "-DMODE=COMPILE"], f" ({NEEDS})", cwd=where).stdout.split()
 
 
 def _tools():
@@ -472,8 +478,7 @@ def test_a_kernel_whose_guard_is_for_double_does_not_compile_for_float(tmp_path)
     """The bounds of a guard are a double's: ``float`` fails at compile time, with the reason
     (an expected failure, its diagnostic checked); ``double`` compiles."""
     _tools()
-    eigen = _run(["cmake", "--find-package", "-DNAME=Eigen3", "-DCOMPILER_ID=GNU",
-                  "-DLANGUAGE=CXX", "-DMODE=COMPILE"], f" ({NEEDS})").stdout.split()
+    eigen = _eigen_flags(tmp_path)
     source = tmp_path / "float.cpp"
     for scalar, compiles in (("double", True), ("float", False)):
         source.write_text("#include <rigidmotion/euler_parameters.hpp>\n"
@@ -510,8 +515,7 @@ def test_what_the_chapters_do_not_use_yet_compiles_too(tmp_path, monkeypatch):
     monkeypatch.setenv("RIGIDMOTION_GENERATED_DIR", str(tmp_path))
     monkeypatch.setenv("RIGIDMOTION_EXPORT", "1")
     m.export()
-    eigen = _run(["cmake", "--find-package", "-DNAME=Eigen3", "-DCOMPILER_ID=GNU",
-                  "-DLANGUAGE=CXX", "-DMODE=COMPILE"], f" ({NEEDS})").stdout.split()
+    eigen = _eigen_flags(tmp_path)
     source = tmp_path / "use.cpp"
     uses = []
     for scalar in ("double", "float"):
