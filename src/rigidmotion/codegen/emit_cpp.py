@@ -168,22 +168,30 @@ def wrap(line: str, width: int = text.LINE_LENGTH, hanging: int = 4) -> list[str
     """``line`` broken between tokens into lines of at most ``width`` columns if it can be,
     the continuation lines indented ``hanging`` more than the first.
 
-    Printed C++ has a space only between tokens (a binary operator has one on each side), so
-    it may be broken at any space: each line takes as many tokens as fit, and a continuation
-    line starts with the operator that joins it or the argument after a comma.
+    Printed C++ has a space only between tokens (a binary operator of a sum or a comparison
+    has one on each side), so it may be broken at any space: each line takes as many pieces as
+    fit, and a continuation line starts with the operator that joins it or the argument after
+    a comma. A piece that does not fit on a line of its own (a long product of calls, which
+    has no space) is broken after its ``*`` and ``/`` too, also between tokens.
     """
     if len(line) <= width:
         return [line]
     lead = len(line) - len(line.lstrip(" "))
-    words = line[lead:].split(" ")
     prefix, cont = " " * lead, " " * (lead + hanging)
-    lines, current = [], prefix + words[0]
-    for word in words[1:]:
-        if len(current) + 1 + len(word) <= width:
-            current += " " + word
+    pieces = []                           # (separator before the piece, piece)
+    for word in line[lead:].split(" "):
+        if len(cont) + len(word) <= width:
+            pieces.append((" ", word))
+            continue
+        parts = re.split(r"(?<=[*/])", word)
+        pieces += [(" " if n == 0 else "", part) for n, part in enumerate(parts) if part]
+    lines, current = [], prefix + pieces[0][1]
+    for sep, piece in pieces[1:]:
+        if len(current) + len(sep) + len(piece) <= width:
+            current += sep + piece
             continue
         lines.append(current)
-        current = cont + word
+        current = cont + piece
     lines.append(current)
     return lines
 
