@@ -49,7 +49,8 @@ Piecewise expressions are nested conditional expressions (``c ? a : b``), condit
 and ``||`` of comparisons (every operand a value already computed), functions those of
 ``<cmath>`` (``std::atan2``, ``std::sin``...). A rational is ``Scalar(1)/Scalar(2)``, a float
 ``Scalar(1e-280)`` (its shortest round trip); an integer stays an ``int``, which the
-arithmetic it is in converts. The lines are wrapped at the repository's line length by
+arithmetic it is in converts (a rational or an integer beyond 2**53 is the nearest double,
+see :class:`_CppPrinter`). The lines are wrapped at the repository's line length by
 :func:`wrap` (between tokens; no formatter is needed to regenerate the headers, so the drift
 check does not depend on a tool's version).
 """
@@ -86,6 +87,8 @@ ABOUT = (
 )
 #: The namespace of the generated kernels.
 NAMESPACE = "rigidmotion::generated"
+#: The largest integer below which every integer is a double, 2**53.
+EXACT_INTEGER = 2**53
 #: One level of indentation in a header.
 INDENT = "  "
 #: Words that a local name of a kernel must not be (C++ keywords and the template parameter).
@@ -105,11 +108,17 @@ class _CppPrinter(SignedSums, CXX17CodePrinter):
     def __init__(self):
         super().__init__({"math_macros": {}, "allow_unknown_functions": False})
 
+    # An integer or a rational whose integers a double holds exactly is printed with them: a
+    # rational's quotient is then rounded once, in Scalar. Larger ones (the coefficients of a
+    # series: 1/802857662698291200000) overflow C++'s integer literals; they are printed as
+    # the double nearest to them, Python's ``p/q`` (rounded once), as the numpy kernels have.
     def _print_Integer(self, expr):
-        return str(expr.p)
+        return str(expr.p) if abs(expr.p) <= EXACT_INTEGER else f"Scalar({float(expr.p)!r})"
 
     def _print_Rational(self, expr):
-        return f"Scalar({expr.p})/Scalar({expr.q})"   # parenthesised by its precedence
+        if abs(expr.p) <= EXACT_INTEGER and expr.q <= EXACT_INTEGER:
+            return f"Scalar({expr.p})/Scalar({expr.q})"   # parenthesised by its precedence
+        return f"Scalar({expr.p / expr.q!r})"
 
     def _print_Float(self, expr):
         return f"Scalar({float(expr)!r})"
