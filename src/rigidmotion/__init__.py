@@ -56,6 +56,12 @@ from rigidmotion.quaternion_rotation import (
     quat_from_axis_angle,
     quat_rotate,
 )
+from rigidmotion.so3 import (
+    so3_left_jacobian,
+    so3_left_jacobian_inv,
+    so3_right_jacobian,
+    so3_right_jacobian_inv,
+)
 from rigidmotion.transforms import transform, transform_inv, transform_point
 from rigidmotion.vectors import skew, vee
 
@@ -92,6 +98,10 @@ __all__ = [
     "rotation_matrix_from_rotvec",
     "rotvec_from_rotation_matrix",
     "skew",
+    "so3_left_jacobian",
+    "so3_left_jacobian_inv",
+    "so3_right_jacobian",
+    "so3_right_jacobian_inv",
     "transform",
     "transform_inv",
     "transform_point",
