@@ -21,11 +21,11 @@ all: book
 
 venv: $(STAMP)
 
-$(STAMP): requirements.txt requirements-sophus.txt pyproject.toml
+$(STAMP): requirements.txt requirements-sophus.txt requirements-jaxlie.txt pyproject.toml
 	$(PYTHON) -c 'import sys; assert sys.version_info[:2] >= (3, 11), "Python 3.11 or newer is required, found " + sys.version'
 	# A new environment each time the pins change: a package dropped from requirements.txt
 	# must not linger in a developer's environment and pass where a fresh clone fails.
-	rm -rf $(VENV) $(VENV)-sophus
+	rm -rf $(VENV) $(VENV)-sophus $(VENV)-jaxlie
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade "$(PIP_PIN)"
 	$(BIN)/python -m pip install --quiet -r requirements.txt
@@ -33,6 +33,11 @@ $(STAMP): requirements.txt requirements-sophus.txt pyproject.toml
 	# Sophus's Python bindings need numpy 1: a side interpreter for the conventions atlas.
 	$(SOPHUS_PYTHON) -m venv $(VENV)-sophus
 	$(VENV)-sophus/bin/python -m pip install --quiet -r requirements-sophus.txt
+	# jaxlie needs jax and jaxlib (about 600 MB): one side interpreter for the atlas's jaxlie
+	# checks, rather than a copy in the environment of every Python the unit tests run under.
+	$(PYTHON) -m venv $(VENV)-jaxlie
+	$(VENV)-jaxlie/bin/python -m pip install --quiet --upgrade "$(PIP_PIN)"
+	$(VENV)-jaxlie/bin/python -m pip install --quiet -r requirements-jaxlie.txt
 	touch $@
 
 book: $(STAMP)

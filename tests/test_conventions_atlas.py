@@ -1,12 +1,15 @@
 """The conventions stated in book/conventions_atlas.ipynb, asserted on the libraries themselves.
 
 Each test states one convention of one library and checks it by calling that library (scipy,
-Eigen through eigenpy, Sophus through sophuspy, transforms3d, pytransform3d, numpy-quaternion)
-or this package; Sophus in its own interpreter, ``.venv-sophus`` (see the Sophus section). If
-a library changed a convention, or the chapter stated one wrongly, a test here fails. The
-references are exact matrices of quarter turns, scipy's ``Rotation`` (active matrices,
-scalar-last quaternions), ``scipy.linalg.expm`` and the scalar-vector form of the quaternion
-products, written out here.
+Eigen through eigenpy, Sophus through sophuspy, transforms3d, pytransform3d, numpy-quaternion,
+GTSAM, spatialmath-python, jaxlie) or this package; Sophus and jaxlie in interpreters of their
+own, ``.venv-sophus`` and ``.venv-jaxlie`` (see their sections). If a library changed a
+convention, or the chapter stated one wrongly, a test here fails. The references are exact
+matrices of quarter turns, scipy's ``Rotation`` (active matrices, scalar-last quaternions),
+``scipy.linalg.expm`` and the scalar-vector form of the quaternion products, written out here;
+for the Lie groups, the definitions of the book's conventions in numpy (the hat of a twist
+``[rho, phi]``, exp and log by ``scipy.linalg.expm`` and ``logm``, the left and right Jacobians
+by central differences, the adjoint by conjugation).
 """
 
 from __future__ import annotations
@@ -18,13 +21,16 @@ import subprocess
 from pathlib import Path
 
 import eigenpy
+import gtsam
 import numpy as np
 import pytest
 import quaternion  # numpy-quaternion
+import spatialmath as sm
+import spatialmath.base as smb
 import transforms3d as t3d
 from pytransform3d import rotations as pr
 from pytransform3d import transformations as ptr
-from scipy.linalg import expm
+from scipy.linalg import expm, logm
 from scipy.spatial.transform import Rotation
 
 import rigidmotion as rm
@@ -458,3 +464,258 @@ emit(translation=sophuspy.SE3.exp(np.array([1.0, 2.0, 3.0, 0.0, 0.0, 0.0])).matr
     np.testing.assert_allclose(
         out["exp"], ptr.transform_from_exponential_coordinates(np.r_[xi[3:], xi[:3]]), atol=1e-13)
     assert not np.allclose(out["exp"], ptr.transform_from_exponential_coordinates(xi))
+
+
+
+# -- Lie groups: tangent order, Jacobian side, adjoint -----------------------------------------
+# The book's conventions, from their definitions: twist xi = [rho, phi] (translation first),
+# exp((x + d)^) ~ exp((J_l d)^) exp(x^) and exp((x + d)^) ~ exp(x^) exp((J_r d)^),
+# T exp(xi^) T^-1 = exp((Ad_T xi)^). A rotation-first library reads P xi; its Jacobians and its
+# adjoint are P J P and P Ad P (P swaps the two blocks of three).
+
+P_SWAP = np.block([[np.zeros((3, 3)), np.eye(3)], [np.eye(3), np.zeros((3, 3))]])
+TOL_FD = 1e-6           # central differences with h = 1e-6 are good to about 1e-9 here
+
+
+def _hat6(xi):
+    X = np.zeros((4, 4))
+    X[:3, :3], X[:3, 3] = _hat3(xi[3:]), xi[:3]
+    return X
+
+
+def _vee3(W):
+    return np.array([W[2, 1], W[0, 2], W[1, 0]])
+
+
+def _vee6(X):
+    return np.r_[X[:3, 3], _vee3(X[:3, :3])]
+
+
+_GROUPS = {
+    3: (lambda w: expm(_hat3(w)), lambda R: _vee3(np.real(logm(R)))),
+    6: (lambda xi: expm(_hat6(xi)), lambda T: _vee6(np.real(logm(T)))),
+}
+
+
+def _exp6(xi):
+    return _GROUPS[6][0](xi)
+
+
+def _jacobians(x, h=1e-6):
+    """Numerical (J_l, J_r) of the book at x: 3 numbers (SO(3)) or 6, [rho, phi] (SE(3))."""
+    exp, log = _GROUPS[len(x)]
+    E_inv = np.linalg.inv(exp(x))
+    J_l, J_r = np.zeros((2, len(x), len(x)))
+    for i, d in enumerate(h * np.eye(len(x))):
+        plus, minus = exp(x + d), exp(x - d)
+        J_l[:, i] = (log(plus @ E_inv) - log(minus @ E_inv)) / (2 * h)
+        J_r[:, i] = (log(E_inv @ plus) - log(E_inv @ minus)) / (2 * h)
+    return J_l, J_r
+
+
+def _adjoint(T):
+    """Ad_T of the book, [rho, phi]: column i is (T e_i^ T^-1)^vee."""
+    T_inv = np.linalg.inv(T)
+    return np.column_stack([_vee6(T @ _hat6(e) @ T_inv) for e in np.eye(6)])
+
+
+def _twists(n):
+    """Six numbers whose two blocks of three are both rotation vectors of angle in (0.3, 2.5)."""
+    b = RNG.standard_normal((n, 2, 3))
+    b *= RNG.uniform(0.3, 2.5, (n, 2, 1)) / np.linalg.norm(b, axis=-1, keepdims=True)
+    return b.reshape(n, 6)
+
+
+UNIT_X_TRANSLATION = np.eye(4)
+UNIT_X_TRANSLATION[0, 3] = 1.0
+
+
+def test_reference_jacobians_and_adjoint_satisfy_their_identities():
+    for xi in _twists(3):
+        T = _exp6(xi)
+        Ad = _adjoint(T)
+        R, t = T[:3, :3], T[:3, 3]
+        np.testing.assert_allclose(Ad, np.block([[R, _hat3(t) @ R], [np.zeros((3, 3)), R]]),
+                                   atol=1e-13)
+        for x, ad in [(xi, Ad), (xi[3:], R)]:
+            J_l, J_r = _jacobians(x)
+            np.testing.assert_allclose(J_l, ad @ J_r, atol=TOL_FD)
+            np.testing.assert_allclose(J_r, _jacobians(-x)[0], atol=TOL_FD)
+            assert not np.allclose(J_l, J_r, atol=1e-3)
+
+
+# pytransform3d: exponential coordinates [omega theta, v theta], rotation first; left Jacobians
+
+def test_pytransform3d_exponential_coordinates_are_rotation_first():
+    np.testing.assert_allclose(
+        ptr.transform_from_exponential_coordinates([0, 0, 0, 1.0, 0, 0]), UNIT_X_TRANSLATION,
+        atol=1e-15)
+    quarter = ptr.transform_from_exponential_coordinates([0, 0, np.pi / 2, 0, 0, 0])
+    np.testing.assert_allclose(quarter[:3, :3] @ X, Y, atol=1e-15)
+    for v in _twists(5):
+        T = ptr.transform_from_exponential_coordinates(v)
+        np.testing.assert_allclose(T, _exp6(P_SWAP @ v), atol=1e-12)
+        assert not np.allclose(T, _exp6(v), atol=1e-6)
+        np.testing.assert_allclose(ptr.exponential_coordinates_from_transform(T), v, atol=1e-10)
+
+
+def test_pytransform3d_jacobians_are_left():
+    for v in _twists(3):
+        J_l, J_r = _jacobians(P_SWAP @ v)
+        np.testing.assert_allclose(ptr.left_jacobian_SE3(v), P_SWAP @ J_l @ P_SWAP, atol=TOL_FD)
+        assert not np.allclose(ptr.left_jacobian_SE3(v), P_SWAP @ J_r @ P_SWAP, atol=1e-3)
+        np.testing.assert_allclose(ptr.left_jacobian_SE3_inv(v),
+                                   P_SWAP @ np.linalg.inv(J_l) @ P_SWAP, atol=TOL_FD)
+        j_l, j_r = _jacobians(v[:3])
+        np.testing.assert_allclose(pr.left_jacobian_SO3(v[:3]), j_l, atol=TOL_FD)
+        assert not np.allclose(pr.left_jacobian_SO3(v[:3]), j_r, atol=1e-3)
+        np.testing.assert_allclose(pr.left_jacobian_SO3_inv(v[:3]), np.linalg.inv(j_l),
+                                   atol=TOL_FD)
+
+
+def test_pytransform3d_adjoint_is_rotation_first():
+    for v in _twists(3):
+        T = _exp6(P_SWAP @ v)
+        A = ptr.adjoint_from_transform(T)
+        np.testing.assert_allclose(A, P_SWAP @ _adjoint(T) @ P_SWAP, atol=1e-13)
+        np.testing.assert_array_equal(A[:3, 3:], np.zeros((3, 3)))          # [[R, 0], [t^R, R]]
+        np.testing.assert_allclose(A[3:, :3], _hat3(T[:3, 3]) @ T[:3, :3], atol=1e-13)
+
+
+# GTSAM: Pose3 tangent [omega, v], rotation first; ExpmapDerivative right, LogmapDerivative its
+# inverse; retract and localCoordinates apply the update on the right
+
+def test_gtsam_pose3_expmap_is_rotation_first():
+    np.testing.assert_allclose(gtsam.Pose3.Expmap(np.array([0, 0, 0, 1.0, 0, 0])).matrix(),
+                               UNIT_X_TRANSLATION, atol=1e-15)
+    quarter = gtsam.Pose3.Expmap(np.array([0, 0, np.pi / 2, 0, 0, 0])).matrix()
+    np.testing.assert_allclose(quarter[:3, :3] @ X, Y, atol=1e-15)
+    np.testing.assert_allclose(quarter[:3, 3], 0.0, atol=1e-15)
+    for v in _twists(5):
+        T = gtsam.Pose3.Expmap(v)
+        np.testing.assert_allclose(T.matrix(), _exp6(P_SWAP @ v), atol=1e-12)
+        np.testing.assert_allclose(gtsam.Pose3.Logmap(T), v, atol=1e-10)
+        np.testing.assert_allclose(gtsam.Rot3.Expmap(v[:3]).matrix(), expm(_hat3(v[:3])),
+                                   atol=1e-13)
+
+
+def test_gtsam_derivatives_are_right_jacobians():
+    for v in _twists(3):
+        J_l, J_r = _jacobians(P_SWAP @ v)
+        D = gtsam.Pose3.ExpmapDerivative(v)
+        np.testing.assert_allclose(D, P_SWAP @ J_r @ P_SWAP, atol=TOL_FD)
+        assert not np.allclose(D, P_SWAP @ J_l @ P_SWAP, atol=1e-3)
+        np.testing.assert_allclose(gtsam.Pose3.LogmapDerivative(gtsam.Pose3.Expmap(v)),
+                                   P_SWAP @ np.linalg.inv(J_r) @ P_SWAP, atol=TOL_FD)
+        j_l, j_r = _jacobians(v[:3])
+        np.testing.assert_allclose(gtsam.Rot3.ExpmapDerivative(v[:3]), j_r, atol=TOL_FD)
+        assert not np.allclose(gtsam.Rot3.ExpmapDerivative(v[:3]), j_l, atol=1e-3)
+        np.testing.assert_allclose(gtsam.Rot3.LogmapDerivative(v[:3]), np.linalg.inv(j_r),
+                                   atol=TOL_FD)
+
+
+def test_gtsam_adjoint_is_rotation_first_and_retract_is_on_the_right():
+    for v in _twists(3):
+        T = gtsam.Pose3.Expmap(v)
+        M = T.matrix()
+        A = T.AdjointMap()
+        np.testing.assert_allclose(A, P_SWAP @ _adjoint(M) @ P_SWAP, atol=1e-13)
+        np.testing.assert_allclose(A[:3, 3:], 0.0, atol=1e-15)
+        d = 1e-2 * RNG.standard_normal(6)
+        np.testing.assert_allclose(T.retract(d).matrix(), M @ gtsam.Pose3.Expmap(d).matrix(),
+                                   atol=1e-14)
+        assert not np.allclose(T.retract(d).matrix(), gtsam.Pose3.Expmap(d).matrix() @ M)
+        np.testing.assert_allclose(T.localCoordinates(T.retract(d)), d, atol=1e-12)
+
+
+# spatialmath-python: twist [v, omega], translation first; exp2jac is the left Jacobian
+
+def test_spatialmath_twist_is_translation_first():
+    np.testing.assert_allclose(sm.SE3.Exp([1.0, 0, 0, 0, 0, 0]).A, UNIT_X_TRANSLATION,
+                               atol=1e-15)
+    tw = sm.Twist3([1.0, 2, 3, 4, 5, 6])
+    np.testing.assert_array_equal(tw.v, [1.0, 2, 3])
+    np.testing.assert_array_equal(tw.w, [4.0, 5, 6])
+    for v in _twists(5):
+        T = sm.SE3.Exp(v)
+        np.testing.assert_allclose(T.A, _exp6(v), atol=1e-12)
+        assert not np.allclose(T.A, _exp6(P_SWAP @ v), atol=1e-6)
+        np.testing.assert_allclose(T.log(twist=True), v, atol=1e-10)
+        np.testing.assert_allclose(T.log(), _hat6(v), atol=1e-10)
+
+
+def test_spatialmath_exp2jac_is_left_and_ad_translation_first():
+    for v in _twists(3):
+        j_l, j_r = _jacobians(v[3:])
+        np.testing.assert_allclose(smb.exp2jac(v[3:]), j_l, atol=TOL_FD)
+        assert not np.allclose(smb.exp2jac(v[3:]), j_r, atol=1e-3)
+        T = sm.SE3.Exp(v)
+        np.testing.assert_allclose(T.Ad(), _adjoint(T.A), atol=1e-13)
+        np.testing.assert_allclose(T.Ad()[3:, :3], 0.0, atol=1e-15)
+        np.testing.assert_allclose(T.jacob(), np.kron(np.eye(2), T.R), atol=1e-15)
+
+
+# Sophus: translation first (above); the binding has no adjoint and no Jacobian
+
+def test_sophus_se3_exp_log_match_the_reference_and_expose_no_jacobian():
+    v = _twists(4)
+    out = _sophus("""
+emit(exp=[sophuspy.SE3.exp(a).matrix() for a in inp["v"]],
+     log=[sophuspy.SE3.exp(a).log() for a in inp["v"]],
+     names=" ".join(n for n in dir(sophuspy.SE3) if not n.startswith("_")))
+""", v=v)
+    np.testing.assert_allclose(out["exp"], [_exp6(a) for a in v], atol=1e-12)
+    np.testing.assert_allclose(out["log"], v, atol=1e-10)
+    names = out["names"].split()
+    assert "exp" in names and "log" in names
+    assert not [n for n in names if "adj" in n.lower() or "jac" in n.lower()]
+
+
+# jaxlie (in .venv-jaxlie): tangent [translation, rotation]; jlog = J_r^-1; adjoint
+# translation first
+
+JAXLIE_PYTHON = Path(os.environ.get("RIGIDMOTION_JAXLIE_PYTHON")
+                     or Path(__file__).resolve().parent.parent / ".venv-jaxlie" / "bin" / "python")
+JAXLIE_PRELUDE = SOPHUS_PRELUDE.replace(
+    "import sophuspy", 'import jax\njax.config.update("jax_enable_x64", True)\nimport jaxlie')
+
+
+def _jaxlie(program, **inputs):
+    if not JAXLIE_PYTHON.is_file():
+        pytest.fail(f"no jaxlie interpreter at {JAXLIE_PYTHON}: run `make venv` to create "
+                    ".venv-jaxlie (requirements-jaxlie.txt), or set RIGIDMOTION_JAXLIE_PYTHON "
+                    "to such an interpreter", pytrace=False)
+    child = subprocess.run(
+        [str(JAXLIE_PYTHON), "-c", JAXLIE_PRELUDE + program], capture_output=True, text=True,
+        timeout=300,
+        input=json.dumps({k: np.asarray(v, dtype=float).tolist() for k, v in inputs.items()}))
+    assert child.returncode == 0, (f"the jaxlie program failed (exit status "
+                                   f"{child.returncode}):\n{child.stderr}")
+    out = json.loads(child.stdout.strip().splitlines()[-1])
+    return {k: v if isinstance(v, str) else np.array(v, dtype=float) for k, v in out.items()}
+
+
+def test_jaxlie_tangent_is_translation_first_jlog_inverse_right_adjoint_translation_first():
+    v = _twists(3)
+    out = _jaxlie("""
+from importlib.metadata import version
+T = [jaxlie.SE3.exp(a) for a in inp["v"]]
+emit(version=version("jaxlie"), dtype=str(T[0].parameters().dtype),
+     unit=jaxlie.SE3.exp(np.array([1.0, 0, 0, 0, 0, 0])).as_matrix(),
+     exp=[t.as_matrix() for t in T], log=[t.log() for t in T],
+     jlog=[t.jlog() for t in T], adjoint=[t.adjoint() for t in T],
+     so3_jlog=[jaxlie.SO3.exp(a[3:]).jlog() for a in inp["v"]])
+""", v=v)
+    assert out["version"] == "1.5.0" and out["dtype"] == "float64"
+    np.testing.assert_allclose(out["unit"], UNIT_X_TRANSLATION, atol=1e-15)
+    np.testing.assert_allclose(out["exp"], [_exp6(a) for a in v], atol=1e-12)
+    np.testing.assert_allclose(out["log"], v, atol=1e-10)
+    for a, jlog, so3_jlog, ad in zip(v, out["jlog"], out["so3_jlog"], out["adjoint"],
+                                     strict=True):
+        J_l, J_r = _jacobians(a)
+        np.testing.assert_allclose(jlog, np.linalg.inv(J_r), atol=TOL_FD)
+        assert not np.allclose(jlog, np.linalg.inv(J_l), atol=1e-3)
+        assert not np.allclose(jlog, J_r, atol=1e-3)
+        np.testing.assert_allclose(so3_jlog, np.linalg.inv(_jacobians(a[3:])[1]), atol=TOL_FD)
+        np.testing.assert_allclose(ad, _adjoint(_exp6(a)), atol=1e-13)
+        np.testing.assert_allclose(ad[3:, :3], 0.0, atol=1e-15)
