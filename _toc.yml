@@ -24,6 +24,11 @@ parts:
     numbered: true
     chapters:
       - file: book/transforms
+  - caption: Beyond the notes
+    numbered: true
+    chapters:
+      - file: book/lie_so3
+      - file: book/absolute_orientation
   - caption: Proofs and practice
     numbered: true
     chapters:

@@ -898,4 +898,70 @@ ledger:
   note: Half-angle products seen along the axis.
 # The book's own results, beyond the notes: item is the label of the displayed equation;
 # marker is the first line, '# book: (<label>, ...)', of the code cell(s) that check it.
-book: []
+book:
+- item: ao-cost
+  status: derived
+  chapter: absolute_orientation
+  marker: '# book: (ao-cost, ao-translation)'
+  references: [horn1987, umeyama1991]
+  note: "The weighted least-squares cost of absolute orientation, expanded symbolically for three pairs."
+- item: ao-translation
+  status: derived
+  chapter: absolute_orientation
+  marker: '# book: (ao-cost, ao-translation)'
+  references: [horn1987, umeyama1991]
+  note: "The optimal translation b_bar - s R a_bar from the gradient in t; the Hessian is 2 W E_3."
+- item: ao-centred
+  status: derived
+  chapter: absolute_orientation
+  marker: '# book: (ao-centred, ao-cross-covariance)'
+  references: [horn1987, umeyama1991]
+  note: "The centred cost sigma_b - 2 s tr(R M) + s^2 sigma_a for an orthogonal R."
+- item: ao-cross-covariance
+  status: derived
+  chapter: absolute_orientation
+  marker: '# book: (ao-centred, ao-cross-covariance)'
+  references: [horn1987]
+  note: "The cross-covariance matrix M and sum w b'^T R a' = tr(R M)."
+- item: ao-dot-split
+  status: derived
+  chapter: absolute_orientation
+  marker: '# book: (ao-dot-split)'
+  references: [horn1987]
+  note: "b . (q a q*) = q^T R(a)^T L(b) q with the product matrices of notes (2.59)-(2.60), for every q."
+- item: ao-horn-blocks
+  status: derived
+  chapter: absolute_orientation
+  marker: '# book: (ao-horn-blocks)'
+  references: [horn1987]
+  note: "Horn's symmetric traceless 4x4 matrix N(M), derived from the product matrices and checked against the paper."
+- item: ao-rayleigh
+  status: derived
+  chapter: absolute_orientation
+  marker: '# book: (ao-rayleigh)'
+  references: [horn1987]
+  note: "tr(R(q) M) is the Rayleigh quotient of N(M): the best rotation is the top eigenvector."
+- item: ao-scale
+  status: derived
+  chapter: absolute_orientation
+  marker: '# book: (ao-scale)'
+  references: [horn1987, umeyama1991]
+  note: "The scale lambda_1 / sigma_a and the minimised costs with and without scale."
+- item: ao-svd
+  status: derived
+  chapter: absolute_orientation
+  marker: '# book: (ao-svd)'
+  references: [kabsch1976, umeyama1991]
+  note: "The SVD form with the reflection correction; N of a diagonal M gives lambda_1 = d1 + d2 + det(U V^T) d3."
+- item: ao-collinear-eigen
+  status: derived
+  chapter: absolute_orientation
+  marker: '# book: (ao-collinear-eigen)'
+  references: [horn1987]
+  note: "Collinear points: N(u m^T) has double eigenvalues; a turn about the line leaves the cost unchanged."
+- item: ao-gap-threshold
+  status: derived
+  chapter: absolute_orientation
+  marker: '# book: (ao-gap-threshold)'
+  references: [horn1987]
+  note: "The refusal threshold 2^-26 on the relative eigenvalue gap, measured on degenerate and general data."

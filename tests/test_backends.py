@@ -67,6 +67,11 @@ def _inputs(name, rng, n):
     v = rng.normal(size=(n, 3))
     angle = rng.uniform(-4.0, 4.0, size=n)
     table = {
+        # b: a turned and disturbed; unrelated or nearly collinear clouds would turn the
+        # rounding differences of N (1 ulp) into differences of R above TOL
+        "absolute_orientation": ((pts := rng.normal(size=(n, 8, 3)),
+                                  pts @ np.swapaxes(R, -1, -2) + 0.01 * rng.normal(size=(n, 8, 3)),
+                                  rng.uniform(0.5, 2.0, size=(n, 8))), {"with_scale": True}),
         "axis_angle_from_dcm": ((R,), {}),
         "axis_angle_from_quat": ((q,), {}),
         "dcm_constraints": ((rng.normal(size=(n, 3, 3)),), {}),

@@ -117,6 +117,10 @@ SEQ = st.sampled_from(sorted(EULER_SEQUENCES))
 
 #: Each public function's arguments (a strategy of (args, kwargs)).
 CASES = {
+    "absolute_orientation": st.tuples(st.tuples(vec(3), vec(3), vec(3), vec(3)),
+                                      st.tuples(vec(3), vec(3), vec(3), vec(3)),
+                                      st.booleans()).map(
+        lambda t: ((np.stack(t[0]), np.stack(t[1])), {"with_scale": t[2]})),
     "axis_angle_from_dcm": st.tuples(MATRIX).map(lambda a: (a, {})),
     "axis_angle_from_quat": st.tuples(vec(4)).map(lambda a: (a, {})),
     "dcm_constraints": st.tuples(MATRIX).map(lambda a: (a, {})),

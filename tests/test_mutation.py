@@ -126,6 +126,7 @@ BATTERIES = {
     "euler_parameters": ("rigidmotion.euler_parameters", _battery_from("test_euler_parameters")),
     "transforms": ("rigidmotion.transforms", _battery_from("test_transforms")),
     "planar_slam": ("rigidmotion.planar_slam", _battery_from("test_planar_slam")),
+    "registration": ("rigidmotion.registration", _battery_from("test_registration")),
 }
 
 def _assigned_name(target) -> str | None:

@@ -56,6 +56,7 @@ from rigidmotion.quaternion_rotation import (
     quat_from_axis_angle,
     quat_rotate,
 )
+from rigidmotion.registration import absolute_orientation
 from rigidmotion.so3 import (
     so3_left_jacobian,
     so3_left_jacobian_inv,
@@ -68,6 +69,7 @@ from rigidmotion.vectors import skew, vee
 __version__ = "0.1.0"
 
 __all__ = [
+    "absolute_orientation",
     "axis_angle_from_dcm",
     "axis_angle_from_quat",
     "dcm_constraints",
