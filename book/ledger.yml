@@ -965,3 +965,105 @@ book:
   marker: '# book: (ao-gap-threshold)'
   references: [horn1987]
   note: "The refusal threshold 2^-26 on the relative eigenvalue gap, measured on degenerate and general data."
+- item: so3-hat
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-hat)'
+  references: [barfoot2017, sola2018]
+  note: "The hat map of so(3) is the cross-product matrix; its commutator is the cross product."
+- item: so3-cube
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-cube)'
+  references: [barfoot2017]
+  note: "(phi^)^3 = -theta^2 phi^ and the resulting rule for every power, checked for n = 1..10."
+- item: so3-exp-series
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-exp-series, so3-exp)'
+  references: [barfoot2017, sola2018]
+  note: "The matrix exponential's series split into two scalar series by the power rule."
+- item: so3-exp
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-exp-series, so3-exp)'
+  references: [barfoot2017, sola2018]
+  note: "The two series summed by sympy: the exponential map is the Rodrigues form of rotation_matrix_from_rotvec."
+- item: so3-log
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-log)'
+  references: [barfoot2017, sola2018]
+  note: "rotvec_from_rotation_matrix is the logarithm on angles in [0, pi]: exp(log R) = R checked at the hard angles."
+- item: so3-jl-def
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-jl-def)'
+  references: [barfoot2017, sola2018]
+  note: "The defining first-order properties of the left and right Jacobians, checked by central differences."
+- item: so3-jl
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-jl)'
+  references: [barfoot2017]
+  note: "J_l as the integral of exp(s phi^) and as sum (phi^)^n/(n+1)!, coefficients (1 - cos)/theta^2 and (theta - sin)/theta^3."
+- item: so3-jr
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-jr)'
+  references: [barfoot2017, sola2018]
+  note: "J_r(phi) = J_l(-phi) = J_l^T and J_l = exp(phi^) J_r."
+- item: so3-jl-inv
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-jl-inv, so3-jr-inv)'
+  references: [barfoot2017]
+  note: "The inverse of J_l solved for in the span of E_3, phi^, (phi^)^2: -1/2 and (1 - (theta/2) cot(theta/2))/theta^2."
+- item: so3-jr-inv
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-jl-inv, so3-jr-inv)'
+  references: [barfoot2017]
+  note: "The inverse of the right Jacobian, the transpose of the left one's inverse."
+- item: so3-jl-axis
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-jl-axis)'
+  references: [barfoot2017]
+  note: "J_l and its inverse in the unit axis, the careful path beyond the kernels' guard."
+- item: so3-adjoint
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-adjoint)'
+  references: [barfoot2017, sola2018]
+  note: "(R a)^ = R a^ R^T for R of a unit quaternion, so Ad_R = R; R exp(phi^) R^T = exp((R phi)^)."
+- item: so3-dpoint
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-dpoint)'
+  references: [barfoot2017, sola2018]
+  note: "The derivative of a rotated point under a left (-(R p)^) and a right (-R p^) perturbation."
+- item: so3-bch
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-bch)'
+  references: [barfoot2017, sola2018]
+  note: "First-order BCH with the inverse Jacobians; its error shown to be of second order (slope 2.0)."
+- item: so3-coef-a
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-coef-a, so3-coef-c)'
+  references: [barfoot2017]
+  note: "The half-angle form of the coefficient a, and its series below a switch derived from the error models."
+- item: so3-coef-c
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-coef-a, so3-coef-c)'
+  references: [barfoot2017]
+  note: "The coefficients b and c, their series and switch points derived from the error models."
+- item: so3-guard
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-guard)'
+  references: [barfoot2017]
+  note: "The kernels' guard phi.phi <= SQUARES_MAX; their steps substituted back are the derived matrices."

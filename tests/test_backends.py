@@ -102,6 +102,10 @@ def _inputs(name, rng, n):
         "rotation_matrix_from_quat": ((q,), {}),
         "rotation_matrix_from_rotvec": ((v * 2.0,), {}),
         "skew": ((v,), {}),
+        "so3_left_jacobian": ((v * 2.0,), {}),
+        "so3_left_jacobian_inv": ((v * 2.0,), {}),
+        "so3_right_jacobian": ((v * 2.0,), {}),
+        "so3_right_jacobian_inv": ((v * 2.0,), {}),
         "transform": ((R, v), {}),
         "transform_inv": ((rm.transform(R, v),), {}),
         "transform_point": ((rm.transform(R, v), rng.normal(size=(n, 3))), {}),
@@ -119,6 +123,8 @@ def _edge_inputs(name):
                             [1e200, 1e200, 0, 0]]])
     axes = np.concatenate([np.eye(3), np.zeros((1, 3)), [[1e-200, 0, 0], [1e200, 1e200, 0]]])
     angles = np.array([np.pi, -np.pi, 0.0, 0.0, 1.0, 2.0])
+    so3_phi = np.concatenate([axes * angles[:, None], [[1e-8, 0, 0], [0, 1e-12, 0],
+                                                       [0, 0, np.pi - 1e-8], [3e200, -4e200, 0]]])
     table = {
         "axis_angle_from_dcm": (R,),
         "axis_angle_from_quat": (q,),
@@ -134,6 +140,10 @@ def _edge_inputs(name):
         "rotation_matrix_from_quat": (q,),
         "quat_rotate": (q, np.ones((q.shape[0], 3))),
         "euler_from_dcm": (R[:n], "zyx"),
+        "so3_left_jacobian": (so3_phi,),
+        "so3_left_jacobian_inv": (so3_phi,),
+        "so3_right_jacobian": (so3_phi,),
+        "so3_right_jacobian_inv": (so3_phi,),
     }
     return table.get(name)
 
@@ -263,6 +273,10 @@ OUT_FUNCS = {
     "rotation_matrix_from_rotvec": (lambda rng, n: (rng.normal(size=(n, 3)),), (3, 3)),
     "quat_from_rotation_matrix": (lambda rng, n: (_rotations(rng, n),), (4,)),
     "rotvec_from_rotation_matrix": (lambda rng, n: (_rotations(rng, n),), (3,)),
+    "so3_left_jacobian": (lambda rng, n: (rng.normal(size=(n, 3)),), (3, 3)),
+    "so3_left_jacobian_inv": (lambda rng, n: (rng.normal(size=(n, 3)),), (3, 3)),
+    "so3_right_jacobian": (lambda rng, n: (rng.normal(size=(n, 3)),), (3, 3)),
+    "so3_right_jacobian_inv": (lambda rng, n: (rng.normal(size=(n, 3)),), (3, 3)),
 }
 
 

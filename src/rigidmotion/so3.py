@@ -17,10 +17,14 @@ import numpy as np
 from rigidmotion import _runner
 from rigidmotion._generated import so3 as _gen
 from rigidmotion._validate import as_array, own_errstate
-from rigidmotion.numerics import norm_rows
+from rigidmotion.numerics import SQUARES_MAX, norm_rows
 
 __all__ = ["so3_left_jacobian", "so3_left_jacobian_inv", "so3_right_jacobian",
            "so3_right_jacobian_inv"]
+
+#: Angles that the careful path gives to the kernel: 1e2 below the square root of its
+#: guard's bound, so that the kernel's own theta^2 cannot exceed it.
+_KERNEL_ANGLE_MAX = 1e-2 * float(np.sqrt(SQUARES_MAX))
 
 _OVERFLOW = ("argument 'phi' has {count} item(s) whose inverse Jacobian overflows "
              "(an angle too large, or too close to a non-zero multiple of 2 pi)")
@@ -77,7 +81,20 @@ def _jacobian(func, kernel, phi, out, side, inverse):
     out = _runner.check_out(out, phi.shape[:-1] + (3, 3), func)
 
     def careful(phi, out):
-        return _axis_form(phi, out, side, inverse)
+        # the items within the guard by the kernel (a margin of 1e2 below its bound), the
+        # others by the axis form
+        small = norm_rows(phi) <= _KERNEL_ANGLE_MAX
+        problems = None
+        if (~small).any():
+            part = np.empty((int(np.count_nonzero(~small)), 3, 3))
+            problems = _axis_form(phi[~small], part, side, inverse)
+            out[~small] = part
+        if small.any():
+            part = np.empty((int(np.count_nonzero(small)), 3, 3))
+            if _runner.attempt(kernel, phi[small], part):
+                raise AssertionError(f"{func}: the kernel refused items within its guard")
+            out[small] = part
+        return problems
 
     # One pass: the norm, the guard |phi|^2 <= SQUARES_MAX and the closed form (or its
     # series below the switch) in one kernel. A refused batch is validated strictly (NaN
@@ -98,7 +115,8 @@ def so3_left_jacobian(phi, *, out=None):
         \qquad \theta = \lVert \phi \rVert
 
     Convention: active rotations :math:`R = \exp(\phi^\wedge)`
-    (``rotation_matrix_from_rotvec``), :math:`\phi^\wedge` the cross-product matrix, and the
+    (``rotation_matrix_from_rotvec``, the Rodrigues formula of notes eq. (2.31)–(2.33)),
+    :math:`\phi^\wedge` the cross-product matrix, and the
     left perturbation :math:`\exp((\phi + \delta)^\wedge) \approx
     \exp((J_l(\phi)\,\delta)^\wedge) \exp(\phi^\wedge)` to first order in :math:`\delta`.
     Below a switch point derived in the chapter each coefficient is its Taylor series, so
@@ -158,7 +176,8 @@ def so3_right_jacobian(phi, *, out=None):
         = E_3 - \frac{1 - \cos\theta}{\theta^2}\, \phi^\wedge
         + \frac{\theta - \sin\theta}{\theta^3}\, (\phi^\wedge)^2
 
-    Convention: active rotations :math:`R = \exp(\phi^\wedge)` and the right perturbation
+    Convention: active rotations :math:`R = \exp(\phi^\wedge)` (the Rodrigues formula of
+    notes eq. (2.31)–(2.33)) and the right perturbation
     :math:`\exp((\phi + \delta)^\wedge) \approx \exp(\phi^\wedge)
     \exp((J_r(\phi)\,\delta)^\wedge)` to first order in :math:`\delta`. Series below the
     derived switch points, as for :func:`so3_left_jacobian`.
@@ -208,7 +227,8 @@ def so3_left_jacobian_inv(phi, *, out=None):
         + \frac{1}{\theta^2}\Bigl(1 - \frac{\theta}{2}\cot\frac{\theta}{2}\Bigr)
           (\phi^\wedge)^2 , \qquad \theta = \lVert \phi \rVert
 
-    Convention as for :func:`so3_left_jacobian`; it is the matrix of the first-order
+    Convention as for :func:`so3_left_jacobian` (the exponential map is the Rodrigues
+    formula of notes eq. (2.31)–(2.33)); it is the matrix of the first-order
     Baker-Campbell-Hausdorff formula :math:`\log(\exp(\delta^\wedge)\exp(\phi^\wedge))
     \approx \phi + J_l^{-1}(\phi)\,\delta`. The coefficient of :math:`(\phi^\wedge)^2` has a
     pole at every non-zero multiple of :math:`2\pi`, where :math:`J_l` is singular: the
@@ -265,7 +285,8 @@ def so3_right_jacobian_inv(phi, *, out=None):
         + \frac{1}{\theta^2}\Bigl(1 - \frac{\theta}{2}\cot\frac{\theta}{2}\Bigr)
           (\phi^\wedge)^2
 
-    Convention as for :func:`so3_right_jacobian`; the first-order Baker-Campbell-Hausdorff
+    Convention as for :func:`so3_right_jacobian` (the exponential map is the Rodrigues
+    formula of notes eq. (2.31)–(2.33)); the first-order Baker-Campbell-Hausdorff
     formula on the right, :math:`\log(\exp(\phi^\wedge)\exp(\delta^\wedge)) \approx \phi +
     J_r^{-1}(\phi)\,\delta`. Poles at non-zero multiples of :math:`2\pi` as for
     :func:`so3_left_jacobian_inv`.
