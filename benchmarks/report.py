@@ -21,14 +21,18 @@ import math
 import pathlib
 
 from rmbench import targets as tg
+from rmbench.cases import MOTION_TASKS, ROTATION_TASKS, TASKS
 from rmbench.fmt import fmt_bytes, fmt_n, fmt_time  # the one formatting, shared with run.py
 
 LIBRARY_ORDER = ("rigidmotion", "scipy", "numpy-quaternion", "quaternionic", "pytransform3d",
-                 "transforms3d")
+                 "transforms3d", "sophuspy", "spatialmath")
 COLORS = {"rigidmotion": "tab:red", "scipy": "tab:blue", "numpy-quaternion": "tab:green",
           "quaternionic": "tab:purple", "pytransform3d": "tab:orange",
-          "transforms3d": "tab:brown", "floor": "black"}
+          "transforms3d": "tab:brown", "sophuspy": "tab:olive", "spatialmath": "tab:cyan",
+          "floor": "black"}
 SHORT = {"default": "default"}
+#: Task names as the target listings write them (ten characters at most).
+TASK_SHORT = {"absolute_orientation": "abs_orient"}
 
 
 def find_results(start: pathlib.Path | None = None) -> pathlib.Path:
@@ -78,6 +82,7 @@ def evaluate(results: dict) -> list[dict]:
     summary = tg.summarise(results["tasks"], sizes(results))
     out = tg.speed_targets(summary, sizes(results), path)
     out.append(tg.accuracy_target(results["accuracy"], path))
+    out.extend(tg.motion_accuracy_targets(results["accuracy"], path))
     out.append(tg.import_target(results["imports"], path))
     if results.get("first_call"):
         out.extend(tg.first_call_targets(results["first_call"], path))
@@ -105,8 +110,7 @@ def _value(t: dict) -> str:
     v = t["value"]
     if v is None:
         return "-"
-    if isinstance(v, int) or t["task"] in ("import", "first call") or t["target"].startswith(
-            "accuracy"):
+    if isinstance(v, int) or t["task"] in ("import", "first call") or "accuracy" in t["target"]:
         return f"{v:.3g}" if not isinstance(v, int) else str(v)
     return f"{v:.2f}"
 
@@ -116,7 +120,8 @@ def target_rows(targets: list[dict]) -> list[str]:
     out = []
     for t in targets:
         where = f"N={fmt_n(t['n'])}" if t["n"] is not None else ""
-        out.append(f"{t['task']:<10s} {where:<7s} {t['target']:<44s} {_value(t):>8s} "
+        task = TASK_SHORT.get(t["task"], t["task"])
+        out.append(f"{task:<10s} {where:<7s} {t['target']:<44s} {_value(t):>8s} "
                    f"{verdict(t)}")
     return out
 
@@ -129,6 +134,11 @@ def missed_lines(targets: list[dict], name: str) -> list[str]:
         where = f" at N = {fmt_n(t['n'])}" if t["n"] is not None else ""
         word = "not measured" if t["met"] is None else "missed"
         value = "" if t["value"] is None else f" (value {_value(t)})"
+        if t["target"].endswith(tg.NOT_IN_FILE):  # the task is not in the file
+            what = t["target"].removesuffix(tg.NOT_IN_FILE).rstrip(", ")
+            what = f": {what}" if what else ""
+            out.append(f"{word}: {name}, {t['task']}{what} (not in this file)")
+            continue
         out.append(f"{word}: {name}, {t['task']}{where}: {t['target']}{value}")
     return out or [f"{name}: every target met"]
 
@@ -154,6 +164,31 @@ def threads_lines(one: dict | None, allc: dict | None) -> list[str]:
 
 def results_tasks(results: dict) -> list[str]:
     return list(results["tasks"])
+
+
+def task_sizes(results: dict, name: str) -> list[int]:
+    """The N at which a file timed a task (absolute orientation: up to 1e5)."""
+    floor = results["tasks"][name]["floor"]["times"]
+    return [n for n in sizes(results) if str(n) in floor]
+
+
+def tasks_in(results: dict, group: tuple[str, ...] = TASKS) -> list[str]:
+    """The tasks of ``group`` that a file measured, in the group's order."""
+    return [t for t in group if t in results["tasks"]]
+
+
+def missing_task_lines(results: dict, group: tuple[str, ...] = MOTION_TASKS) -> list[str]:
+    """One line per task of ``group`` that a file lacks: not measured in this file (a file
+    recorded before the task existed, a run of other tasks, or a rigidmotion without it)."""
+    name = RESULTS_FILES[path_of(results)]
+    notes = results["libraries"].get("rigidmotion", {}).get("tasks_not_measured", {})
+    out = []
+    for task in group:
+        if task not in results["tasks"]:
+            why = notes.get(task, "")
+            why = f" ({why.removeprefix('not measured: ')})" if why else ""
+            out.append(f"{task}: {tg.NOT_IN_FILE} ({name}){why}")
+    return out
 
 
 def run_lines(results: dict) -> list[str]:
@@ -244,7 +279,9 @@ def library_lines(results: dict) -> list[str]:
         if entry is None:
             continue
         version = entry["version"] if entry["installed"] else "not installed"
-        out.append(f"{entry['label']:<24s} {version}")
+        if entry["installed"] and "interpreter" in entry:
+            version += f" ({entry['interpreter']})"
+        out.append(f"{entry['label']:<26s} {version}")
     if "assume_valid_keyword" in results["libraries"].get("scipy", {}):
         out.append("scipy Rotation.from_matrix has the keyword assume_valid: "
                    f"{results['libraries']['scipy']['assume_valid_keyword']}")
@@ -255,7 +292,7 @@ def time_table(results: dict, name: str) -> str:
     """Median time of one call per library path and N; in brackets the time over
     rigidmotion's ('~': extrapolated from a smaller N)."""
     task = results["tasks"][name]
-    ns = sizes(results)
+    ns = task_sizes(results, name)
     rm = {n: fastest(task, "rigidmotion", n)["times"][str(n)] for n in ns}
     head = f"{task['title']} ({task['bytes_per_item']} bytes per item)"
     lines = [head, f"{'N':<44s}" + "".join(f"{fmt_n(n):>17s}" for n in ns)]
@@ -321,7 +358,7 @@ def accuracy_table(results: dict, name: str) -> str:
                 remarks.append(f"{part}: {r['nonfinite_items']} non-finite items")
             if r["warnings"]:
                 remarks.append(f"{part}: warns '{r['warnings'][0][:50]}'")
-        if name == "m2rv":
+        if name in ("m2rv", "se3_log"):
             if not (a["random"].get("minimal", True) and a["hard"].get("minimal", True)):
                 eq = max((a[p].get("max_error_equivalent") or math.inf)
                          for p in ("random", "hard"))
@@ -339,32 +376,43 @@ def verdict_lines(results: dict) -> list[str]:
     out = []
     for name, task in results["tasks"].items():
         parts = []
-        for n in sizes(results):
+        for n in task_sizes(results, name):
             e = results["summary"][name][str(n)]
             s = e["peers"].get("scipy", {}).get("speedup_vs_default")
             best = e.get("fastest_peer")
-            cell = f"N={fmt_n(n)}: "
+            said = []
             if s is not None:
-                cell += f"{s:.2f}x scipy default"
+                said.append(f"{s:.2f}x scipy default")
             if best:
-                cell += f", {best['speedup']:.2f}x fastest peer ({best['library']})"
-            parts.append(cell)
+                said.append(f"{best['speedup']:.2f}x fastest peer ({best['library']})")
+            parts.append(f"N={fmt_n(n)}: " + (", ".join(said) or "no peer"))
         out.append(f"{task['title']}:")
         out.extend("    " + p for p in parts)
     return out
 
 
-def plot_times(results: dict, ratio_to_floor: bool = False):
+def plot_times(results: dict, ratio_to_floor: bool = False,
+               group: tuple[str, ...] = ROTATION_TASKS):
     """Time (or time / floor) against N, log-log, one panel per task, one line per library.
 
     Solid: the fastest public path of each library; dashed: its default path where that is
-    slower; open markers: extrapolated from a smaller N.
+    slower; open markers: extrapolated from a smaller N. ``group``: the tasks drawn, three
+    panels a row (default: the six rotation tasks; ``MOTION_TASKS`` for the three of rigid
+    motions); ``None`` if the file has none of them.
     """
     import matplotlib.pyplot as plt
 
-    ns = sizes(results)
-    fig, axes = plt.subplots(2, 3, figsize=(13.5, 8.0), sharex=True)
-    for ax, task in zip(axes.flat, results["tasks"].values(), strict=True):
+    names = tasks_in(results, group)
+    if not names:
+        return None
+    rows_of_panels = -(-len(names) // 3)
+    fig, axes = plt.subplots(rows_of_panels, 3, figsize=(13.5, 4.0 * rows_of_panels + 0.8),
+                             sharex=True, squeeze=False)
+    for ax in axes.flat[len(names):]:
+        ax.set_visible(False)
+    for ax, name in zip(axes.flat, names, strict=False):
+        task = results["tasks"][name]
+        ns = task_sizes(results, name)
         floor = [task["floor"]["times"][str(n)] for n in ns]
         for lib in LIBRARY_ORDER:
             rows = [r for r in task["variants"] if r["library"] == lib]
@@ -397,19 +445,25 @@ def plot_times(results: dict, ratio_to_floor: bool = False):
         ax.set_title(task["title"], fontsize=12)
         ax.grid(True, which="major", alpha=0.3)
         ax.tick_params(labelsize=11)
-    for ax in axes[-1]:
+    for ax in axes.flat[:len(names)]:
         ax.set_xlabel("N (items per call)", fontsize=11)
+        ax.xaxis.set_tick_params(labelbottom=True)
     for ax in axes[:, 0]:
         ax.set_ylabel("time / floor time" if ratio_to_floor else "time of one call (s)",
                       fontsize=11)
     from matplotlib.lines import Line2D
 
-    handles, labels = axes.flat[0].get_legend_handles_labels()
+    handles, labels = [], []
+    for ax in axes.flat[:len(names)]:  # every library of any panel, once
+        for h, lab in zip(*ax.get_legend_handles_labels(), strict=True):
+            if lab not in labels:
+                handles.append(h)
+                labels.append(lab)
     handles += [Line2D([], [], color="gray", ls="--", lw=1.0),
                 Line2D([], [], color="gray", ls="", marker="o", mfc="none")]
     labels += ["default path, where slower", "extrapolated (Python loop)"]
     fig.legend(handles, labels, loc="lower center", ncol=5, fontsize=11, frameon=False)
-    fig.tight_layout(rect=(0, 0.09, 1, 1))
+    fig.tight_layout(rect=(0, 0.09 * 2 / rows_of_panels if rows_of_panels > 1 else 0.2, 1, 1))
     return fig
 
 
@@ -418,7 +472,7 @@ def floor_lines(results: dict) -> list[str]:
     out = []
     for name, task in results["tasks"].items():
         cells = []
-        for n in sizes(results):
+        for n in task_sizes(results, name):
             if n < 10**5:
                 continue
             e = results["summary"][name][str(n)]

@@ -1,7 +1,7 @@
 #!/usr/bin/env python
 """Benchmark of rigidmotion against its peers: speed, accuracy and import cost.
 
-Six tasks, each on N random inputs (fixed seed), every library through its own public API:
+Nine tasks, each on N random inputs (fixed seed), every library through its own public API:
 
 =========  ======================================================================
 task       input -> output
@@ -12,6 +12,11 @@ mul        two batches of quaternions (N, 4), (N, 4) -> Hamilton products (N, 4)
 rv2m       rotation vectors r = axis * angle (N, 3) -> active rotation matrices (N, 3, 3)
 m2rv       active rotation matrices (N, 3, 3) -> rotation vectors (N, 3), |r| <= pi
 rotate     quaternions (N, 4) and vectors (N, 3), paired -> rotated vectors (N, 3)
+se3_exp    twists xi = [rho, phi] (N, 6), translation first -> rigid motions T (N, 4, 4)
+se3_log    rigid motions T (N, 4, 4) -> twists [rho, phi] (N, 6), |phi| <= pi
+absolute_  N problems of 10 matched points a, b (N, 10, 3) -> [R | t] (N, 3, 4), the
+orienta-   least-squares rigid motion of a onto b (N up to 1e5: 1e6 problems would be
+tion       480 MB of input)
 =========  ======================================================================
 
 Every library gets the same arrays and must return plain float arrays in the layout above
@@ -39,6 +44,7 @@ Usage::
     python benchmarks/run.py            # full run (~3-4 min on 2 cores), writes results.json
     python benchmarks/run.py --quick    # N up to 1e5, few repeats
     python benchmarks/run.py --smoke    # tiny N, one repeat: checks that everything runs
+    python benchmarks/run.py --quick --tasks se3_exp se3_log   # some tasks only
 
 This file is the command line: the settings of each mode, the order of the parts, and the
 results file. The parts are the modules of ``benchmarks/rmbench`` (listed in its
@@ -99,6 +105,9 @@ def main(argv=None):
                        help="tiny N, one repeat: only checks that everything runs")
     parser.add_argument("--output", type=pathlib.Path, default=HERE / "results.json",
                         help="where to write the results (default: benchmarks/results.json)")
+    parser.add_argument("--tasks", nargs="+", choices=list(TASKS), metavar="TASK",
+                        help="run these tasks only (default: all nine): "
+                             + ", ".join(TASKS))
     parser.add_argument("--first-call", action=argparse.BooleanOptionalAction, default=None,
                         help="measure the first-call costs (default: on the numpy path only)")
     args = parser.parse_args(argv)
@@ -116,6 +125,12 @@ def main(argv=None):
     assert info["rigidmotion"]["installed"], "rigidmotion is not importable"
     for key, entry in info.items():
         log(f"{key}: {entry['version'] if entry['installed'] else entry['note']}")
+    selected = list(args.tasks or TASKS)
+    for task, note in info["rigidmotion"].get("tasks_not_measured", {}).items():
+        if task in selected:
+            log(f"{task}: {note}")
+    variants = {t: rows for t, rows in variants.items() if t in selected}
+    log(f"tasks: {', '.join(variants)}")
 
     source = package_source()
     from rigidmotion import _backend
@@ -137,14 +152,16 @@ def main(argv=None):
     if rm_backend == "numba":
         with tempfile.TemporaryDirectory() as cache_dir:
             compile_times = run_compile(log, cache_dir)
-    overhead = run_overhead(rm_backend, log)
-    memory = run_memory(cfg["memory_n"], log, {t: v for t, (_, v) in TASKS.items()})
+    overhead = run_overhead(rm_backend, log, tasks=list(variants))
+    memory = run_memory(cfg["memory_n"], log, {t: v for t, (_, v) in TASKS.items()},
+                        tasks=list(variants))
     first_call = None
     if args.first_call or (args.first_call is None and path == "numpy"):
         first_call = run_first_calls(log, cfg["first_call_repeats"])
     summary = tg.summarise(timings, cfg["sizes"])
     targets = tg.speed_targets(summary, cfg["sizes"], path)
     targets.append(tg.accuracy_target(accuracy, path))
+    targets.extend(tg.motion_accuracy_targets(accuracy, path))
     targets.append(tg.import_target(imports, path))
     if first_call is not None:
         targets.extend(tg.first_call_targets(first_call, path))
@@ -162,6 +179,7 @@ def main(argv=None):
         "numba_threads": threads,
         "parallel_threshold": _backend.PARALLEL,
         "path": path,
+        "tasks_selected": selected,
         "load_average": {"start": load_start, "end": None},
         "package_source": dict(source, changed_during_run=package_source() != source),
         "tasks": timings,

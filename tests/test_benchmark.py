@@ -21,7 +21,8 @@ pytestmark = pytest.mark.slow   # left out of `make quick`
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 SCRIPT = ROOT / "benchmarks" / "run.py"
-TASKS = {"q2m", "m2q", "mul", "rv2m", "m2rv", "rotate"}
+TASKS = {"q2m", "m2q", "mul", "rv2m", "m2rv", "rotate"}  # the six rotation tasks
+MOTION = {"se3_exp", "se3_log", "absolute_orientation"}  # the three of rigid motions
 
 
 def _benchmark_modules():
@@ -38,6 +39,20 @@ def _targets_module():
     from rmbench import targets
 
     return targets
+
+
+def _cases_module():
+    _benchmark_modules()
+    from rmbench import cases
+
+    return cases
+
+
+def _report_module():
+    _benchmark_modules()
+    import report
+
+    return report
 
 
 @pytest.fixture(scope="module")
@@ -64,7 +79,12 @@ def test_every_mapping_was_verified_before_timing(smoke):
     checks = results["verification"]["checks"]
     assert results["verification"]["count"] == len(checks) > 0
     seen = {(c["task"], c["library"]) for c in checks}
-    assert seen == {(t, lib) for t in TASKS for lib in installed}
+    measured = set(results["tasks"])
+    assert TASKS <= measured <= TASKS | MOTION
+    # every task a library offers, among the tasks measured (rigidmotion: all of them)
+    assert seen == {(t, lib) for lib in installed for t in results["libraries"][lib]["tasks"]
+                    if t in measured}
+    assert {t for t, lib in seen if lib == "rigidmotion"} == measured
     tol = results["verification"]["tolerance"]
     assert all(c["max_diff_reference"] < tol and c["max_diff_rigidmotion"] < tol for c in checks)
     # every timed path was verified
@@ -76,7 +96,7 @@ def test_every_mapping_was_verified_before_timing(smoke):
 def test_accuracy_and_import_checks_ran(smoke):
     _, results = smoke
     ours = [a for a in results["accuracy"] if a["library"] == "rigidmotion"]
-    assert {a["task"] for a in ours} == TASKS
+    assert {a["task"] for a in ours} == set(results["tasks"])
     for a in ours:
         for part in ("random", "hard"):
             assert "exception" not in a[part], a
@@ -132,22 +152,29 @@ def _summary(speedup, floor_ratio, nq_speedup):
 def test_the_targets_flag_a_missed_target():
     tg = _targets_module()
     sizes = (1, 10**3, 10**5, 10**6)
+
+    def missed(targets):  # the rotation tasks (the summary has no task of rigid motions,
+        # which the targets list as not measured: test_a_file_without_the_motion_tasks...)
+        gone = tg.missed(targets)
+        assert {t["task"] for t in gone if t["target"] == tg.NOT_IN_FILE} == MOTION
+        return [t for t in gone if t["task"] not in MOTION]
+
     good = tg.speed_targets(_summary(1.5, 3.0, 1.5), sizes, "numpy")
-    assert not tg.missed(good)
+    assert not missed(good)
     slow = tg.speed_targets(_summary(0.9, 3.0, 1.5), sizes, "numpy")
-    gone = {(t["task"], t["n"], t["target"]) for t in tg.missed(slow)}
+    gone = {(t["task"], t["n"], t["target"]) for t in missed(slow)}
     assert ("q2m", 10**3, "faster than scipy's default API") in gone
     assert ("all", 10**6, "no slower than the fastest peer on 4 of 6") in gone
     product = tg.speed_targets(_summary(1.5, 3.0, 0.4), sizes, "numpy")
-    assert [t["target"] for t in tg.missed(product)] == [
+    assert [t["target"] for t in missed(product)] == [
         "within 2x of numpy-quaternion", "no slower than the fastest peer on 4 of 6"]
     # the compiled path: the rotation-vector tasks within 5x of the floor, the others' 2x is
     # information only
     compiled = tg.speed_targets(_summary(1.5, 6.0, 1.5), sizes, "one thread")
-    assert {(t["task"], t["target"]) for t in tg.missed(compiled)} == {
+    assert {(t["task"], t["target"]) for t in missed(compiled)} == {
         ("rv2m", "within 5x of the floor"), ("m2rv", "within 5x of the floor")}
     ahead = tg.speed_targets(_summary(0.99, 3.0, 1.5), sizes, "all cores")
-    assert {t["n"] for t in tg.missed(ahead) if t["target"] == "ahead of every peer"} == {
+    assert {t["n"] for t in missed(ahead) if t["target"] == "ahead of every peer"} == {
         10**5, 10**6}
 
 
@@ -175,7 +202,7 @@ def test_a_wrong_mapping_is_caught():
     peers, verify = _benchmark_modules()
     table = peers.BUILDERS["rigidmotion"]()
     ours = {task: [peers.Variant("rigidmotion", *rows[0][:3])] for task, rows in table.items()}
-    assert len(verify.verify(ours, np.random.default_rng(0), 8)) == len(TASKS)
+    assert len(verify.verify(ours, np.random.default_rng(0), 8)) == len(table)
     # a peer whose matrices are passive (transposed) where active ones are expected
     transposed = peers.Variant("peer", "default", "R.T",
                                lambda q: np.swapaxes(ours["q2m"][0].fn(q), -1, -2))
@@ -197,11 +224,14 @@ def test_stored_results_are_a_complete_full_run(name, backend, path):
     assert results["rigidmotion_backend"] == backend
     sizes = [str(n) for n in results["settings"]["sizes"]]
     assert sizes == ["1", "1000", "100000", "1000000"]
-    assert set(results["tasks"]) == TASKS
-    for task in results["tasks"].values():
-        assert set(task["floor"]["times"]) == set(sizes)
+    # the tasks of rigid motions are in the files recorded since they exist
+    assert TASKS <= set(results["tasks"]) <= TASKS | MOTION
+    cases = _cases_module()
+    for name, task in results["tasks"].items():
+        expected = {str(n) for n in cases.task_sizes(name, results["settings"]["sizes"])}
+        assert set(task["floor"]["times"]) == expected, name
         for row in task["variants"]:
-            assert set(row["times"]) == set(sizes), row["call"]
+            assert set(row["times"]) == expected, row["call"]
     for key in ("cpu_model", "logical_cpus", "memory_gib", "numpy", "environment"):
         assert key in results["machine"]
     assert results["verification"]["count"] > 0
@@ -212,3 +242,229 @@ def test_stored_results_are_a_complete_full_run(name, backend, path):
         assert results["path"] == path
         assert results["memory"]["n"] == 10**6
         assert (results["first_call"] is not None) == (path == "numpy")
+
+
+# -- the tasks of rigid motions: SE(3) exp and log, absolute orientation ----------------------
+
+
+def _motion_module():
+    _benchmark_modules()
+    from rmbench import motion
+
+    return motion
+
+
+def test_the_two_references_of_rigid_motions_agree():
+    """longdouble (random inputs) against mpmath (hard cases), on inputs of both kinds,
+    and each against a closed form evaluated independently (the motion of a pure
+    translation, a rotation by pi)."""
+    m = _motion_module()
+    rng = np.random.default_rng(3)
+    phi = rng.normal(size=(12, 3))
+    angles = np.array([0.0, 1e-12, 1e-8, 1e-3, 0.3, 0.49, 0.51, 1.0, 2.0, 3.0,
+                       np.pi - 1e-8, np.pi])
+    phi = phi / np.linalg.norm(phi, axis=-1, keepdims=True) * angles[:, None]
+    xi = np.concatenate([rng.normal(size=(12, 3)), phi], axis=-1)
+    T_ld, T_mp = m.se3_exp_ld(xi), m.se3_exp_mp(xi)
+    assert np.max(np.abs(T_ld - T_mp)) < 1e-18
+    # a pure translation moves by rho; a rotation by pi about z is diag(-1, -1, 1), and
+    # there V = I + (2 / pi^2) K + (1 / pi^2) K^2 with K^2 = pi^2 (z z^T - I), so
+    # rho = (1, 0, 0) moves by (2 / pi) z x rho = (0, 2 / pi, 0)
+    assert np.all(T_mp[0, :3, 3] == xi[0, :3].astype(m.LD))
+    pi_z = np.array([[1.0, 0.0, 0.0, 0.0, 0.0, np.pi]])
+    T = m.se3_exp_mp(pi_z)[0]
+    assert np.max(np.abs(T[:3, :3] - np.diag([-1, -1, 1]))) < 1e-15
+    assert abs(T[0, 3]) < 1e-15 and abs(T[1, 3] - 2 / np.pi) < 1e-15 and T[2, 3] == 0
+    # the log of the rounded matrices: both references, and the exp of the log is the input
+    T64 = T_ld.astype(np.float64)
+    ref_ld, alt_ld = m.se3_log_reference_ld(phi, T64[:, :3, 3])
+    ref_mp, alt_mp = m.se3_log_reference_mp(phi, T64[:, :3, 3])
+    assert np.max(np.abs(ref_ld - ref_mp)) < 1e-17
+    assert np.max(np.abs(alt_ld - alt_mp)) < 1e-17
+    assert np.max(np.abs(m.se3_exp_mp(ref_mp.astype(np.float64))[:, :3, 3]
+                         - T64[:, :3, 3])) < 1e-15
+    # only the rotation by pi has a second twist, of the opposite axis and the same motion
+    differs = np.any(alt_mp != ref_mp, axis=-1)
+    assert differs.tolist() == [False] * 11 + [True]
+    assert np.max(np.abs(m.se3_exp_mp(alt_mp[-1:].astype(np.float64))
+                         - m.se3_exp_mp(ref_mp[-1:].astype(np.float64)))) < 1e-15
+    # registration: polar factor (longdouble Newton) against the SVD (mpmath)
+    R = T64[:, :3, :3]
+    a, b = m.registration_problems(rng, R)
+    X_ld, X_mp = m.registration_ld(a, b), m.registration_mp(a, b)
+    assert np.max(np.abs(X_ld - X_mp)) < 1e-17
+    # without noise the registration returns the rotation and translation of the data
+    a, b = m.registration_problems(rng, R, noise=0.0)
+    exact = m.registration_mp(a, b)
+    assert np.max(np.abs(exact[:, :, :3] - R)) < 1e-14
+
+
+def _reference_outputs(task, case_inputs):
+    """Independent float64 implementations used as a stand-in for rigidmotion (the tests
+    of the adapters must not depend on the package under test)."""
+    m = _motion_module()
+    if task == "se3_exp":
+        return m.se3_exp_ld(case_inputs[0]).astype(np.float64)
+    if task == "absolute_orientation":
+        return m.registration_ld(*case_inputs).astype(np.float64)
+    raise KeyError(task)
+
+
+def _peer_tables():
+    peers, _ = _benchmark_modules()
+    tables = {}
+    for key in ("pytransform3d", "scipy", "sophuspy", "spatialmath"):
+        try:
+            table = peers.BUILDERS[key]()
+        except ImportError:
+            continue
+        tables[key] = table[0] if isinstance(table, tuple) else table
+    return tables
+
+
+@pytest.mark.parametrize("task", sorted(MOTION))
+def test_every_motion_adapter_agrees_with_the_reference(task):
+    """Each peer's (and rigidmotion's) adapter on random inputs, against the reference; the
+    peers' se3 adapters on the hard cases too (away from 1e-8 rad and pi, where a library's
+    own accuracy, not the mapping, decides)."""
+    peers, verify = _benchmark_modules()
+    cases = _cases_module()
+    from rmbench.accuracy import errors
+
+    case = cases.make_case(task, np.random.default_rng(4), 64, conditioned=True)
+    rows = [(key, row) for key, table in _peer_tables().items() for row in table.get(task, [])]
+    rm_rows = peers.BUILDERS["rigidmotion"]().get(task, [])
+    rows += [("rigidmotion", row) for row in rm_rows]
+    expected_peers = {"se3_exp": {"pytransform3d"}, "se3_log": {"pytransform3d"},
+                      "absolute_orientation": {"scipy"}}[task]
+    assert expected_peers <= {key for key, _ in rows}
+    for key, row in rows:
+        out = np.asarray(row[2](*case.inputs), dtype=np.float64)
+        assert out.shape == case.reference.shape, (key, row[0])
+        err = errors(task, out, case.reference, alternative=case.alternative)
+        assert float(np.max(err)) < 1e-12, (key, row[0], float(np.max(err)))
+
+
+def test_a_wrong_twist_order_or_direction_is_caught():
+    """verify() stops a run whose peer returns [phi, rho] for [rho, phi], or the registration
+    of b onto a for that of a onto b."""
+    peers, verify = _benchmark_modules()
+    good = {t: peers.Variant("rigidmotion", "default", "reference",
+                             lambda *x, t=t: _reference_outputs(t, x))
+            for t in ("se3_exp", "absolute_orientation")}
+    variants = {t: [v] for t, v in good.items()}
+    assert len(verify.verify(variants, np.random.default_rng(0), 8)) == 2
+
+    def swapped(xi):
+        return _reference_outputs("se3_exp", (np.concatenate([xi[:, 3:], xi[:, :3]], -1),))
+
+    def backwards(a, b):
+        return _reference_outputs("absolute_orientation", (b, a))
+
+    for task, fn in (("se3_exp", swapped), ("absolute_orientation", backwards)):
+        bad = {task: [good[task], peers.Variant("peer", "default", "wrong", fn)]}
+        with pytest.raises(AssertionError, match="disagrees"):
+            verify.verify(bad, np.random.default_rng(0), 8)
+
+
+def test_sophus_is_timed_in_its_own_interpreter():
+    peers, _ = _benchmark_modules()
+    if not peers.sophus_python().is_file():
+        pytest.skip("no sophuspy interpreter (.venv-sophus)")
+    table, extra = peers.BUILDERS["sophuspy"]()
+    assert extra["version"] and "numpy 1." in extra["interpreter"]
+    name, call, fn, loop, timer = table["se3_exp"][0]
+    xi = np.random.default_rng(5).normal(size=(3, 6))
+    median, number, samples = timer((xi,), 3, 0.0)
+    assert median > 0 and number >= 1 and len(samples) == 3
+    assert loop == "loop" and np.asarray(fn(xi)).shape == (3, 4, 4)
+
+
+def _motion_summary(ours_vs_peers):
+    """A made-up summary of the tasks of rigid motions: rigidmotion ``ours_vs_peers``
+    times faster than every peer's default and fastest path at every N."""
+    out = {}
+    for task in MOTION:
+        out[task] = {}
+        for n in (1, 10**3, 10**5, 10**6):
+            if task == "absolute_orientation" and n > 10**5:
+                continue
+            peer = {"speedup_vs_default": ours_vs_peers, "speedup_vs_fastest": ours_vs_peers}
+            out[task][str(n)] = {"rigidmotion_s": 1.0, "rigidmotion_over_floor": 3.0,
+                                 "peers": {"scipy" if task == "absolute_orientation"
+                                           else "pytransform3d": peer},
+                                 "fastest_peer": {"speedup": ours_vs_peers}}
+    return out
+
+
+def test_the_motion_targets_can_fail():
+    tg = _targets_module()
+    sizes = (1, 10**3, 10**5, 10**6)
+    for path in ("numpy", "one thread"):
+        fine = [t for task in MOTION
+                for t in tg.motion_speed_targets(_motion_summary(1.5), sizes, path, task)]
+        assert fine and not tg.missed(fine)
+        slow = [t for task in MOTION
+                for t in tg.motion_speed_targets(_motion_summary(0.9), sizes, path, task)]
+        gone = {(t["task"], t["n"]) for t in tg.missed(slow)}
+        if path == "numpy":
+            assert ("se3_exp", 10**6) in gone and ("absolute_orientation", 10**5) in gone
+            assert ("se3_log", 10**3) in gone
+        else:  # judged at the largest N: 1e6, absolute orientation 1e5
+            assert {n for task, n in gone if task != "absolute_orientation"} == {10**6}
+            assert ("absolute_orientation", 10**5) in gone
+        assert ("absolute_orientation", 1) in gone  # one problem against scipy
+    row = {"n": 100, "max_error": 1e-15}
+    accuracy = [{"task": t, "library": "rigidmotion", "random": row,
+                 "hard": dict(row, max_error=5e-15 if t == "se3_log" else 1e-15)}
+                for t in MOTION]
+    gone = tg.missed(tg.motion_accuracy_targets(accuracy, "numpy"))
+    assert [(t["task"], t["target"]) for t in gone] == [
+        ("se3_log", "hard cases: accuracy within 4e-15")]
+
+
+def test_a_file_without_the_motion_tasks_says_not_measured(smoke):
+    """The report and the appendix read files recorded before the tasks existed: every
+    target of the missing tasks is 'not measured in this file', never an error."""
+    report = _report_module()
+    tg = _targets_module()
+    _, results = smoke
+    old = json.loads(json.dumps(results))
+    for task in MOTION:
+        old["tasks"].pop(task, None)
+    old["accuracy"] = [a for a in old["accuracy"] if a["task"] not in MOTION]
+    old["targets"] = [t for t in old["targets"] if t["task"] not in MOTION]
+    targets = report.evaluate(old)
+    for task in MOTION:
+        rows = [t for t in targets if t["task"] == task]
+        assert rows and all(t["met"] is None and t["value"] is None for t in rows), rows
+        assert any(t["target"] == tg.NOT_IN_FILE for t in rows)
+    lines = report.missed_lines(targets, "numpy path")
+    for task in MOTION:
+        assert f"not measured: numpy path, {task} (not in this file)" in lines
+    assert len(report.missing_task_lines(old)) == len(MOTION)
+    assert report.missing_task_lines(results) == []
+    assert report.plot_times(old, group=tuple(sorted(MOTION))) is None
+    for name in old["tasks"]:  # the tables of the tasks it has still work
+        assert report.time_table(old, name) and report.accuracy_table(old, name)
+    # the file with them: their targets are judged
+    judged = [t for t in report.evaluate(results) if t["task"] in MOTION]
+    assert any(t["met"] is not None for t in judged)
+
+
+def test_the_tasks_option_runs_a_subset(tmp_path):
+    out = tmp_path / "subset.json"
+    proc = subprocess.run([sys.executable, str(SCRIPT), "--smoke", "--no-first-call",
+                           "--tasks", "absolute_orientation", "--output", str(out)],
+                          capture_output=True, text=True, timeout=900, cwd=ROOT)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr
+    results = json.loads(out.read_text(encoding="utf-8"))
+    assert list(results["tasks"]) == ["absolute_orientation"]
+    assert results["tasks_selected"] == ["absolute_orientation"]
+    assert {c["task"] for c in results["verification"]["checks"]} == {"absolute_orientation"}
+    assert {(r["library"], r["variant"]) for r in results["tasks"]["absolute_orientation"]
+            ["variants"]} >= {("rigidmotion", "default"), ("scipy", "default")}
+    assert results["memory"]["rows"] == [] and set(results["overhead_n1"]) == {"backend"}
+    tg = _targets_module()
+    skipped = {t["task"] for t in results["targets"] if t["target"] == tg.NOT_IN_FILE}
+    assert skipped == TASKS | {"se3_exp", "se3_log"}

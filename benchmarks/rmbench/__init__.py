@@ -6,7 +6,8 @@
 module         what it holds
 =============  ==============================================================================
 peers          each library's adapters (the public calls, as a user writes them) and loading
-cases          the six tasks, their random and hard inputs, and the references of each case
+cases          the nine tasks, their random and hard inputs, and the references of each case
+motion         the three tasks of rigid motions: inputs, hard cases, references (mpmath)
 verify         every adapter checked against the reference and rigidmotion before any timing
 harness        the timing loop (median of warm samples) and the memory-bandwidth floor
 accuracy       the errors of every adapter on random and hard cases

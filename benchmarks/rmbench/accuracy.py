@@ -12,14 +12,14 @@ import warnings
 
 import numpy as np
 
-from rmbench.cases import LD, TASKS, make_case, make_hard_case
+from rmbench.cases import LD, make_case, make_hard_case
 
 # A rotation vector of angle t and its equivalent r - 2 pi r / |r| (angle 2 pi - t) are both
 # minimal only where t is within rounding of pi; only there is the second one accepted.
 PI_WINDOW = 1e-15
 
 
-def errors(task, out, ref, equivalent=False):
+def errors(task, out, ref, equivalent=False, alternative=None):
     """Per-item error of an output against the reference.
 
     Matrices, products and rotated vectors (unit vectors here): the largest absolute entry error.
@@ -28,8 +28,18 @@ def errors(task, out, ref, equivalent=False):
     PI_WINDOW of pi also against r - 2 pi r / |r|, so that either direction of the axis counts
     as correct there. With ``equivalent=True`` that second form is accepted at every angle:
     the error of the rotation described, whatever representative the library returns.
+    Twists (``se3_log``): the largest entry error against the reference, or against
+    ``alternative`` (the twist of the other direction of the axis, the same motion, which the
+    case gives where the angle is within ``PI_WINDOW`` of pi; ``equivalent`` changes nothing
+    here). Rigid motions and registrations ``[R | t]``: the largest absolute entry error
+    (unit-scale translations).
     """
     out = np.asarray(out, dtype=LD)
+    if task == "se3_log":
+        err = np.max(np.abs(out - ref), axis=-1)
+        if alternative is None:
+            return err
+        return np.minimum(err, np.max(np.abs(out - alternative), axis=-1))
     axes = tuple(range(1, ref.ndim))
     if task == "m2q":
         return np.minimum(np.max(np.abs(out - ref), axis=axes),
@@ -64,7 +74,7 @@ def evaluate(task, v, case):
     messages = sorted({f"{w.category.__name__}: {w.message}"[:160] for w in caught})
     bad = ~np.isfinite(out)
     nonfinite = bad.reshape(len(out), -1).any(axis=1)
-    err = errors(task, out, case.reference)
+    err = errors(task, out, case.reference, alternative=case.alternative)
     err = np.where(nonfinite, np.inf, err)
     worst = int(np.argmax(err))
     result = {"n": len(out),
@@ -80,12 +90,16 @@ def evaluate(task, v, case):
         norms = np.linalg.norm(out, axis=-1)
         result["max_angle_minus_pi"] = float(np.nanmax(norms) - np.pi)
         result["minimal"] = bool(np.all(norms <= np.pi * (1 + 4 * np.finfo(float).eps)))
+    if task == "se3_log":
+        norms = np.linalg.norm(out[..., 3:], axis=-1)
+        result["max_angle_minus_pi"] = float(np.nanmax(norms) - np.pi)
+        result["minimal"] = bool(np.all(norms <= np.pi * (1 + 4 * np.finfo(float).eps)))
     return result
 
 
 def run_accuracy(variants, cfg, rng, log):
     rows = []
-    for task in TASKS:
+    for task in variants:
         log(f"accuracy {task}")
         random_case = make_case(task, rng, cfg["n_accuracy"])
         hard_case = make_hard_case(task)

@@ -1,8 +1,10 @@
-"""The six tasks, their inputs (random and hard), and the reference output of each case.
+"""The nine tasks, their inputs (random and hard), and the reference output of each case.
 
-The references are evaluated in extended precision by ``tests/reference.py`` (shared with
-the unit tests); matrix inputs are the reference matrices rounded to float64, so that a
-library's error is measured against the exact answer for the input it was given.
+The six rotation tasks' references are evaluated in extended precision by
+``tests/reference.py`` (shared with the unit tests); the three tasks of rigid motions
+(``se3_exp``, ``se3_log``, ``absolute_orientation``) have theirs in ``rmbench.motion``. Matrix
+inputs are the reference matrices rounded to float64, so that a library's error is measured
+against the exact answer for the input it was given.
 """
 
 from __future__ import annotations
@@ -12,7 +14,7 @@ import sys
 
 import numpy as np
 
-from rmbench import ROOT
+from rmbench import ROOT, motion
 
 # tests/reference.py, imported under the name the tests use
 if str(ROOT / "tests") not in sys.path:
@@ -29,7 +31,19 @@ TASKS = {
     "rv2m": ("rotation vector → matrix", 3 + 9),
     "m2rv": ("matrix → rotation vector", 9 + 3),
     "rotate": ("rotate vectors", 4 + 3 + 3),
+    **motion.MOTION_TASKS,
 }
+
+#: The six rotation tasks (the targets of the notes' conversions), and the three of rigid
+#: motions (issue 15: SE(3) exp and log, absolute orientation), which have targets of their own.
+ROTATION_TASKS = ("q2m", "m2q", "mul", "rv2m", "m2rv", "rotate")
+MOTION_TASKS = tuple(motion.MOTION_TASKS)
+
+
+def task_sizes(task, sizes):
+    """The N at which ``task`` is timed: the run's sizes up to the task's ``MAX_N``."""
+    limit = motion.MAX_N.get(task)
+    return tuple(n for n in sizes if limit is None or n <= limit)
 
 
 def random_quaternions(rng, n):
@@ -49,13 +63,19 @@ def rotvec_from_quat(q):
 class Case:
     """Inputs of one task, their exact reference output, and labels for the hard cases."""
 
-    def __init__(self, task, inputs, reference, labels=None):
+    def __init__(self, task, inputs, reference, labels=None, alternative=None):
         self.task, self.inputs, self.reference = task, inputs, reference
         self.labels = labels
+        # se3_log: the twist of the other direction of the axis (the same motion) where the
+        # angle is within rounding of pi, else the reference itself
+        self.alternative = alternative
 
 
-def make_case(task, rng, n):
-    """n random inputs of ``task`` and the reference output."""
+def make_case(task, rng, n, conditioned=False):
+    """n random inputs of ``task`` and the reference output. ``conditioned``: for the checks
+    of the mappings (``verify``), logs of rigid motions only of angles up to 0.9 pi, where
+    the log is well conditioned for every method (near pi a method that takes the angle
+    from the trace, as spatialmath's does, loses digits: its accuracy, not its mapping)."""
     q = random_quaternions(rng, n)
     if task == "q2m":
         return Case(task, (q,), ref.matrix_from_quat(q))
@@ -74,6 +94,18 @@ def make_case(task, rng, n):
         v = rng.normal(size=(n, 3))
         v /= np.linalg.norm(v, axis=-1, keepdims=True)  # unit: absolute = relative error
         return Case(task, (q, v), ref.rotate(q, v))
+    if task in ("se3_exp", "se3_log"):
+        r = rotvec_from_quat(q) * (0.9 if conditioned and task == "se3_log" else 1.0)
+        xi = motion.random_twists(rng, n, r)
+        T = motion.se3_exp_ld(xi)
+        if task == "se3_exp":
+            return Case(task, (xi,), T)
+        T64 = T.astype(np.float64)
+        reference, alt = motion.se3_log_reference_ld(xi[:, 3:], T64[:, :3, 3])
+        return Case(task, (T64,), reference, alternative=alt)
+    if task == "absolute_orientation":
+        a, b = motion.registration_problems(rng, ref.matrix_from_quat(q).astype(np.float64))
+        return Case(task, (a, b), motion.registration_ld(a, b))
     raise KeyError(task)
 
 
@@ -141,7 +173,28 @@ def make_hard_case(task):
         labels = [f"{label}, v along {_axis_name(x)}"
                   for label, x in zip(qlabels, picks, strict=True)]
         return Case(task, (q, v), ref.rotate(q, v), labels)
+    if task in motion.MOTION_TASKS:
+        return _make_hard_motion_case(task)
     raise KeyError(task)
+
+
+def _make_hard_motion_case(task):
+    """Every hard angle about the fixed and random axes, unit translations (mpmath)."""
+    r, labels = motion.hard_rotvecs()
+    xi = np.concatenate([motion.hard_translations(len(r)), r], axis=-1)
+    if task == "absolute_orientation":
+        xi[:, :3] = 0
+    T = motion.se3_exp_mp(xi)
+    if task == "se3_exp":
+        return Case(task, (xi,), T, labels)
+    T64 = T.astype(np.float64)
+    if task == "se3_log":
+        reference, alt = motion.se3_log_reference_mp(r, T64[:, :3, 3])
+        return Case(task, (T64,), reference, labels, alternative=alt)
+    a, b = motion.registration_problems(np.random.default_rng(motion.HARD_SEED + 2),
+                                        T64[:, :3, :3], noise=0.0)
+    return Case(task, (a, b), motion.registration_mp(a, b),
+                [f"{label}, exact points" for label in labels])
 
 
 # -- timing inputs: float64 only, no reference (cheap at large N) ---------------------------
@@ -160,6 +213,16 @@ def timing_inputs(task, rng, n):
         return (rotvec_from_quat(q),)
     if task == "rotate":
         return (q, rng.normal(size=(n, 3)))
+    if task == "se3_exp":
+        return (motion.random_twists(rng, n, rotvec_from_quat(q)),)
+    if task == "se3_log":
+        T = np.zeros((n, 4, 4))
+        T[:, :3, :3] = _matrices64(q)
+        T[:, :3, 3] = rng.normal(size=(n, 3))
+        T[:, 3, 3] = 1.0
+        return (T,)
+    if task == "absolute_orientation":
+        return motion.registration_problems(rng, _matrices64(q))
     raise KeyError(task)
 
 

@@ -77,7 +77,8 @@ def fmt_value(value) -> str:
 
 def target_line(t) -> str:
     where = f"N={fmt_n(t['n'])}" if t["n"] is not None else ""
-    return (f"{t['task']:<10s} {where:<8s} {t['target']:<50s} {fmt_value(t['value']):>9s}  "
+    task = {"absolute_orientation": "abs_orient"}.get(t["task"], t["task"])
+    return (f"{task:<10s} {where:<8s} {t['target']:<50s} {fmt_value(t['value']):>9s}  "
             f"{verdict(t)}")
 
 

@@ -14,7 +14,7 @@ import time
 
 import numpy as np
 
-from rmbench.cases import TASKS, timing_inputs
+from rmbench.cases import TASKS, task_sizes, timing_inputs
 
 
 def _sample(fn, args, number):
@@ -52,8 +52,10 @@ def floor_call(values_per_item, n):
 
 
 def run_timings(variants, cfg, rng, log):
+    """Every variant of every task in ``variants`` at the task's sizes (``task_sizes``)."""
     results = {}
-    for task, (title, values) in TASKS.items():
+    for task in variants:
+        title, values = TASKS[task]
         log(f"timing {task} ({title})")
         rows = [{"library": v.library, "variant": v.name, "call": v.call, "default": v.default,
                  "loop": v.loop, "times": {}, "min_times": {}, "extrapolated": {},
@@ -61,7 +63,7 @@ def run_timings(variants, cfg, rng, log):
                 for v in variants[task]]
         floor = {"times": {}, "min_times": {}, "call": "np.multiply(a, b)",
                  "values_per_item": values}
-        for n in cfg["sizes"]:
+        for n in task_sizes(task, cfg["sizes"]):
             args = timing_inputs(task, rng, n)
             for v, row in zip(variants[task], rows, strict=True):
                 if v.loop and n > cfg["loop_limit"]:
@@ -69,7 +71,8 @@ def run_timings(variants, cfg, rng, log):
                     row["times"][str(n)] = row["times"][str(n0)] * n / n0
                     row["extrapolated"][str(n)] = n0
                     continue
-                t, number, samples = measure(v.fn, args, cfg["repeats"], cfg["min_sample"])
+                timer = v.timer or (lambda a, r, m, fn=v.fn: measure(fn, a, r, m))
+                t, number, samples = timer(args, cfg["repeats"], cfg["min_sample"])
                 row["times"][str(n)] = t
                 row["min_times"][str(n)] = min(samples)
                 row["loops"][str(n)] = number

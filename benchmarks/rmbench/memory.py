@@ -67,15 +67,18 @@ print(json.dumps({{"peak_bytes": peak, "output_bytes": out.nbytes,
 """
 
 
-def run_memory(n, log, values_per_item):
+def run_memory(n, log, values_per_item, tasks=None):
     """Peak traced memory of each case (a fresh process each) against its output's bytes.
 
     ``values_per_item``: float64 values read and written per item of each task (the chunk of
-    the allowance is ``CHUNK`` items of those).
+    the allowance is ``CHUNK`` items of those). ``tasks``: the cases of these tasks only
+    (default: all); the tasks of rigid motions have no case here.
     """
     log(f"peak memory of one call (tracemalloc, one process per call), N = {n}")
     rows = []
     for label, (name, shapes, task) in cases(n).items():
+        if tasks is not None and task not in tasks:
+            continue
         out = subprocess.run([sys.executable, "-c", _SCRIPT.format(name=name, shapes=shapes)],
                              capture_output=True, text=True, check=True, timeout=600)
         data = json.loads(out.stdout)

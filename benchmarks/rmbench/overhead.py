@@ -7,12 +7,13 @@ import numpy as np
 from rmbench.harness import measure
 
 
-def run_overhead(rm_backend, log):
+def run_overhead(rm_backend, log, tasks=None):
     """Per-call cost of validation at N = 1: each task's call against its bare kernel call.
 
     The kernel call is what remains when the arguments are already validated float64 arrays
     of the flattened layout and the output is preallocated: ``_backend.run_guarded`` on the
-    guarded kernel the public function calls first.
+    guarded kernel the public function calls first. ``tasks``: these only (default: the six
+    rotation tasks, the only ones measured here).
     """
     import rigidmotion as rm
     from rigidmotion import _backend
@@ -38,6 +39,8 @@ def run_overhead(rm_backend, log):
     }
     out = {"backend": rm_backend}
     for task, (public, args, kernel, kargs) in cases.items():
+        if tasks is not None and task not in tasks:
+            continue
         t_public = measure(public, args, 5, 0.05)[0]
         t_kernel = measure(lambda *a, k=kernel: _backend.run_guarded(k, *a), kargs, 5, 0.05)[0]
         out[task] = {"call_s": t_public, "kernel_s": t_kernel,

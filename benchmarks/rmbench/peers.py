@@ -1,9 +1,16 @@
 """The libraries compared, each through its public API, and the loading of those installed.
 
 Every adapter takes the task's float64 arrays (scalar-first quaternions, active matrices,
-rotation vectors ``angle * axis``) and returns float64 arrays of the same layout; converting
-to and from a library's own types is part of the call, and so of its time. A library's first
-adapter of a task is its default path; the others change one thing, named in ``Variant.name``.
+rotation vectors ``angle * axis``, twists ``[rho, phi]`` translation first, 4x4 rigid motions,
+point sets) and returns float64 arrays of the same layout; converting to and from a library's
+own types and orders (pytransform3d's exponential coordinates are rotation first) is part of
+the call, and so of its time. A library's first adapter of a task is its default path; the
+others change one thing, named in ``Variant.name``.
+
+sophuspy lives in its own interpreter (``.venv-sophus``: numpy 1, see
+``requirements-sophus.txt``), so its adapters run there in a subprocess: for the checks the
+arrays go there and back as ``.npy`` files, and its timings are taken there, by the same loop
+as ``harness.measure`` (:data:`SOPHUS_TIMER`), so that no process start is in a time.
 """
 
 from __future__ import annotations
@@ -11,10 +18,16 @@ from __future__ import annotations
 import dataclasses
 import importlib.metadata
 import inspect
+import json
+import os
+import pathlib
+import subprocess
+import tempfile
 from collections.abc import Callable
 
 import numpy as np
 
+from rmbench import ROOT
 from rmbench.cases import TASKS
 
 LIBRARIES = {
@@ -26,7 +39,14 @@ LIBRARIES = {
     "pytransform3d": ("pytransform3d (batch)", "pytransform3d",
                       "pytransform3d.batch_rotations"),
     "transforms3d": ("transforms3d (loop)", "transforms3d", "transforms3d"),
+    "sophuspy": ("sophuspy (loop)", "sophuspy", "sophuspy"),
+    "spatialmath": ("spatialmath-python (loop)", "spatialmath-python", "spatialmath"),
 }
+
+#: The rigidmotion functions of the tasks of rigid motions, by task; a task whose function
+#: the installed rigidmotion lacks is left out of the run and named in its ``libraries``.
+MOTION_FUNCTIONS = {"se3_exp": "se3_exp", "se3_log": "se3_log",
+                    "absolute_orientation": "absolute_orientation"}
 
 
 @dataclasses.dataclass
@@ -37,6 +57,9 @@ class Variant:
     fn: Callable
     default: bool = True
     loop: bool = False  # a Python loop over items (timed up to loop_limit, then extrapolated)
+    # timer(args, repeats, min_sample) -> (median, number, samples), for a library timed in
+    # another interpreter (sophuspy); None: harness.measure in this process
+    timer: Callable | None = None
 
 
 def numba_threads():
@@ -62,6 +85,14 @@ def _one_thread(fn):
     return call
 
 
+def _registration(fn):
+    """[R | t] (..., 3, 4) of rigidmotion's absolute_orientation(a, b)."""
+    def call(a, b):
+        r = fn(a, b)
+        return np.concatenate([r.R, r.t[..., None]], axis=-1)
+    return call
+
+
 def _rigidmotion():
     import rigidmotion as rm
     from rigidmotion import _backend
@@ -74,6 +105,14 @@ def _rigidmotion():
         "m2rv": ("rotvec_from_rotation_matrix(R)", rm.rotvec_from_rotation_matrix),
         "rotate": ("quat_rotate(q, v)", rm.quat_rotate),
     }
+    for task, name in MOTION_FUNCTIONS.items():
+        fn = getattr(rm, name, None)
+        if fn is None:
+            continue
+        if task == "absolute_orientation":
+            calls[task] = ("r = absolute_orientation(a, b); [r.R | r.t]", _registration(fn))
+        else:
+            calls[task] = (f"{name}({'xi' if task == 'se3_exp' else 'T'})", fn)
     variants = {task: [("default", call, fn)] for task, (call, fn) in calls.items()}
     if _backend.backend() == "numba" and numba_threads() > 1:
         # The compiled path spreads large batches over numba's threads; the same call on one
@@ -83,6 +122,22 @@ def _rigidmotion():
             variants[task].append(("one thread", f"{call} with numba.set_num_threads(1)",
                                    _one_thread(fn)))
     return variants
+
+
+def _scipy_registration(Rotation):
+    """One ``Rotation.align_vectors`` per problem (it solves one rotation about the origin):
+    centre both point sets, align, then t = mean(b) - R mean(a). ``align_vectors(x, y)``
+    minimises sum |x_i - R y_i|^2, so b goes first."""
+    def call(a, b):
+        out = np.empty(a.shape[:-2] + (3, 4))
+        for i in range(len(a)):
+            ca, cb = a[i].mean(axis=0), b[i].mean(axis=0)
+            rot, _ = Rotation.align_vectors(b[i] - cb, a[i] - ca)
+            R = rot.as_matrix()
+            out[i, :, :3] = R
+            out[i, :, 3] = cb - R @ ca
+        return out
+    return call
 
 
 def _scipy():
@@ -114,6 +169,9 @@ def _scipy():
         "m2rv": [("default", "R.from_matrix(R).as_rotvec()",
                   lambda R: Rotation.from_matrix(R).as_rotvec())],
         "rotate": [("default", f"R.{qin}.apply(v)", lambda q, v: from_q(q).apply(v))],
+        "absolute_orientation": [("default", "[align_vectors(b_i - mean, a_i - mean) for "
+                                  "each problem]; t = mean(b) - R mean(a)",
+                                  _scipy_registration(Rotation), "loop")],
     }
     if "assume_valid" in inspect.signature(Rotation.from_matrix).parameters:
         tasks["m2q"].append(("assume_valid", f"R.from_matrix(R, assume_valid=True){qout}",
@@ -193,6 +251,17 @@ def _quaternionic():
 
 def _pytransform3d():
     from pytransform3d import batch_rotations as pbr
+    from pytransform3d import trajectories as ptr
+
+    # exponential coordinates are rotation first, [omega theta, v theta]: the reorder of the
+    # twist [rho, phi] is part of the call
+    def se3_exp(xi):
+        return ptr.transforms_from_exponential_coordinates(
+            np.concatenate([xi[..., 3:], xi[..., :3]], axis=-1))
+
+    def se3_log(T):
+        e = ptr.exponential_coordinates_from_transforms(T)
+        return np.concatenate([e[..., 3:], e[..., :3]], axis=-1)
 
     def m2rv(R):
         a = pbr.axis_angles_from_matrices(R)
@@ -221,6 +290,10 @@ def _pytransform3d():
                    ("normalize_quaternions=False",
                     "einsum(matrices_from_quaternions(q, normalize_quaternions=False), v)",
                     rotate_unnormalised)],
+        "se3_exp": [("default", "transforms_from_exponential_coordinates(xi[:, [3,4,5,0,1,2]])",
+                     se3_exp)],
+        "se3_log": [("default", "exponential_coordinates_from_transforms(T)[:, [3,4,5,0,1,2]]",
+                     se3_log)],
     }
 
 
@@ -252,6 +325,115 @@ def _transforms3d():
     }
 
 
+def sophus_python():
+    """The interpreter of sophuspy: ``RIGIDMOTION_SOPHUS_PYTHON``, or ``.venv-sophus``."""
+    return pathlib.Path(os.environ.get("RIGIDMOTION_SOPHUS_PYTHON")
+                        or ROOT / ".venv-sophus" / "bin" / "python")
+
+
+#: The calls of sophuspy per task, as run in its interpreter (``x``: the inputs).
+SOPHUS_CALLS = {
+    "se3_exp": ("[SE3.exp(x).matrix() for x in xi]",
+                "lambda xi: np.array([sp.SE3.exp(x).matrix() for x in xi])"),
+    "se3_log": ("[SE3(M).log() for M in T]",
+                "lambda T: np.array([sp.SE3(M).log() for M in T])"),
+}
+
+_SOPHUS_PROGRAM = """
+import gc, json, math, statistics, sys, time
+import numpy as np
+import sophuspy as sp
+folder, what, repeats, min_sample = sys.argv[1], sys.argv[2], int(sys.argv[3]), float(sys.argv[4])
+fn = {call}
+args = [np.load(f"{{folder}}/in{{i}}.npy") for i in range({count})]
+
+def sample(number):
+    t0 = time.perf_counter()
+    for _ in range(number):
+        fn(*args)
+    return time.perf_counter() - t0
+
+if what == "call":
+    np.save(f"{{folder}}/out.npy", np.asarray(fn(*args), dtype=float))
+    print("{{}}")
+else:  # the loop of rmbench.harness.measure
+    gc.collect()
+    gc.disable()
+    fn(*args)
+    first = sample(1)
+    number = 1
+    if first < min_sample:
+        number = max(1, math.ceil(min_sample / max(first, 1e-7)))
+        samples = [sample(number) / number for _ in range(repeats)]
+    else:
+        samples = [first] + [sample(1) for _ in range(repeats - 1)]
+    print(json.dumps({{"median": statistics.median(samples), "number": number,
+                      "samples": samples}}))
+"""
+
+
+def _sophus_run(python, task, what, args, repeats=1, min_sample=0.0):
+    program = _SOPHUS_PROGRAM.format(call=SOPHUS_CALLS[task][1], count=len(args))
+    with tempfile.TemporaryDirectory() as folder:
+        for i, a in enumerate(args):
+            np.save(f"{folder}/in{i}.npy", np.ascontiguousarray(a, dtype=np.float64))
+        proc = subprocess.run([str(python), "-c", program, folder, what, str(repeats),
+                               str(min_sample)], capture_output=True, text=True, timeout=1200)
+        if proc.returncode != 0:
+            raise RuntimeError(f"sophuspy ({task}) failed in {python.name}:\n{proc.stderr}")
+        if what == "call":
+            return np.load(f"{folder}/out.npy")
+        return json.loads(proc.stdout.strip().splitlines()[-1])
+
+
+def _sophuspy():
+    python = sophus_python()
+    if not python.is_file():
+        raise ImportError(f"no sophuspy interpreter (.venv-sophus, or RIGIDMOTION_SOPHUS_PYTHON)"
+                          f" at {python.parent.parent.name}/bin/{python.name}")
+    probe = subprocess.run(
+        [str(python), "-c", "import importlib.metadata as m, sophuspy; "
+         "print(m.version('sophuspy'), m.version('numpy'))"],
+        capture_output=True, text=True, timeout=120)
+    if probe.returncode != 0:
+        raise ImportError(f"sophuspy does not import in its interpreter: "
+                          f"{probe.stderr.strip().splitlines()[-1:]}")
+    version, numpy_version = probe.stdout.split()
+
+    def adapter(task):
+        def call(*args):
+            return _sophus_run(python, task, "call", args)
+
+        def timer(args, repeats, min_sample):
+            r = _sophus_run(python, task, "time", args, repeats, min_sample)
+            return r["median"], r["number"], r["samples"]
+        return call, timer
+
+    table = {}
+    for task, (call, _) in SOPHUS_CALLS.items():
+        fn, timer = adapter(task)
+        table[task] = [("default", call, fn, "loop", timer)]
+    return table, {"version": version, "interpreter": "own interpreter (.venv-sophus), numpy "
+                   + numpy_version, "timed": "in its interpreter, by the loop of "
+                   "harness.measure; the arrays pass as .npy files outside the times"}
+
+
+def _spatialmath():
+    import spatialmath as sm
+    from spatialmath import base as smb
+
+    return {
+        "se3_exp": [("default", "[SE3.Exp(x).A for x in xi]",
+                     lambda xi: np.array([sm.SE3.Exp(x).A for x in xi]), "loop"),
+                    ("base.trexp", "[base.trexp(x) for x in xi]",
+                     lambda xi: np.array([smb.trexp(x) for x in xi]), "loop")],
+        "se3_log": [("default", "[SE3(M).log(twist=True) for M in T]",
+                     lambda T: np.array([sm.SE3(M).log(twist=True) for M in T]), "loop"),
+                    ("base.trlog", "[base.trlog(M, twist=True) for M in T]",
+                     lambda T: np.array([smb.trlog(M, twist=True) for M in T]), "loop")],
+    }
+
+
 BUILDERS = {
     "rigidmotion": _rigidmotion,
     "scipy": _scipy,
@@ -259,6 +441,8 @@ BUILDERS = {
     "quaternionic": _quaternionic,
     "pytransform3d": _pytransform3d,
     "transforms3d": _transforms3d,
+    "sophuspy": _sophuspy,
+    "spatialmath": _spatialmath,
 }
 
 
@@ -279,13 +463,27 @@ def load_libraries():
             entry["note"] = f"not installed ({exc.__class__.__name__}: {exc})"
             info[key] = entry
             continue
+        if isinstance(table, tuple):  # a library in its own interpreter: what it reports
+            table, extra = table
+            entry.update(extra)
         entry["installed"] = True
+        entry["tasks"] = sorted(table)
         for task, rows in table.items():
             for i, row in enumerate(rows):
                 name, call, fn = row[:3]
                 variants[task].append(Variant(key, name, call, fn, default=i == 0,
-                                              loop=len(row) > 3 and row[3] == "loop"))
+                                              loop=len(row) > 3 and row[3] == "loop",
+                                              timer=row[4] if len(row) > 4 else None))
+        if key == "rigidmotion":
+            absent = [t for t in TASKS if t not in table]
+            if absent:
+                entry["tasks_not_measured"] = {
+                    t: f"not measured: rigidmotion has no {MOTION_FUNCTIONS.get(t, t)}"
+                    for t in absent}
         info[key] = entry
+    # a task is measured only where rigidmotion has its function (the first variant)
+    variants = {t: rows for t, rows in variants.items()
+                if rows and rows[0].library == "rigidmotion"}
     if "scipy" in info and info["scipy"]["installed"]:
         from scipy.spatial.transform import Rotation
         info["scipy"]["assume_valid_keyword"] = (

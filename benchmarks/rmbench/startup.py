@@ -44,17 +44,16 @@ def run_imports(info, repeats, log, cache_dir):
     log("import times")
     env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
     env["PYTHONPYCACHEPREFIX"] = str(cache_dir)
-    for entry in info.values():
-        if entry["installed"]:
-            _python(f"import numpy, {entry['module']}", env)
+    # a library in its own interpreter (sophuspy) is not imported here
+    here = {k: e for k, e in info.items() if e["installed"] and "interpreter" not in e}
+    for entry in here.values():
+        _python(f"import numpy, {entry['module']}", env)
     wall_numpy, wall_rm, increments = [], [], {}
     for _ in range(repeats):  # interleaved, so that drift affects both alike
         wall_numpy.append(_python("import numpy", env)[0])
         wall_rm.append(_python("import rigidmotion", env)[0])
     modules = None
-    for key, entry in info.items():
-        if not entry["installed"]:
-            continue
+    for key, entry in here.items():
         samples = []
         # the peers' import costs are context, measured fewer times
         for _ in range(repeats if key == "rigidmotion" else max(1, repeats // 3)):

@@ -15,10 +15,8 @@ thread, or the compiled path on all cores.
 
 from __future__ import annotations
 
-import math
-
 from rmbench.accuracy import max_error
-from rmbench.cases import TASKS
+from rmbench.cases import MOTION_TASKS, ROTATION_TASKS, TASKS
 
 #: The three paths a run can measure, as :func:`path_of` names them.
 PATHS = {"numpy": "numpy path", "one thread": "compiled, one thread",
@@ -31,6 +29,15 @@ TIE = 1.05
 #: floor (on one thread, and on all cores); the others' multiples are information.
 COMPILED_FLOOR_TARGETS = {"rv2m": 5.0, "m2rv": 5.0}
 COMPILED_FLOOR_INFO = {"q2m": 2.0, "m2q": 2.0, "mul": 2.0, "rotate": 2.0}
+
+#: The tasks of rigid motions: at the largest N measured, their multiple of the floor is
+#: information (against this multiple); their accuracy target is on the hard cases.
+MOTION_FLOOR_INFO = {"se3_exp": 5.0, "se3_log": 5.0, "absolute_orientation": 5.0}
+MOTION_ACCURACY = 4e-15
+
+#: The text of a target row for a task a results file lacks (recorded before the task existed,
+#: or a run of other tasks only).
+NOT_IN_FILE = "not measured in this file"
 
 #: The first call, warm cache: at most this much above the numpy path (seconds).
 FIRST_CALL_BUDGET_S = 0.5
@@ -73,6 +80,8 @@ def summarise(timings, sizes):
         per_n = {}
         for n in sizes:
             key = str(n)
+            if key not in ours["times"]:  # above the task's largest N (rmbench.motion.MAX_N)
+                continue
             t_rm = ours["times"][key]
             entry = {"rigidmotion_s": t_rm, "floor_s": res["floor"]["times"][key],
                      "rigidmotion_over_floor": t_rm / res["floor"]["times"][key],
@@ -107,7 +116,10 @@ def speed_targets(summary, sizes, path):
     targets = []
     have = [n for n in (10**3, 10**5, 10**6) if n in sizes]
     big = 10**6 if 10**6 in sizes else None
-    for task in TASKS:
+    for task in ROTATION_TASKS:
+        if task not in summary:
+            targets.append(_row(path, task, None, NOT_IN_FILE, None, None))
+            continue
         per_n = summary[task]
         if path == "numpy":
             for n in have:
@@ -156,17 +168,80 @@ def speed_targets(summary, sizes, path):
             s = one["peers"]["scipy"]["speedup_vs_default"]
             targets.append(_row(path, task, 1, "one rotation: no slower than scipy", s, s >= 1.0))
     if path == "numpy" and big:
-        rows = [t for t in targets if t["info"] and t["n"] == big]
+        rows = [t for t in targets if t["info"] and t["n"] == big
+                and t["target"] == "no slower than the fastest peer"]
         count = sum(bool(t["met"]) for t in rows)
         targets.append(_row(path, "all", big, "no slower than the fastest peer on 4 of 6",
-                            count, count >= 4 if len(rows) == len(TASKS) else None))
+                            count, count >= 4 if len(rows) == len(ROTATION_TASKS) else None))
+    for task in MOTION_TASKS:
+        targets.extend(motion_speed_targets(summary, sizes, path, task))
     return targets
 
 
+def motion_speed_targets(summary, sizes, path, task):
+    """The speed targets of a task of rigid motions (issue 15). Numpy path: faster than every
+    peer's default path at N = 1e3 and up; compiled paths: ahead of every peer (its fastest
+    path) at the task's largest N from 1e5 up (1e6; absolute orientation: 1e5, its largest),
+    the multiple of the floor there as information; every path: one problem no slower than
+    scipy where scipy has the task."""
+    if task not in summary:
+        return [_row(path, task, None, NOT_IN_FILE, None, None)]
+    per_n = summary[task]
+    measured = [n for n in sizes if str(n) in per_n]
+    out = []
+    if not any(per_n[str(n)]["peers"] for n in measured):
+        out.append(_row(path, task, None, "no peer measured", None, None))
+    if path == "numpy":
+        for n in (k for k in measured if k >= 10**3):
+            peers = per_n[str(n)]["peers"]
+            s = min((p["speedup_vs_default"] for p in peers.values()), default=None)
+            out.append(_row(path, task, n, "faster than every peer's default path", s,
+                            None if s is None else s > 1.0))
+    else:
+        top = max((k for k in measured if k >= 10**5), default=None)
+        if top is not None:
+            best = per_n[str(top)].get("fastest_peer")
+            s = best["speedup"] if best else None
+            out.append(_row(path, task, top, "ahead of every peer", s,
+                            None if s is None else s > 1.0))
+    top = max(measured, default=None)
+    if top is not None and top >= 10**5:
+        r = per_n[str(top)]["rigidmotion_over_floor"]
+        limit = MOTION_FLOOR_INFO[task]
+        out.append(_row(path, task, top, f"within {limit:g}x of the floor", r, r <= limit,
+                        info=True))
+    one = per_n.get("1")
+    if one is not None and "scipy" in one["peers"]:
+        s = one["peers"]["scipy"]["speedup_vs_default"]
+        out.append(_row(path, task, 1, "one problem: no slower than scipy", s, s >= 1.0))
+    return out
+
+
 def accuracy_target(accuracy, path):
+    """The six rotation tasks: rigidmotion's errors within 3e-15 (random and hard cases)."""
     worst = max((max(max_error(a["random"]), max_error(a["hard"]))
-                 for a in accuracy if a["library"] == "rigidmotion"), default=math.nan)
-    return _row(path, "all", None, "accuracy within 3e-15", worst, worst <= 3e-15)
+                 for a in accuracy if a["library"] == "rigidmotion"
+                 and a["task"] in ROTATION_TASKS), default=None)
+    return _row(path, "all", None, "accuracy within 3e-15", worst,
+                None if worst is None else worst <= 3e-15)
+
+
+def motion_accuracy_targets(accuracy, path):
+    """The tasks of rigid motions: rigidmotion's error on the hard cases (angles 0, 1e-12,
+    1e-8, pi - 1e-8, pi) within MOTION_ACCURACY, per task; on the random inputs, information."""
+    out = []
+    limit = f"{MOTION_ACCURACY:g}"
+    for task in MOTION_TASKS:
+        rows = [a for a in accuracy if a["library"] == "rigidmotion" and a["task"] == task]
+        if not rows:
+            out.append(_row(path, task, None, f"accuracy, {NOT_IN_FILE}", None, None))
+            continue
+        hard, rand = max_error(rows[0]["hard"]), max_error(rows[0]["random"])
+        out.append(_row(path, task, None, f"hard cases: accuracy within {limit}", hard,
+                        hard <= MOTION_ACCURACY))
+        out.append(_row(path, task, None, f"random inputs: accuracy within {limit}", rand,
+                        rand <= MOTION_ACCURACY, info=True))
+    return out
 
 
 def import_target(imports, path):
@@ -225,8 +300,10 @@ def threads_targets(one, allc):
     out = []
     sizes = [n for n in one["settings"]["sizes"] if n in allc["settings"]["sizes"]]
     threshold = allc.get("parallel_threshold", 0)
-    for task in TASKS:
+    for task in (t for t in TASKS if t in one["summary"] and t in allc["summary"]):
         for n in sizes:
+            if str(n) not in one["summary"][task] or str(n) not in allc["summary"][task]:
+                continue
             t1 = one["summary"][task][str(n)]["rigidmotion_s"]
             ta = allc["summary"][task][str(n)]["rigidmotion_s"]
             if n < threshold:

@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from rmbench.accuracy import canonical, errors
-from rmbench.cases import LD, TASKS, make_case
+from rmbench.cases import LD, make_case
 
 # Agreement required of every mapping, against the reference and against rigidmotion, on
 # well-conditioned random inputs (the accuracy section measures the real errors).
@@ -19,8 +19,8 @@ VERIFY_TOL = 1e-12
 def verify(variants, rng, n):
     """Every variant must agree with the exact reference and with rigidmotion on n inputs."""
     checks = []
-    for task in TASKS:
-        case = make_case(task, rng, n)
+    for task in variants:
+        case = make_case(task, rng, n, conditioned=True)
         ours = None
         for v in variants[task]:
             out = canonical(v.fn(*case.inputs))
@@ -29,7 +29,8 @@ def verify(variants, rng, n):
                 f"{v.library} {v.name} {task}: shape {out.shape}, expected {expected_shape}")
             # Rotation vectors: the same rotation is enough here (minimality is reported by
             # the accuracy check).
-            err_ref = float(np.max(errors(task, out, case.reference, equivalent=True)))
+            err_ref = float(np.max(errors(task, out, case.reference, equivalent=True,
+                                          alternative=case.alternative)))
             if v.library == "rigidmotion":
                 ours = out
             assert ours is not None, "rigidmotion must come first"
