@@ -28,6 +28,7 @@ parts:
     numbered: true
     chapters:
       - file: book/lie_so3
+      - file: book/lie_se3
       - file: book/absolute_orientation
   - caption: Proofs and practice
     numbered: true

@@ -1067,3 +1067,75 @@ book:
   marker: '# book: (so3-guard)'
   references: [barfoot2017]
   note: "The kernels' guard phi.phi <= SQUARES_MAX; their steps substituted back are the derived matrices."
+- item: se3-hat
+  status: derived
+  chapter: lie_se3
+  marker: '# book: (se3-hat)'
+  references: [barfoot2017, sola2018]
+  note: "The twist [rho, phi] (translation first), its 4x4 hat and vee, inverse to each other."
+- item: se3-cube
+  status: derived
+  chapter: lie_se3
+  marker: '# book: (se3-cube, se3-powers)'
+  references: [barfoot2017]
+  note: "(phi^)^3 = -theta^2 phi^, and the odd and even powers it gives."
+- item: se3-powers
+  status: derived
+  chapter: lie_se3
+  marker: '# book: (se3-cube, se3-powers)'
+  references: [barfoot2017]
+  note: "The block form of the powers of a twist matrix, by induction."
+- item: se3-exp
+  status: derived
+  chapter: lie_se3
+  marker: '# book: (se3-exp, se3-v)'
+  references: [barfoot2017, sola2018]
+  note: "exp(xi^) = [[R, V rho], [0, 1]] from the series of the matrix exponential summed by sympy; R is Rodrigues."
+- item: se3-v
+  status: derived
+  chapter: lie_se3
+  marker: '# book: (se3-exp, se3-v)'
+  references: [barfoot2017]
+  note: "The V matrix, sum (phi^)^n / (n+1)!, in closed form; it is the SO(3) left Jacobian."
+- item: se3-vinv
+  status: derived
+  chapter: lie_se3
+  marker: '# book: (se3-vinv)'
+  references: [barfoot2017, sola2018]
+  note: "V^-1 = I - phi^/2 + (1 - (theta/2) cot(theta/2))/theta^2 (phi^)^2 solved from V W = I; the log of a pose."
+- item: se3-adjoint
+  status: derived
+  chapter: lie_se3
+  marker: '# book: (se3-adjoint)'
+  references: [barfoot2017, sola2018]
+  note: "Ad_T = [[R, t^ R], [0, R]] from T xi^ T^-1 = (Ad_T xi)^, with R of a unit quaternion."
+- item: se3-ad
+  status: derived
+  chapter: lie_se3
+  marker: '# book: (se3-ad)'
+  references: [barfoot2017]
+  note: "The commutator of two twist matrices is the hat of ad(xi_1) xi_2, ad = [[phi^, rho^], [0, phi^]]."
+- item: se3-jl
+  status: derived
+  chapter: lie_se3
+  marker: '# book: (se3-jl, se3-q)'
+  references: [barfoot2017]
+  note: "J_l = sum ad^n/(n+1)! = integral of Ad(exp(s xi^)) over [0, 1], by the ODE G' = ad G."
+- item: se3-q
+  status: derived
+  chapter: lie_se3
+  marker: '# book: (se3-jl, se3-q)'
+  references: [barfoot2017]
+  note: "The blocks of J_l: J = V, and Q from the integral equal to Barfoot's published eq. 7.86."
+- item: se3-jr
+  status: derived
+  chapter: lie_se3
+  marker: '# book: (se3-jr)'
+  references: [barfoot2017, sola2018]
+  note: "J_r(xi) = Ad(exp(-xi^)) J_l(xi) = J_l(-xi)."
+- item: se3-point
+  status: derived
+  chapter: lie_se3
+  marker: '# book: (se3-point)'
+  references: [barfoot2017, sola2018]
+  note: "The derivative of a transformed point: [I, -(Tp)^] for a left and [R, -R p^] for a right perturbation."

@@ -126,6 +126,7 @@ BATTERIES = {
     "euler_parameters": ("rigidmotion.euler_parameters", _battery_from("test_euler_parameters")),
     "transforms": ("rigidmotion.transforms", _battery_from("test_transforms")),
     "planar_slam": ("rigidmotion.planar_slam", _battery_from("test_planar_slam")),
+    "se3": ("rigidmotion.se3", _battery_from("test_se3")),
     "so3": ("rigidmotion.so3", _battery_from("test_so3")),
     "registration": ("rigidmotion.registration", _battery_from("test_registration")),
 }

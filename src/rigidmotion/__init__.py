@@ -57,6 +57,15 @@ from rigidmotion.quaternion_rotation import (
     quat_rotate,
 )
 from rigidmotion.registration import absolute_orientation
+from rigidmotion.se3 import (
+    se3_adjoint,
+    se3_exp,
+    se3_hat,
+    se3_left_jacobian,
+    se3_log,
+    se3_right_jacobian,
+    se3_vee,
+)
 from rigidmotion.so3 import (
     so3_left_jacobian,
     so3_left_jacobian_inv,
@@ -99,6 +108,13 @@ __all__ = [
     "rotation_matrix_from_quat",
     "rotation_matrix_from_rotvec",
     "rotvec_from_rotation_matrix",
+    "se3_adjoint",
+    "se3_exp",
+    "se3_hat",
+    "se3_left_jacobian",
+    "se3_log",
+    "se3_right_jacobian",
+    "se3_vee",
     "skew",
     "so3_left_jacobian",
     "so3_left_jacobian_inv",
