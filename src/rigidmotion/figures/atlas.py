@@ -1,7 +1,8 @@
 """Figures of the chapter "Conventions atlas".
 
-One drawing: the same quarter turn about z read actively (the vector turns, the frame stays)
-and passively (the frame turns, the vector stays and gets new components).
+Two drawings: the same quarter turn about z read actively (the vector turns, the frame stays)
+and passively (the frame turns, the vector stays and gets new components); and where the
+non-zero entries of each library's 6x6 adjoint sit, which shows its twist order.
 """
 
 from __future__ import annotations
@@ -9,7 +10,7 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
-__all__ = ["plot_active_passive"]
+__all__ = ["plot_active_passive", "plot_adjoint_blocks"]
 
 _FONT = 12
 
@@ -81,4 +82,43 @@ def plot_active_passive(angle, rotated, components_b, axs=None):
         ax.set_ylim(-0.3, 1.3)
         ax.set_aspect("equal")
         ax.axis("off")
+    return axs
+
+
+def plot_adjoint_blocks(adjoints, orders, axs=None):
+    """The zero pattern of 6x6 adjoint matrices, one panel each, with their blocks of three.
+
+    Parameters
+    ----------
+    adjoints : dict of str to array, shape (6, 6)
+        Panel title (a library) to the adjoint matrix it returned for one pose.
+    orders : dict of str to str
+        Panel title to the names of its two blocks of three, in order, e.g. ``"ρφ"``, used as
+        the tick labels of the rows and columns.
+    axs : sequence of matplotlib Axes, optional
+        One per entry of ``adjoints``.
+
+    A cell is dark where the entry is non-zero (magnitude above 1e-12), light where it is zero;
+    each block of three is named: ``R`` on the diagonal, ``t^x R`` off it where it is non-zero.
+    """
+    if axs is None:
+        _, axs = plt.subplots(1, len(adjoints), figsize=(2.3 * len(adjoints), 2.9))
+    for ax, (title, A) in zip(axs, adjoints.items(), strict=True):
+        nonzero = np.abs(np.asarray(A, dtype=float)) > 1e-12
+        ax.imshow(nonzero, cmap="Greys", vmin=0.0, vmax=1.6)
+        for i in range(2):
+            for j in range(2):
+                filled = nonzero[3 * i:3 * i + 3, 3 * j:3 * j + 3].any()
+                name = ("$R$" if i == j else "$t^\\times R$") if filled else "$0$"
+                ax.text(3 * j + 1, 3 * i + 1, name, ha="center", va="center", fontsize=_FONT,
+                        color="white" if filled else "0.3")
+        ax.axhline(2.5, color="tab:red", lw=1.5)
+        ax.axvline(2.5, color="tab:red", lw=1.5)
+        labels = list(orders[title])
+        ax.set_xticks([1.0, 4.0], labels, fontsize=_FONT)
+        ax.set_yticks([1.0, 4.0], labels, fontsize=_FONT)
+        ax.tick_params(length=0)
+        ax.set_title(title, fontsize=_FONT - 1)
+        for side in ax.spines.values():
+            side.set_visible(False)
     return axs
