@@ -719,3 +719,21 @@ emit(version=version("jaxlie"), dtype=str(T[0].parameters().dtype),
         np.testing.assert_allclose(so3_jlog, np.linalg.inv(_jacobians(a[3:])[1]), atol=TOL_FD)
         np.testing.assert_allclose(ad, _adjoint(_exp6(a)), atol=1e-13)
         np.testing.assert_allclose(ad[3:, :3], 0.0, atol=1e-15)
+
+
+# this package: the sides of its Jacobians, by their definitions
+
+def test_package_so3_jacobians_have_the_sides_of_their_names():
+    w = _twists(4)[:, 3:]
+    for x, J_l, J_r, J_l_inv, J_r_inv in zip(
+            w, rm.so3_left_jacobian(w), rm.so3_right_jacobian(w), rm.so3_left_jacobian_inv(w),
+            rm.so3_right_jacobian_inv(w), strict=True):
+        ref_l, ref_r = _jacobians(x)
+        np.testing.assert_allclose(J_l, ref_l, atol=TOL_FD)
+        np.testing.assert_allclose(J_r, ref_r, atol=TOL_FD)
+        assert not np.allclose(J_l, ref_r, atol=1e-3)
+        np.testing.assert_allclose(J_l_inv, np.linalg.inv(ref_l), atol=TOL_FD)
+        np.testing.assert_allclose(J_r_inv, np.linalg.inv(ref_r), atol=TOL_FD)
+        # the same sides as pytransform3d's left and GTSAM's right Jacobian
+        np.testing.assert_allclose(J_l, pr.left_jacobian_SO3(x), atol=1e-12)
+        np.testing.assert_allclose(J_r, gtsam.Rot3.ExpmapDerivative(x), atol=1e-12)
