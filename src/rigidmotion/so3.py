@@ -31,7 +31,7 @@ _OVERFLOW = ("argument 'phi' has {count} item(s) whose inverse Jacobian overflow
 
 
 def _axis_form(phi, out, side, inverse):
-    """The careful path of one chunk: the axis form (book: so3-jl-axis, so3-jl-inv-axis).
+    """The careful path of one chunk: the axis form (book: so3-jl-axis).
 
     Only items beyond the kernels' guard get here (|phi|^2 > SQUARES_MAX, angles above
     1e145 rad, or an overflowing norm): with the unit axis ``u = phi / theta`` nothing is
@@ -104,8 +104,8 @@ def _jacobian(func, kernel, phi, out, side, inverse):
 
 @own_errstate
 def so3_left_jacobian(phi, *, out=None):
-    r"""Left Jacobian :math:`J_l(\phi)` of the exponential map of SO(3) (book: so3-jl-def,
-    so3-jl).
+    r"""Left Jacobian :math:`J_l(\phi)` of the exponential map of SO(3)
+    (book: so3-jl-def, so3-jl, so3-coef-a, so3-coef-c).
 
     .. math::
 
@@ -168,7 +168,8 @@ def so3_left_jacobian(phi, *, out=None):
 
 @own_errstate
 def so3_right_jacobian(phi, *, out=None):
-    r"""Right Jacobian :math:`J_r(\phi)` of the exponential map of SO(3) (book: so3-jr).
+    r"""Right Jacobian :math:`J_r(\phi)` of the exponential map of SO(3)
+    (book: so3-jr, so3-coef-a, so3-coef-c).
 
     .. math::
 
@@ -218,8 +219,8 @@ def so3_right_jacobian(phi, *, out=None):
 
 @own_errstate
 def so3_left_jacobian_inv(phi, *, out=None):
-    r"""Inverse :math:`J_l^{-1}(\phi)` of the left Jacobian of SO(3) (book: so3-jl-inv,
-    so3-coef-c).
+    r"""Inverse :math:`J_l^{-1}(\phi)` of the left Jacobian of SO(3)
+    (book: so3-jl-inv, so3-coef-c).
 
     .. math::
 
@@ -277,7 +278,8 @@ def so3_left_jacobian_inv(phi, *, out=None):
 
 @own_errstate
 def so3_right_jacobian_inv(phi, *, out=None):
-    r"""Inverse :math:`J_r^{-1}(\phi)` of the right Jacobian of SO(3) (book: so3-jr-inv).
+    r"""Inverse :math:`J_r^{-1}(\phi)` of the right Jacobian of SO(3)
+    (book: so3-jr-inv, so3-coef-c).
 
     .. math::
 
