@@ -51,6 +51,7 @@ from rigidmotion.quaternion import (
     quat_norm,
     quat_right,
 )
+from rigidmotion.quaternion_lie import quat_exp, quat_integrate, quat_log, quat_slerp
 from rigidmotion.quaternion_rotation import (
     axis_angle_from_quat,
     quat_from_axis_angle,
@@ -93,15 +94,19 @@ __all__ = [
     "planar_motion",
     "planar_motion_jacobians",
     "quat_conj",
+    "quat_exp",
     "quat_from_axis_angle",
     "quat_from_dcm",
     "quat_from_rotation_matrix",
+    "quat_integrate",
     "quat_inv",
     "quat_left",
+    "quat_log",
     "quat_mul",
     "quat_norm",
     "quat_right",
     "quat_rotate",
+    "quat_slerp",
     "range_bearing",
     "range_bearing_jacobians",
     "rotation_matrix_from_axis_angle",
