@@ -1139,3 +1139,15 @@ book:
   marker: '# book: (se3-point)'
   references: [barfoot2017, sola2018]
   note: "The derivative of a transformed point: [I, -(Tp)^] for a left and [R, -R p^] for a right perturbation."
+- item: ao-charpoly
+  status: derived
+  chapter: absolute_orientation
+  marker: '# book: (ao-charpoly)'
+  references: [horn1987]
+  note: "The characteristic polynomial of N: no cubic term, c2 = -2 |M|_F^2, c1 = -8 det M, c0 = det N (Laplace's expansion)."
+- item: ao-adjugate
+  status: derived
+  chapter: absolute_orientation
+  marker: '# book: (ao-adjugate)'
+  references: [horn1987]
+  note: "The eigenvector as a column of adj(N - lambda_1 E), whose trace -p'(lambda_1) bounds the eigenvalue gap from below."

@@ -44,6 +44,16 @@ def _svd_solution(a, b, w, with_scale):
     return R, mu_b - s * R @ mu_a, s
 
 
+def _horn_table(M):
+    """Horn's matrix N written from his paper (S_xy = M[..., 0, 1], ...), in numpy."""
+    S = {p + r: M[..., i, j] for i, p in enumerate("xyz") for j, r in enumerate("xyz")}
+    rows = [[S["xx"] + S["yy"] + S["zz"], S["yz"] - S["zy"], S["zx"] - S["xz"], S["xy"] - S["yx"]],
+            [S["yz"] - S["zy"], S["xx"] - S["yy"] - S["zz"], S["xy"] + S["yx"], S["zx"] + S["xz"]],
+            [S["zx"] - S["xz"], S["xy"] + S["yx"], -S["xx"] + S["yy"] - S["zz"], S["yz"] + S["zy"]],
+            [S["xy"] - S["yx"], S["zx"] + S["xz"], S["yz"] + S["zy"], -S["xx"] - S["yy"] + S["zz"]]]
+    return np.stack([np.stack(r, axis=-1) for r in rows], axis=-2)
+
+
 def mutation_battery():
     """Fast checks of the kernel and the public function against references that do not use
     the generated code; raises AssertionError on a mismatch (used by tests/test_mutation.py).
@@ -63,6 +73,21 @@ def mutation_battery():
     trace = np.einsum("pkij,pji->pk", R_q, M)
     np.testing.assert_allclose(quadratic, trace, atol=1e-12)
     np.testing.assert_allclose(N, np.swapaxes(N, -1, -2), atol=0)
+    np.testing.assert_allclose(N, _horn_table(M), atol=1e-15)
+    # the characteristic polynomial and the adjugate, against numpy's det and inverse of N
+    # built here from Horn's table (entries indexed by the component order x, y, z)
+    N_ref = _horn_table(M)
+    c2, c1, c0 = np.empty(40), np.empty(40), np.empty(40)
+    _public._gen.horn_quartic(M, c2, c1, c0)
+    np.testing.assert_allclose(c2, -2.0 * np.sum(M * M, axis=(1, 2)), rtol=1e-12)
+    np.testing.assert_allclose(c1, -8.0 * np.linalg.det(M), rtol=1e-10, atol=1e-12)
+    np.testing.assert_allclose(c0, np.linalg.det(N_ref), rtol=1e-10, atol=1e-12)
+    lam = rng.normal(size=40)
+    shifted = N_ref - lam[:, None, None] * np.eye(4)
+    adj = np.empty((40, 4, 4))
+    _public._gen.horn_adjugate(M, lam, adj)
+    np.testing.assert_allclose(adj, np.linalg.det(shifted)[:, None, None]
+                               * np.linalg.inv(shifted), rtol=1e-9, atol=1e-9)
     a, b, R, t, s = _problems(rng, 30, 7, scale=True)
     fit = absolute_orientation(a, b, with_scale=True)
     np.testing.assert_allclose(fit.R, R, atol=1e-12)

@@ -32,6 +32,12 @@ __all__ = ["GAP_RTOL", "Registration", "absolute_orientation"]
 #: few ``eps`` times the scale, ten million times below it; the chapter checks both sides.
 GAP_RTOL = 2.0**-26
 
+#: Binary exponents of the largest magnitudes (points, weights) within which a batch is solved
+#: without scaling. The largest products are the cubes of the bound B of the eigenvalues in
+#: the adjugate, B <= n w |a| |b| <= n 2^(3 MODERATE): their cubes, and those of the smallest
+#: spread of a cloud (about eps 2^-MODERATE), stay far inside the float64 range (2^+-1022).
+MODERATE = 64
+
 
 class Registration(NamedTuple):
     """The result of :func:`absolute_orientation`: ``R``, ``t``, ``s`` and ``residual``.
@@ -65,7 +71,8 @@ def _raise(count, what):
 @own_errstate
 def absolute_orientation(a, b, weights=None, with_scale=False):
     r"""Rotation, translation and scale that best map the points ``a`` onto ``b``
-    (book: ao-cost, ao-translation, ao-horn-blocks, ao-rayleigh, ao-scale, ao-gap-threshold).
+    (book: ao-cost, ao-translation, ao-horn-blocks, ao-rayleigh, ao-scale, ao-charpoly,
+    ao-adjugate, ao-gap-threshold).
 
     The absolute-orientation problem (Horn's closed form with unit quaternions): find the
     active rotation :math:`R`, the translation :math:`t` and (optionally) the scale
@@ -136,10 +143,13 @@ def absolute_orientation(a, b, weights=None, with_scale=False):
     Notes
     -----
     There is no ``out=``: the four results are new arrays (the work per problem, a weighted
-    sum over its points and a 4x4 eigenproblem, dwarfs their allocation). The eigenvector
-    comes from ``numpy.linalg.eigh``, batched over the problems, so ``R`` may differ between
-    machines by the rounding of LAPACK (a few ulps for a well-determined rotation, more as the
-    eigenvalue gap approaches the threshold of :data:`GAP_RTOL`).
+    sum over its points and a 4x4 eigenproblem, dwarfs their allocation). The largest
+    eigenvalue comes from Newton's method on the characteristic polynomial of :math:`N`, the
+    eigenvector from a column of the adjugate of :math:`N - \lambda_1 E_4`; a problem whose
+    eigenvalue gap this does not certify to be at least 1/64 of the bound of the eigenvalues
+    goes to ``numpy.linalg.eigh`` (batched), which also decides the refusal by
+    :data:`GAP_RTOL`. Such a problem's ``R`` may differ between machines by the rounding of
+    LAPACK.
 
     See Also
     --------
@@ -201,34 +211,36 @@ def _solve(a, b, w, with_scale):
     # Each problem's a, b and weights are scaled by powers of two (exact) so that their
     # largest magnitude among the pairs with positive weight lies in [0.5, 1): no square or
     # product below can over- or underflow. R does not change; t, s and the residual are
-    # scaled back at the end, and an infinity there is a true overflow.
-    used = (w > 0)[..., None]
-    e_a = exponent_of_largest(np.where(used, a, 0.0), axes=(-2, -1))
-    e_b = exponent_of_largest(np.where(used, b, 0.0), axes=(-2, -1))
+    # scaled back at the end, and an infinity there is a true overflow. Where every problem's
+    # magnitudes lie within 2^+-MODERATE, no product can leave the float64 range either, and
+    # the scaling is skipped (the exponents are then 0).
+    if (w > 0).all():
+        e_a = exponent_of_largest(a, axes=(-2, -1))
+        e_b = exponent_of_largest(b, axes=(-2, -1))
+    else:
+        used = (w > 0)[..., None]
+        e_a = exponent_of_largest(np.where(used, a, 0.0), axes=(-2, -1))
+        e_b = exponent_of_largest(np.where(used, b, 0.0), axes=(-2, -1))
     e_w = exponent_of_largest(w)
-    a = np.ldexp(a, -e_a[:, None, None])
-    b = np.ldexp(b, -e_b[:, None, None])
-    w = np.ldexp(w, -e_w[:, None])
+    if all(np.abs(e).max() <= MODERATE for e in (e_a, e_b, e_w)):
+        e_a = e_b = e_w = np.zeros(a.shape[0], dtype=int)
+    else:
+        a = np.ldexp(a, -e_a[:, None, None])
+        b = np.ldexp(b, -e_b[:, None, None])
+        w = np.ldexp(w, -e_w[:, None])
     total = w.sum(axis=-1)
     wc = w[..., None]
-    a_bar = (wc * a).sum(axis=-2) / total[:, None]         # (book: ao-translation)
-    b_bar = (wc * b).sum(axis=-2) / total[:, None]
+    a_bar = np.einsum("pn,pni->pi", w, a) / total[:, None]      # (book: ao-translation)
+    b_bar = np.einsum("pn,pni->pi", w, b) / total[:, None]
     a_c = a - a_bar[:, None, :]
     b_c = b - b_bar[:, None, :]
     wa = wc * a_c
     M = np.matmul(np.swapaxes(wa, -1, -2), b_c)             # (book: ao-cross-covariance)
     sigma_a = np.einsum("pni,pni->p", wa, a_c)
     sigma_b = np.einsum("pn,pni,pni->p", w, b_c, b_c)
-    N = _runner.call(_gen.horn_matrix, M, np.empty(M.shape[:-2] + (4, 4)))
-    values, vectors = np.linalg.eigh(N)                     # ascending eigenvalues
-    lam, q = values[:, 3], vectors[:, :, 3]
-    # (book: ao-gap-threshold): a double largest eigenvalue leaves the rotation undetermined.
-    scale = np.sqrt(sigma_a * sigma_b)
-    _raise(np.count_nonzero(values[:, 3] - values[:, 2] <= GAP_RTOL * scale),
-           "the rotation of {count} problem(s) is not determined by the points: fewer than "
-           "three non-collinear points a (or b) with positive weight (the two largest "
-           "eigenvalues of Horn's matrix N agree to within GAP_RTOL)")
+    q = _top_eigenvector(M, np.sqrt(sigma_a * sigma_b))
     R = rotation_matrix_from_quat(q)
+    lam = np.einsum("pij,pji->p", R, M)                    # tr(R M) = lambda_1 (ao-rayleigh)
     Ra_c = np.matmul(a_c, np.swapaxes(R, -1, -2))            # R a_i' for every point
     Ra_bar = np.einsum("pij,pj->pi", R, a_bar)
     with np.errstate(over="ignore", under="ignore"):
@@ -254,3 +266,60 @@ def _solve(a, b, w, with_scale):
     _raise(np.count_nonzero(~np.isfinite(residual)),
            "the residual of {count} problem(s) exceeds the float64 range (about 1.8e308)")
     return R, t, s, residual
+
+
+#: Newton steps on the characteristic polynomial at most; a problem still moving after them
+#: (a nearly double root converges only linearly) goes to the eigensolver.
+NEWTON_STEPS_MAX = 60
+#: The adjugate route is taken where (book: ao-adjugate) certifies a gap of at least B / 64:
+#: p'(lambda_1) >= B^3 / 16. Its eigenvector then errs by at most about 64^2 rounding errors
+#: (the square: lambda_1 from the polynomial errs by eps B^2 / gap, and the column by that
+#: error over the gap); in practice by a few.
+CERTIFIED_GAP = 1.0 / 64.0
+
+
+def _top_eigenvector(M, scale):
+    """The unit eigenvector of the largest eigenvalue of N(M), per problem (p, 3, 3) -> (p, 4);
+    raises for a problem whose largest eigenvalue is double to within GAP_RTOL * scale.
+
+    Newton's method on (book: ao-charpoly) from the bound B >= lambda_1, then the column of the
+    adjugate (book: ao-adjugate); the eigensolver numpy.linalg.eigh for the problems where
+    the adjugate's trace does not certify the gap, and it decides the refusal
+    (book: ao-gap-threshold).
+    """
+    count = M.shape[0]
+    c2, c1, c0 = _runner.call(_gen.horn_quartic, M, np.empty(count), np.empty(count),
+                              np.empty(count))
+    tiny = 4.0 * np.finfo(float).eps
+    with np.errstate(all="ignore"):
+        # |N|_F = 2 |M|_F and -c2 = 2 |M|_F^2; a NaN bound leaves the problem uncertified
+        bound = np.minimum(scale, 2.0 * np.sqrt(-0.5 * c2))
+        lam = bound.copy()
+        active = np.flatnonzero(bound > 0)
+        for _ in range(NEWTON_STEPS_MAX):
+            x, a2, a1, a0 = lam[active], c2[active], c1[active], c0[active]
+            xx = x * x
+            step = (((xx + a2) * x + a1) * x + a0) / ((4.0 * xx + 2.0 * a2) * x + a1)
+            lam[active] = x - step
+            active = active[step > tiny * bound[active]]    # NaN steps stop, and fail below
+            if not active.size:
+                break
+        A = _runner.call(_gen.horn_adjugate, M, lam, np.empty((count, 4, 4)))
+        diagonal = -np.einsum("pii->pi", A)                  # -p'(lambda_1) q_i^2 <= 0 ...
+        p_prime = diagonal.sum(axis=-1)                      # ... so these are >= 0
+        column = np.argmax(diagonal, axis=-1)
+        q = np.take_along_axis(A, column[:, None, None], axis=2)[:, :, 0]
+        certified = ((p_prime >= CERTIFIED_GAP * 0.25 * bound**3)
+                     & (CERTIFIED_GAP * bound > GAP_RTOL * scale) & np.isfinite(p_prime))
+    certified[active] = False                               # Newton did not settle
+    rest = np.flatnonzero(~certified)
+    if rest.size:
+        N = _runner.call(_gen.horn_matrix, M[rest], np.empty((rest.size, 4, 4)))
+        values, vectors = np.linalg.eigh(N)                  # ascending eigenvalues
+        # (book: ao-gap-threshold): a double largest eigenvalue leaves R undetermined.
+        _raise(np.count_nonzero(values[:, 3] - values[:, 2] <= GAP_RTOL * scale[rest]),
+               "the rotation of {count} problem(s) is not determined by the points: fewer "
+               "than three non-collinear points a (or b) with positive weight (the two "
+               "largest eigenvalues of Horn's matrix N agree to within GAP_RTOL)")
+        q[rest] = vectors[:, :, 3]
+    return q
