@@ -341,3 +341,29 @@ def test_bad_weights_raise_naming_weights(w, message):
 def test_bad_points_raise_naming_the_argument(a, b, message):
     with pytest.raises(ValueError, match=r"^absolute_orientation: .*" + message):
         absolute_orientation(a, b)
+
+
+# -- the two routes to the eigenvector --------------------------------------------------------
+
+
+def test_the_adjugate_route_gives_the_eigensolvers_eigenvector():
+    rng = np.random.default_rng(RNG_SEED + 12)
+    M = rng.normal(size=(3000, 3, 3))
+    M[::3] += 5.0 * np.eye(3)                          # well-separated top eigenvalues, too
+    N = _horn_table(M)
+    values, vectors = np.linalg.eigh(N)
+    q = _public._top_eigenvector(M, np.full(3000, 1e3))
+    q /= np.linalg.norm(q, axis=-1, keepdims=True)
+    sign = np.sign(np.sum(q * vectors[:, :, 3], axis=-1))
+    np.testing.assert_allclose(q * sign[:, None], vectors[:, :, 3], atol=1e-10)
+
+
+@pytest.mark.parametrize("with_scale", [False, True])
+def test_both_routes_agree_on_a_batch(with_scale, monkeypatch):
+    rng = np.random.default_rng(RNG_SEED + 13)
+    a, b, _, _, _ = _problems(rng, 400, 6, noise=0.3, scale=True)
+    fast = absolute_orientation(a, b, with_scale=with_scale)
+    monkeypatch.setattr(_public, "CERTIFIED_GAP", 1e300)   # nothing certified: all by eigh
+    slow = absolute_orientation(a, b, with_scale=with_scale)
+    for x, y in zip(fast, slow, strict=True):
+        np.testing.assert_allclose(x, y, rtol=1e-10, atol=1e-11)
