@@ -27,52 +27,43 @@ __all__ = ["so3_left_jacobian", "so3_left_jacobian_inv", "so3_right_jacobian",
 _KERNEL_ANGLE_MAX = 1e-2 * float(np.sqrt(SQUARES_MAX))
 
 _OVERFLOW = ("argument 'phi' has {count} item(s) whose inverse Jacobian overflows "
-             "(an angle too large, or too close to a non-zero multiple of 2 pi)")
+             "(an angle beyond the float64 range)")
 
 
 def _axis_form(phi, out, side, inverse):
-    """The careful path of one chunk: the axis form (book: so3-jl-axis).
+    """The careful path for angles beyond the kernels' guard: the axis form (book: so3-jl-axis).
 
-    Only items beyond the kernels' guard get here (|phi|^2 > SQUARES_MAX, angles above
-    1e145 rad, or an overflowing norm): with the unit axis ``u = phi / theta`` nothing is
-    squared. ``side`` is +1 for the left Jacobian, -1 for the right one.
+    ``phi`` (n, 3) are rotation vectors with ``|phi| > 1e143`` (or an overflowing norm): with
+    the unit axis ``u = phi / theta`` nothing is squared. ``side`` is +1 for the left
+    Jacobian, -1 for the right one. Returns the count of results that overflow (only an
+    inverse can: its ``phi^`` term has the size of theta).
     """
     theta = norm_rows(phi)
     finite = np.isfinite(theta)
-    huge = ~finite
-    if huge.any():   # |phi| overflows: the axis of phi / 2, an infinite angle
-        half = phi[huge] * 0.5
-        theta_half = norm_rows(half)
-        u_huge = half / theta_half[:, None]
-    u = np.empty_like(phi)
-    positive = theta > 0.0
-    np.divide(phi, theta[:, None], out=u, where=(positive & finite)[:, None])
-    u[~positive] = 0.0
-    if huge.any():
-        u[huge] = u_huge
+    # |phi| overflows for a few items (components near 1.7e308): the axis of phi / 2, and
+    # the angle infinite
+    half = norm_rows(phi * 0.5)
+    u = phi * 0.5 / half[:, None]
     U = np.zeros(phi.shape[:1] + (3, 3))
     U[:, 0, 1], U[:, 0, 2], U[:, 1, 2] = -u[:, 2], u[:, 1], -u[:, 0]
     U -= np.swapaxes(U, -1, -2)
-    UU = U @ U
-    t = np.where(finite & positive, theta, 1.0)
+    t = np.where(finite, theta, 1.0)
     if inverse:
-        # J^-1 = I -+ (theta / 2) U + (1 - (theta / 2) cot(theta / 2)) U^2
-        p = np.where(finite, -0.5 * theta, -np.inf)
+        # J^-1 = E_3 -+ (theta / 2) U + (1 - (theta / 2) cot(theta / 2)) U^2
+        p = -0.5 * theta
         with np.errstate(all="ignore"):
             q = 1.0 - 0.5 * t * np.cos(0.5 * t) / np.sin(0.5 * t)
-        q = np.where(finite & positive, q, np.where(positive, np.inf, 0.0))
     else:
-        # J = I +- (1 - cos theta) / theta U + (1 - sin theta / theta) U^2; both terms
-        # have their limits 0 and 1 for an infinite angle
-        p = np.where(finite & positive, (1.0 - np.cos(t)) / t, 0.0)
-        q = np.where(finite & positive, 1.0 - np.sin(t) / t, np.where(positive, 1.0, 0.0))
+        # J = E_3 +- (1 - cos theta) / theta U + (1 - sin theta / theta) U^2, whose
+        # coefficients tend to 0 and 1 as theta grows (below 1e-143 from them here)
+        p = np.where(finite, (1.0 - np.cos(t)) / t, 0.0)
+        q = np.where(finite, 1.0 - np.sin(t) / t, 1.0)
     with np.errstate(all="ignore"):
-        result = (np.eye(3) + (side * p)[:, None, None] * U + q[:, None, None] * UU)
-    # 0 * inf where an entry of U is zero: that term is zero
-    result = np.where(np.isnan(result) & ~np.isnan(phi).any(axis=-1)[:, None, None],
-                      np.where(np.eye(3, dtype=bool), np.inf, 0.0), result)
-    out[...] = result
-    bad = int(np.count_nonzero(~np.isfinite(result).all(axis=(-2, -1))))
+        out[...] = np.eye(3) + (side * p)[:, None, None] * U + q[:, None, None] * (U @ U)
+    ok = np.isfinite(out).all(axis=(-2, -1))
+    if inverse:   # an infinite angle: the phi^ term is infinite
+        ok &= finite
+    bad = int(np.count_nonzero(~ok))
     return {_OVERFLOW: bad} if bad else None
 
 
@@ -255,8 +246,7 @@ def so3_left_jacobian_inv(phi, *, out=None):
     ------
     ValueError
         If ``phi`` is not of shape (..., 3), holds NaN or infinite values, or an item's
-        result overflows (an angle beyond about 1e145 rad whose half-angle cotangent is too
-        large).
+        result overflows (a norm of ``phi`` beyond the largest float, about 1.8e308).
 
     See Also
     --------
@@ -310,7 +300,7 @@ def so3_right_jacobian_inv(phi, *, out=None):
     ------
     ValueError
         If ``phi`` is not of shape (..., 3), holds NaN or infinite values, or an item's
-        result overflows.
+        result overflows (a norm of ``phi`` beyond the largest float, about 1.8e308).
 
     See Also
     --------
