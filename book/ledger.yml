@@ -1139,6 +1139,12 @@ book:
   marker: '# book: (se3-point)'
   references: [barfoot2017, sola2018]
   note: "The derivative of a transformed point: [I, -(Tp)^] for a left and [R, -R p^] for a right perturbation."
+- item: se3-screw
+  status: derived
+  chapter: lie_se3
+  marker: '# book: (se3-screw)'
+  references: [barfoot2017]
+  note: "exp(s xi^) as a screw motion: the axis through phi x rho / theta^2 along phi slides by s h phi."
 - item: ao-charpoly
   status: derived
   chapter: absolute_orientation
