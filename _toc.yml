@@ -29,6 +29,7 @@ parts:
     chapters:
       - file: book/lie_so3
       - file: book/lie_se3
+      - file: book/quaternion_lie
       - file: book/absolute_orientation
   - caption: Proofs and practice
     numbered: true

@@ -965,6 +965,18 @@ book:
   marker: '# book: (ao-gap-threshold)'
   references: [horn1987]
   note: "The refusal threshold 2^-26 on the relative eigenvalue gap, measured on degenerate and general data."
+- item: ao-charpoly
+  status: derived
+  chapter: absolute_orientation
+  marker: '# book: (ao-charpoly)'
+  references: [horn1987]
+  note: "The characteristic polynomial of N: no cubic term, c2 = -2 |M|_F^2, c1 = -8 det M, c0 = det N (Laplace's expansion)."
+- item: ao-adjugate
+  status: derived
+  chapter: absolute_orientation
+  marker: '# book: (ao-adjugate)'
+  references: [horn1987]
+  note: "The eigenvector as a column of adj(N - lambda_1 E), whose trace -p'(lambda_1) bounds the eigenvalue gap from below."
 - item: so3-hat
   status: derived
   chapter: lie_so3
@@ -1145,15 +1157,75 @@ book:
   marker: '# book: (se3-screw)'
   references: [barfoot2017]
   note: "exp(s xi^) as a screw motion: the axis through phi x rho / theta^2 along phi slides by s h phi."
-- item: ao-charpoly
+- item: ql-pure-square
   status: derived
-  chapter: absolute_orientation
-  marker: '# book: (ao-charpoly)'
-  references: [horn1987]
-  note: "The characteristic polynomial of N: no cubic term, c2 = -2 |M|_F^2, c1 = -8 det M, c0 = det N (Laplace's expansion)."
-- item: ao-adjugate
+  chapter: quaternion_lie
+  marker: '# book: (ql-pure-square)'
+  references: [sola2017]
+  note: "The square of a pure quaternion is real: [0, u]^2 = -|u|^2."
+- item: ql-exp-pure
   status: derived
-  chapter: absolute_orientation
-  marker: '# book: (ao-adjugate)'
-  references: [horn1987]
-  note: "The eigenvector as a column of adj(N - lambda_1 E), whose trace -p'(lambda_1) bounds the eigenvalue gap from below."
+  chapter: quaternion_lie
+  marker: '# book: (ql-exp-pure)'
+  references: [sola2017, sola2018]
+  note: "exp([0, u]) = [cos|u|, sin|u| u/|u|], summed from the power series by sympy."
+- item: ql-exp-rotvec
+  status: derived
+  chapter: quaternion_lie
+  marker: '# book: (ql-exp-rotvec)'
+  references: [sola2017, sola2018]
+  note: "quat_exp(v) = exp([0, v/2]); its rotation matrix is the Rodrigues matrix of v."
+- item: ql-log
+  status: derived
+  chapter: quaternion_lie
+  marker: '# book: (ql-log)'
+  references: [sola2017, sola2018]
+  note: "quat_log(q) = 2 atan2(|q_v|, |w|) sign(w) q_v/|q_v|, angle in [0, pi], inverse of quat_exp."
+- item: ql-slerp-def
+  status: derived
+  chapter: quaternion_lie
+  marker: '# book: (ql-slerp-def, ql-slerp-closed)'
+  references: [shoemake1985]
+  note: "slerp(q0, q1, t) = q0 exp(t log(q0* q1))."
+- item: ql-slerp-closed
+  status: derived
+  chapter: quaternion_lie
+  marker: '# book: (ql-slerp-def, ql-slerp-closed)'
+  references: [shoemake1985]
+  note: "The closed form sin((1-t)Omega)/sin(Omega) q0 + sin(t Omega)/sin(Omega) q1 equals the definition."
+- item: ql-slerp-angle
+  status: derived
+  chapter: quaternion_lie
+  marker: '# book: (ql-slerp-angle, ql-slerp-sinc)'
+  references: [shoemake1985]
+  note: "Omega = 2 atan2(|q0 - q1|, |q0 + q1|) for unit quaternions."
+- item: ql-slerp-sinc
+  status: derived
+  chapter: quaternion_lie
+  marker: '# book: (ql-slerp-angle, ql-slerp-sinc)'
+  references: [shoemake1985]
+  note: "The slerp coefficients as t sinc(t Omega)/sinc(Omega), without 0/0 at Omega = 0."
+- item: ql-kinematics
+  status: derived
+  chapter: quaternion_lie
+  marker: '# book: (ql-kinematics)'
+  references: [sola2017]
+  note: "Body-frame quaternion kinematics q_dot = 1/2 q [0, omega] = 1/2 R([0, omega]) q."
+- item: ql-integrate-exact
+  status: derived
+  chapter: quaternion_lie
+  marker: '# book: (ql-integrate-exact)'
+  references: [sola2017]
+  note: "exp(1/2 R([0, omega]) dt) = R(quat_exp(omega dt)): q quat_exp(omega dt) is exact for a constant omega."
+- item: ql-integrate-first-order
+  status: derived
+  chapter: quaternion_lie
+  marker: '# book: (ql-integrate-first-order, ql-first-order-error)'
+  references: [sola2017]
+  note: "The first-order step q [1, omega dt/2], normalised."
+- item: ql-first-order-error
+  status: derived
+  chapter: quaternion_lie
+  marker: '# book: (ql-integrate-first-order, ql-first-order-error)'
+  references: [sola2017]
+  note: "Its angle error per step is theta - 2 atan(theta/2) = theta^3/12 - theta^5/80 + O(theta^7)."

@@ -86,16 +86,20 @@ def _inputs(name, rng, n):
         "planar_motion": ((v, rng.normal(size=(n, 3))), {}),
         "planar_motion_jacobians": ((v, rng.normal(size=(n, 3))), {}),
         "quat_conj": ((q,), {}),
+        "quat_exp": ((v * 2.0,), {}),
         "quat_from_axis_angle": ((v, angle), {}),
         "quat_from_dcm": ((R,), {}),
         "quat_from_rotation_matrix": ((R,), {}),
         "rotvec_from_rotation_matrix": ((R,), {}),
+        "quat_integrate": ((q, v, angle), {}),
         "quat_inv": ((q,), {}),
         "quat_left": ((q,), {}),
+        "quat_log": ((q,), {}),
         "quat_mul": ((q, rng.normal(size=(n, 4))), {}),
         "quat_norm": ((q,), {}),
         "quat_right": ((q,), {}),
         "quat_rotate": ((q, v), {}),
+        "quat_slerp": ((q, rng.normal(size=(n, 4)), angle), {}),
         "range_bearing": ((v, rng.normal(size=(n, 2)) + 3.0), {}),
         "range_bearing_jacobians": ((v, rng.normal(size=(n, 2)) + 3.0), {}),
         "rotation_matrix_from_axis_angle": ((v, angle), {}),
@@ -159,6 +163,10 @@ def _edge_inputs(name):
         "so3_left_jacobian_inv": (so3_phi,),
         "so3_right_jacobian": (so3_phi,),
         "so3_right_jacobian_inv": (so3_phi,),
+        "quat_exp": (so3_phi,),
+        "quat_log": (q,),
+        "quat_slerp": (q, np.concatenate([q[1:], q[:1]]) * (1 + 1e-9), np.linspace(-1, 2, len(q))),
+        "quat_integrate": (q, np.ones((len(q), 3)), np.linspace(0, 1e-3, len(q))),
     }
     return table.get(name)
 
@@ -301,6 +309,12 @@ OUT_FUNCS = {
     "so3_left_jacobian_inv": (lambda rng, n: (rng.normal(size=(n, 3)),), (3, 3)),
     "so3_right_jacobian": (lambda rng, n: (rng.normal(size=(n, 3)),), (3, 3)),
     "so3_right_jacobian_inv": (lambda rng, n: (rng.normal(size=(n, 3)),), (3, 3)),
+    "quat_exp": (lambda rng, n: (rng.normal(size=(n, 3)),), (4,)),
+    "quat_log": (lambda rng, n: (_quaternions(rng, n),), (3,)),
+    "quat_slerp": (lambda rng, n: (_quaternions(rng, n), _quaternions(rng, n),
+                                   rng.uniform(size=n)), (4,)),
+    "quat_integrate": (lambda rng, n: (_quaternions(rng, n), rng.normal(size=(n, 3)),
+                                       rng.uniform(size=n)), (4,)),
 }
 
 

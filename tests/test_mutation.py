@@ -121,6 +121,7 @@ BATTERIES = {
     "axis_angle": ("rigidmotion.axis_angle", _battery_axis_angle_all),
     "quaternion": ("rigidmotion.quaternion", _battery_quaternion),
     "euler": ("rigidmotion.euler", _battery_from("test_euler")),
+    "quaternion_lie": ("rigidmotion.quaternion_lie", _battery_from("test_quaternion_lie")),
     "quaternion_rotation": ("rigidmotion.quaternion_rotation",
                             _battery_from("test_quaternion_rotation")),
     "euler_parameters": ("rigidmotion.euler_parameters", _battery_from("test_euler_parameters")),

@@ -213,7 +213,8 @@ def quat_slerp(q0, q1, t, *, out=None):
     ------
     ValueError
         If ``q0`` or ``q1`` is not of shape (..., 4), a value is NaN or infinite, the batch
-        shapes do not broadcast, or an item of ``q0`` or ``q1`` is zero.
+        shapes do not broadcast, or an item of ``q0`` or ``q1`` is zero. A ``t`` beyond
+        1e145 in magnitude is reduced modulo the period :math:`2\pi/\Omega` first.
 
     See Also
     --------
@@ -239,11 +240,24 @@ def quat_slerp(q0, q1, t, *, out=None):
 
 
 def _slerp_carefully(q0, q1, t, out):
-    """The careful path of :func:`quat_slerp`: both quaternions scaled by powers of two."""
+    """The careful path of :func:`quat_slerp`: both quaternions scaled by powers of two, and
+    a ``t`` beyond the guard (``t * t > SQUARES_MAX``) reduced modulo the period
+    ``2 pi / Omega`` of the closed form (exactly, by ``fmod``), so that ``t Omega`` cannot
+    overflow."""
     s0, zero0 = _scaled(q0)
     s1, zero1 = _scaled(q1)
     if zero0 or zero1:
         return {_ZERO.format(name="q0"): zero0, _ZERO.format(name="q1"): zero1}
+    t = np.array(t)
+    large = np.abs(t) > 1e145
+    if large.any():
+        a = s0[large] / np.linalg.norm(s0[large], axis=-1, keepdims=True)
+        b = s1[large] / np.linalg.norm(s1[large], axis=-1, keepdims=True)
+        b *= np.where(np.sum(a * b, axis=-1, keepdims=True) < 0, -1.0, 1.0)
+        omega = 2 * np.arctan2(np.linalg.norm(a - b, axis=-1), np.linalg.norm(a + b, axis=-1))
+        with np.errstate(divide="ignore"):
+            period = 2 * np.pi / omega   # Omega = 0: any t gives q0; take t = 0
+        t[large] = np.where(np.isfinite(period), np.fmod(t[large], period), 0.0)
     _runner.attempt(_gen.quat_slerp, s0, s1, t, out)
     return None
 
@@ -325,5 +339,11 @@ def _integrate_carefully(q, omega, dt, out):
     if bad:
         return {"omega * dt overflows in {count} item(s): the rotation vector of the step "
                 "exceeds the float64 range": bad}
-    quat_mul(q, quat_exp(phi), out=out)
-    return None
+    # q scaled by a power of two (exact): the product with a unit quaternion cannot overflow
+    e = exponent_of_largest(q)[:, None]
+    with np.errstate(all="ignore"):
+        quat_mul(np.ldexp(q, -e), quat_exp(phi), out=out)
+        np.ldexp(out, e, out=out)
+    return {"the step overflows in {count} item(s): a component of q quat_exp(omega dt) "
+            "exceeds the float64 range (about 1.8e308)":
+            int(np.count_nonzero(~np.isfinite(out).all(axis=-1)))}

@@ -123,8 +123,8 @@ def quat_slerp(q0, q1, t, out_q):
     t : array, shape (...)
     out_q : array, shape (..., 4)
 
-    Guard: t is finite, and (n0_sq >= 1.0e-280) & (n1_sq >= 1.0e-280) & (n0_sq <= 1.0e+290) & (n1_sq
-    <= 1.0e+290)
+    Guard: (n0_sq >= 1.0e-280) & (n1_sq >= 1.0e-280) & (n0_sq <= 1.0e+290) & (n1_sq <= 1.0e+290) &
+    (t**2 <= 1.0e+290) (false for a NaN or an infinity in any input)
     Returns the number of items where the guard fails (0: every output is written; otherwise the
     outputs are not valid).
     """
@@ -140,24 +140,23 @@ def quat_slerp(q0, q1, t, out_q):
     t = t[...]
     # guard
     with numpy.errstate(over="ignore", invalid="ignore"):
+        x7 = t**2
         n0_sq = q0_0**2 + q0_1**2 + q0_2**2 + q0_3**2
         n1_sq = q1_0**2 + q1_1**2 + q1_2**2 + q1_3**2
         _failed = 0
         if not (
             numpy.size(n0_sq) == 0
             or numpy.size(n1_sq) == 0
+            or numpy.size(x7) == 0
             or (
-                (
-                    1e-280 <= numpy.minimum.reduce(n0_sq, axis=None)
-                    and 1e-280 <= numpy.minimum.reduce(n1_sq, axis=None)
-                    and numpy.maximum.reduce(n0_sq, axis=None) <= 1e290
-                    and numpy.maximum.reduce(n1_sq, axis=None) <= 1e290
-                )
-                and numpy.isfinite(numpy.sum(t))
+                1e-280 <= numpy.minimum.reduce(n0_sq, axis=None)
+                and 1e-280 <= numpy.minimum.reduce(n1_sq, axis=None)
+                and numpy.maximum.reduce(n0_sq, axis=None) <= 1e290
+                and numpy.maximum.reduce(n1_sq, axis=None) <= 1e290
+                and numpy.maximum.reduce(x7, axis=None) <= 1e290
             )
         ):
             _valid = numpy.logical_and(
-                numpy.isfinite(t),
                 numpy.logical_and(
                     numpy.logical_and(
                         numpy.logical_and(
@@ -168,12 +167,12 @@ def quat_slerp(q0, q1, t, out_q):
                     ),
                     numpy.less_equal(n1_sq, 1.0e290),
                 ),
+                numpy.less_equal(x7, 1.0e290),
             )
             _failed = numpy.size(_valid) - numpy.count_nonzero(_valid)
     if _failed:
         return _failed
     # steps and common subexpressions
-    x7 = t**2
     x8 = t - 1
     x11 = x8**2
     x0 = 1 / numpy.sqrt(n0_sq)

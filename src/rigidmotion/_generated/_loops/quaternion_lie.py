@@ -116,8 +116,8 @@ def quat_slerp(q0, q1, t_all, out_q):
     t : array, shape (...)
     out_q : array, shape (..., 4)
 
-    Guard: t is finite, and (n0_sq >= 1.0e-280) & (n1_sq >= 1.0e-280) & (n0_sq <= 1.0e+290) & (n1_sq
-    <= 1.0e+290)
+    Guard: (n0_sq >= 1.0e-280) & (n1_sq >= 1.0e-280) & (n0_sq <= 1.0e+290) & (n1_sq <= 1.0e+290) &
+    (t**2 <= 1.0e+290) (false for a NaN or an infinity in any input)
     Returns the number of items where the guard fails (0: every output is written; otherwise the
     outputs are not valid).
     """
@@ -138,18 +138,19 @@ def quat_slerp(q0, q1, t_all, out_q):
         q1_3 = _q1[4 * _i + 3]
         t = t_all[_i]
         # guard
+        x7 = t**2
         n0_sq = q0_0**2 + q0_1**2 + q0_2**2 + q0_3**2
         n1_sq = q1_0**2 + q1_1**2 + q1_2**2 + q1_3**2
         if not (
-            math.isfinite(t)
-            and (
-                (n0_sq >= 1.0e-280) & (n1_sq >= 1.0e-280) & (n0_sq <= 1.0e290) & (n1_sq <= 1.0e290)
-            )
+            (n0_sq >= 1.0e-280)
+            & (n1_sq >= 1.0e-280)
+            & (n0_sq <= 1.0e290)
+            & (n1_sq <= 1.0e290)
+            & (x7 <= 1.0e290)
         ):
             _failed += 1
             continue
         # steps and common subexpressions
-        x7 = t**2
         x8 = t - 1
         x11 = x8**2
         x0 = 1 / math.sqrt(n0_sq)
