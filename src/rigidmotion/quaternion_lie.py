@@ -44,7 +44,8 @@ def quat_exp(v, *, out=None):
         = \left[\cos\frac{\theta}{2},\ \frac{\sin(\theta/2)}{\theta}\,\mathbf v\right],
         \qquad \theta = \lVert \mathbf v \rVert
 
-    (book: ql-exp-pure, ql-exp-rotvec). Convention: ``v`` is the rotation vector (unit axis
+    (book: ql-exp-pure, ql-exp-rotvec); the half-angle quaternion of notes eq. (2.78).
+    Convention: ``v`` is the rotation vector (unit axis
     times angle in radians) of an active, right-handed rotation, so that
     ``rotation_matrix_from_quat(quat_exp(v))`` equals ``rotation_matrix_from_rotvec(v)``
     (Solà's :math:`\operatorname{Exp}`; the half angle is inside the function). Below
@@ -113,7 +114,9 @@ def quat_log(q, *, out=None):
         \frac{2\operatorname{atan2}(\lVert \mathbf q_v \rVert, |w|)}{\lVert \mathbf q_v \rVert}
         \,\mathbf q_v , \qquad \sigma = \operatorname{sign} w \ (+1 \text{ at } w = 0)
 
-    (book: ql-log). ``q`` and ``-q`` are the same rotation and have the same logarithm:
+    (book: ql-log); notes eq. (2.81)–(2.82) in the accurate form of
+    :func:`axis_angle_from_quat`. ``q`` and ``-q`` are the same rotation and have the same
+    logarithm:
     the sign :math:`\sigma` takes the one with ``w >= 0``, so the angle
     ``|quat_log(q)|`` lies in :math:`[0, \pi]`; at exactly :math:`\pi` (``w == 0``) the
     vectors :math:`\pm\pi e` are the same rotation and the one along the given vector part
@@ -185,7 +188,8 @@ def quat_slerp(q0, q1, t, *, out=None):
         \frac{\sin(t\Omega)}{\sin\Omega}\, q_1 , \qquad
         \Omega = 2\operatorname{atan2}(\lVert q_0 - q_1 \rVert, \lVert q_0 + q_1 \rVert)
 
-    (book: ql-slerp-def, ql-slerp-closed, ql-slerp-angle, ql-slerp-sinc), Shoemake (1985).
+    (book: ql-slerp-def, ql-slerp-closed, ql-slerp-angle, ql-slerp-sinc), Shoemake (1985),
+    with the product of notes eq. (2.58).
     Both inputs are normalised first. Shortest path: if :math:`q_0 \cdot q_1 < 0`, ``-q1``
     (the same rotation) is used, so that the rotation from ``q0`` turns by at most
     :math:`\pi` (as scipy's ``Slerp``); the result at ``t = 1`` is then ``-q1``. The
@@ -273,7 +277,8 @@ def quat_integrate(q, omega, dt, *, out=None):
         \frac{\sin(\theta/2)}{\theta}\,\boldsymbol\omega\,\delta t\right], \qquad
         \theta = \lVert \boldsymbol\omega \rVert\, \delta t
 
-    (book: ql-kinematics, ql-integrate-exact). Convention: ``q`` maps body coordinates to
+    (book: ql-kinematics, ql-integrate-exact), with the right-multiplication matrix of
+    notes eq. (2.60). Convention: ``q`` maps body coordinates to
     world coordinates (:math:`a_w = q\, a_b\, q^*`) and ``omega`` is the angular velocity
     in the **body** frame (as a gyroscope measures it), so the step multiplies from the
     right and solves :math:`\dot q = \frac12 q [0, \boldsymbol\omega]` exactly for a constant
