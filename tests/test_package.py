@@ -36,7 +36,9 @@ def test_docstring_gives_shapes_equation_and_example(func):
     for section in ("Parameters", "Returns", "Examples"):
         assert section in doc, f"{func.__name__}: docstring has no {section} section"
     assert "shape" in doc, f"{func.__name__}: docstring gives no shapes"
-    assert re.search(r"\(\d\.\d+\)", doc), f"{func.__name__}: docstring names no equation"
+    # an equation of the notes, "(2.32)", or of the book's chapters beyond them, "(book: se3-exp)"
+    assert re.search(r"\(\d\.\d+\)|\(book: [a-z0-9-]+", doc), (
+        f"{func.__name__}: docstring names no equation")
 
 
 @pytest.mark.parametrize("name", MODULES)
