@@ -239,6 +239,40 @@ def test_log_agrees_with_pytransform3d_and_the_reference():
     np.testing.assert_allclose(se3_log(T), xi, rtol=0, atol=1e-13)
 
 
+@pytest.fixture(params=["numpy", "numba"])
+def backend(request):
+    pytest.importorskip(request.param)
+    _backend.set_backend(request.param)
+    yield request.param
+    _backend.set_backend(None)
+
+
+def test_hard_angles_as_one_batch_on_both_paths(backend):
+    xi = np.concatenate([_hard_twists()] * 40)      # past the loop route of the numpy path
+    with mpmath.workdps(50):
+        refs = [(_mp_expm([mpmath.mpf(float(v)) for v in item]),
+                 _mp_jacobian([mpmath.mpf(float(v)) for v in item])) for item in xi[:30]]
+    T, J = se3_exp(xi), se3_left_jacobian(xi)
+    assert max(_gap(T[i], refs[i][0]) for i in range(30)) < 4e-15
+    assert max(_gap(J[i], refs[i][1]) for i in range(30)) < 4e-15
+    np.testing.assert_array_equal(T[30:60], T[:30])   # an item's result does not depend on
+    np.testing.assert_array_equal(J[30:60], J[:30])   # its place in the batch
+
+
+def test_the_v_block_is_the_so3_left_jacobian():
+    import rigidmotion as rm
+
+    if not hasattr(rm, "so3_left_jacobian"):
+        pytest.skip("the SO(3) chapter's functions are not in this checkout")
+    xi = np.concatenate([_random_twists(np.random.default_rng(13), 50), _hard_twists()])
+    J = se3_left_jacobian(xi)
+    np.testing.assert_allclose(J[:, :3, :3], rm.so3_left_jacobian(xi[:, 3:]), rtol=0,
+                               atol=4e-15)
+    np.testing.assert_allclose(se3_exp(xi)[:, :3, 3],
+                               np.einsum("nij,nj->ni", J[:, :3, :3], xi[:, :3]), rtol=0,
+                               atol=1e-14)
+
+
 def test_hard_angles_within_4e_15_of_50_digit_references():
     exp_err = jac_err = log_err = 0.0
     with mpmath.workdps(50):
