@@ -41,7 +41,7 @@ the default mode against the numpy path) are measured in the numpy-path run, or 
 
 Usage::
 
-    python benchmarks/run.py            # full run (~3-4 min on 2 cores), writes results.json
+    python benchmarks/run.py            # full run (~6-8 min on 2 cores), writes results.json
     python benchmarks/run.py --quick    # N up to 1e5, few repeats
     python benchmarks/run.py --smoke    # tiny N, one repeat: checks that everything runs
     python benchmarks/run.py --quick --tasks se3_exp se3_log   # some tasks only

@@ -12,7 +12,7 @@ import warnings
 
 import numpy as np
 
-from rmbench.cases import LD, make_case, make_hard_case
+from rmbench.cases import LD, MOTION_TASKS, make_case, make_hard_case
 
 # A rotation vector of angle t and its equivalent r - 2 pi r / |r| (angle 2 pi - t) are both
 # minimal only where t is within rounding of pi; only there is the second one accepted.
@@ -97,11 +97,19 @@ def evaluate(task, v, case):
     return result
 
 
+#: Random inputs of the accuracy check of a task of rigid motions, at most: its loop peers
+#: take up to 0.5 ms an item (spatialmath's log), and its target is on the hard cases.
+MOTION_ACCURACY_N = 10**4
+
+
 def run_accuracy(variants, cfg, rng, log):
     rows = []
     for task in variants:
         log(f"accuracy {task}")
-        random_case = make_case(task, rng, cfg["n_accuracy"])
+        n = cfg["n_accuracy"]
+        if task in MOTION_TASKS:
+            n = min(n, MOTION_ACCURACY_N)
+        random_case = make_case(task, rng, n)
         hard_case = make_hard_case(task)
         for v in variants[task]:
             rows.append({"task": task, "library": v.library, "variant": v.name,

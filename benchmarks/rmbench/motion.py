@@ -294,7 +294,7 @@ def hard_rotvecs():
     """Rotation vectors of every hard angle about the fixed and the random axes, labelled."""
     rng = np.random.default_rng(HARD_SEED)
     axes = [tuple(a) for a in HARD_AXES]
-    names = ["(" + ",".join(str(c) for c in a) + ")" for a in axes]
+    names = ["axis (" + ",".join(str(c) for c in a) + ")" for a in axes]
     rand = rng.normal(size=(HARD_RANDOM_AXES, 3))
     units = np.concatenate([_unit_rows(np.array(axes, dtype=float)), _unit_rows(rand)])
     names += [f"random axis {i}" for i in range(HARD_RANDOM_AXES)]
@@ -302,7 +302,7 @@ def hard_rotvecs():
     for e, name in zip(units, names, strict=True):
         for aname, t in HARD_ANGLES:
             rs.append(e * t)
-            labels.append(f"axis {name}, angle {aname}")
+            labels.append(f"{name}, angle {aname}")
     return np.array(rs), labels
 
 
