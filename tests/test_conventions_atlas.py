@@ -737,3 +737,37 @@ def test_package_so3_jacobians_have_the_sides_of_their_names():
         # the same sides as pytransform3d's left and GTSAM's right Jacobian
         np.testing.assert_allclose(J_l, pr.left_jacobian_SO3(x), atol=1e-12)
         np.testing.assert_allclose(J_r, gtsam.Rot3.ExpmapDerivative(x), atol=1e-12)
+
+
+def test_package_se3_twist_is_translation_first_with_the_sides_of_its_names():
+    np.testing.assert_allclose(rm.se3_exp([1.0, 0, 0, 0, 0, 0]), UNIT_X_TRANSLATION,
+                               atol=1e-15)
+    v = _twists(4)
+    T = rm.se3_exp(v)
+    np.testing.assert_allclose(T, [_exp6(a) for a in v], atol=1e-12)
+    np.testing.assert_allclose(rm.se3_log(T), v, atol=1e-10)
+    for a, Tk, J_l, J_r, Ad in zip(v, T, rm.se3_left_jacobian(v), rm.se3_right_jacobian(v),
+                                   rm.se3_adjoint(T), strict=True):
+        ref_l, ref_r = _jacobians(a)
+        np.testing.assert_allclose(J_l, ref_l, atol=TOL_FD)
+        np.testing.assert_allclose(J_r, ref_r, atol=TOL_FD)
+        assert not np.allclose(J_l, ref_r, atol=1e-3)
+        np.testing.assert_allclose(Ad, _adjoint(Tk), atol=1e-13)
+        np.testing.assert_allclose(Ad[3:, :3], 0.0, atol=1e-15)          # [[R, t^R], [0, R]]
+        # rotation-first libraries: the same maps with the blocks swapped
+        np.testing.assert_allclose(P_SWAP @ J_l @ P_SWAP, ptr.left_jacobian_SE3(P_SWAP @ a),
+                                   atol=1e-10)
+        np.testing.assert_allclose(P_SWAP @ J_r @ P_SWAP,
+                                   gtsam.Pose3.ExpmapDerivative(P_SWAP @ a), atol=1e-10)
+        np.testing.assert_allclose(P_SWAP @ Ad @ P_SWAP, gtsam.Pose3(Tk).AdjointMap(),
+                                   atol=1e-13)
+
+
+def test_package_quat_exp_is_the_quaternion_of_the_rotation_vector():
+    w = _twists(5)[:, 3:]
+    R = rm.rotation_matrix_from_quat(rm.quat_exp(w))
+    np.testing.assert_allclose(R, [expm(_hat3(a)) for a in w], atol=1e-14)
+    np.testing.assert_allclose(R, rm.rotation_matrix_from_rotvec(w), atol=1e-14)
+    assert not np.allclose(R, [expm(_hat3(2 * a)) for a in w])   # not exp of [0, v]
+    np.testing.assert_allclose(rm.quat_exp([0.0, 0, np.pi / 2]), Q90Z, atol=1e-15)
+    np.testing.assert_allclose(rm.quat_log(rm.quat_exp(w)), w, atol=1e-13)
