@@ -195,7 +195,8 @@ def quat_slerp(q0, q1, t, *, out=None):
     :math:`\pi` (as scipy's ``Slerp``); the result at ``t = 1`` is then ``-q1``. The
     coefficients are written with :math:`\operatorname{sinc}`, whose series is used for
     small arguments, so that nearly equal inputs interpolate without 0/0. ``t`` outside
-    :math:`[0, 1]` extrapolates along the same great circle at the same rate.
+    :math:`[0, 1]` extrapolates along the same great circle at the same rate (its rounding
+    errors grow like :math:`|t|`, as those of :math:`t \log(q_0^* q_1)` do).
 
     Parameters
     ----------
