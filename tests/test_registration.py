@@ -241,6 +241,11 @@ def test_weights_per_problem_and_zero_weights_drop_points():
     np.testing.assert_allclose(scaled.residual, 8.0 * fit_noisy.residual, rtol=1e-12)
 
 
+def test_an_empty_batch_gives_empty_results():
+    fit = absolute_orientation(np.zeros((0, 2, 5, 3)), np.zeros((5, 3)), with_scale=True)
+    assert [x.shape for x in fit] == [(0, 2, 3, 3), (0, 2, 3), (0, 2), (0, 2)]
+
+
 def test_integer_weights_and_lists_are_accepted():
     a = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
     fit = absolute_orientation(a, a, [1, 2, 3, 4])

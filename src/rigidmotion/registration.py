@@ -200,7 +200,10 @@ def absolute_orientation(a, b, weights=None, with_scale=False):
     _raise(np.count_nonzero(~(w > 0).any(axis=-1)),
            "argument 'weights' sums to zero in {count} problem(s) (no pair has a positive "
            "weight)")
-    R, t, s, residual = _solve(a, b, w, bool(with_scale))
+    if count == 0:      # an empty batch: empty results of the right shapes
+        R, t, s, residual = np.empty((0, 3, 3)), np.empty((0, 3)), np.empty(0), np.empty(0)
+    else:
+        R, t, s, residual = _solve(a, b, w, bool(with_scale))
     one = s.reshape(batch)
     return Registration(R.reshape(batch + (3, 3)), t.reshape(batch + (3,)), one[()],
                         residual.reshape(batch)[()])
