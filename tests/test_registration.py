@@ -372,3 +372,14 @@ def test_both_routes_agree_on_a_batch(with_scale, monkeypatch):
     slow = absolute_orientation(a, b, with_scale=with_scale)
     for x, y in zip(fast, slow, strict=True):
         np.testing.assert_allclose(x, y, rtol=1e-10, atol=1e-11)
+
+
+def test_identity_half_turns_and_near_half_turns_are_recovered():
+    axes = np.array([[1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 1], [1, -2, 0.5]], float)
+    axes /= np.linalg.norm(axes, axis=1, keepdims=True)
+    angles = [0.0, 1e-12, 1e-8, np.pi / 2, np.pi - 1e-8, np.pi]
+    R = Rotation.from_rotvec(np.array([u * t for u in axes for t in angles])).as_matrix()
+    rng = np.random.default_rng(RNG_SEED + 14)
+    a = rng.normal(size=(R.shape[0], 8, 3))
+    fit = absolute_orientation(a, a @ np.swapaxes(R, -1, -2) + 1.0)
+    np.testing.assert_allclose(fit.R, R, atol=1e-14)
