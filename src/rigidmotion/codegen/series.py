@@ -153,8 +153,13 @@ class SmallArgument:
     _model: _Model = field(repr=False, compare=False, default=None)
 
     def truncation(self, at) -> float:
-        """Relative error of the series at ``at``, to 50 digits."""
-        with mpmath.workdps(_DIGITS):
+        """Relative error of the series at ``at``, to 50 digits.
+
+        The closed form cancels as ``at`` shrinks (a coefficient of the fourth order loses
+        four digits per decade): the working precision grows with the decades below 1.
+        """
+        decades = max(0, math.ceil(-math.log10(at))) if at > 0 else 0
+        with mpmath.workdps(_DIGITS + 8 * decades):
             at = mpmath.mpf(at)
             exact = self._model.value(self.expr, at)
             return float(abs(exact - self._model.value(self.series, at)) / abs(exact))
