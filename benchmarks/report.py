@@ -154,7 +154,7 @@ def threads_lines(one: dict | None, allc: dict | None) -> list[str]:
     out = []
     for task in results_tasks(one):
         cells = [t for t in rows if t["task"] == task]
-        out.append(f"{task:<8s}" + "  ".join(
+        out.append(f"{TASK_SHORT.get(task, task):<7s} " + "  ".join(
             f"N={fmt_n(t['n'])} {t['value']:.2f}{' MISSED' if t['met'] is False else ''}"
             for t in cells))
     out.extend(line for line in missed_lines(rows, "all cores against one thread")
