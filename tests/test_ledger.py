@@ -246,11 +246,15 @@ def test_the_check_fails_on_a_missing_marker():
 BOOK_MARKER = re.compile(r"^# book: \(([a-z0-9-]+(?:, [a-z0-9-]+)*)\)(?: -- .*)?$")
 
 
+LABEL = re.compile(r"^:label: ([\w-]+)\s*$|\$\$ *\(([\w-]+)\)", re.MULTILINE)
+
+
 def _labels(chapter):
-    """The labels of the displayed equations (``:label:`` lines) of a chapter's Markdown."""
+    """The labels of the displayed equations of a chapter's Markdown: a ``:label:`` line of a
+    math block, or the ``$$ (label)`` that closes a dollar-math display."""
     nb = json.loads((BOOK / f"{chapter}.ipynb").read_text(encoding="utf-8"))
-    return {m for cell in nb["cells"] if cell["cell_type"] == "markdown"
-            for m in re.findall(r"^:label: ([\w-]+)\s*$", "".join(cell["source"]), re.MULTILINE)}
+    text = "\n".join("".join(c["source"]) for c in nb["cells"] if c["cell_type"] == "markdown")
+    return {a or b for a, b in LABEL.findall(text)}
 
 
 def _check_book_pointer(entry):
