@@ -41,14 +41,14 @@ def book_results():
 
 
 #: A docstring's citation of the book's own equations: "(book: se3-exp, se3-V)".
-BOOK_CITATION = re.compile(r"\(book: ([a-z0-9-]+(?:, [a-z0-9-]+)*)\)")
+BOOK_CITATION = re.compile(r"\(book: ([a-z0-9-]+(?:,\s+[a-z0-9-]+)*)\)")
 
 
 def book_labels(doc):
     """The labels of the book's equations that a docstring cites, in order, once each."""
     found = []
     for run in BOOK_CITATION.findall(doc):
-        found += [label for label in run.split(", ") if label not in found]
+        found += [label for label in re.split(r",\s+", run) if label not in found]
     return found
 
 

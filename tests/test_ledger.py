@@ -298,8 +298,8 @@ def test_every_book_equation_a_function_cites_is_in_the_ledger():
     cited = {}
     for name in rigidmotion.__all__:
         doc = inspect.getdoc(getattr(rigidmotion, name)).split("Parameters\n")[0]
-        for run in re.findall(r"\(book: ([a-z0-9-]+(?:, [a-z0-9-]+)*)\)", doc):
-            for label in run.split(", "):
+        for run in re.findall(r"\(book: ([a-z0-9-]+(?:,\s+[a-z0-9-]+)*)\)", doc):
+            for label in re.split(r",\s+", run):
                 cited.setdefault(label, name)
     missing = {label: name for label, name in cited.items() if label not in listed}
     assert not missing, f"book equations cited by docstrings but not in ledger.yml: {missing}"
