@@ -898,4 +898,334 @@ ledger:
   note: Half-angle products seen along the axis.
 # The book's own results, beyond the notes: item is the label of the displayed equation;
 # marker is the first line, '# book: (<label>, ...)', of the code cell(s) that check it.
-book: []
+book:
+- item: ao-cost
+  status: derived
+  chapter: absolute_orientation
+  marker: '# book: (ao-cost, ao-translation)'
+  references: [horn1987, umeyama1991]
+  note: "The weighted least-squares cost of absolute orientation, expanded symbolically for three pairs."
+- item: ao-translation
+  status: derived
+  chapter: absolute_orientation
+  marker: '# book: (ao-cost, ao-translation)'
+  references: [horn1987, umeyama1991]
+  note: "The optimal translation b_bar - s R a_bar from the gradient in t; the Hessian is 2 W E_3."
+- item: ao-centred
+  status: derived
+  chapter: absolute_orientation
+  marker: '# book: (ao-centred, ao-cross-covariance)'
+  references: [horn1987, umeyama1991]
+  note: "The centred cost sigma_b - 2 s tr(R M) + s^2 sigma_a for an orthogonal R."
+- item: ao-cross-covariance
+  status: derived
+  chapter: absolute_orientation
+  marker: '# book: (ao-centred, ao-cross-covariance)'
+  references: [horn1987]
+  note: "The cross-covariance matrix M and sum w b'^T R a' = tr(R M)."
+- item: ao-dot-split
+  status: derived
+  chapter: absolute_orientation
+  marker: '# book: (ao-dot-split)'
+  references: [horn1987]
+  note: "b . (q a q*) = q^T R(a)^T L(b) q with the product matrices of notes (2.59)-(2.60), for every q."
+- item: ao-horn-blocks
+  status: derived
+  chapter: absolute_orientation
+  marker: '# book: (ao-horn-blocks)'
+  references: [horn1987]
+  note: "Horn's symmetric traceless 4x4 matrix N(M), derived from the product matrices and checked against the paper."
+- item: ao-rayleigh
+  status: derived
+  chapter: absolute_orientation
+  marker: '# book: (ao-rayleigh)'
+  references: [horn1987]
+  note: "tr(R(q) M) is the Rayleigh quotient of N(M): the best rotation is the top eigenvector."
+- item: ao-scale
+  status: derived
+  chapter: absolute_orientation
+  marker: '# book: (ao-scale)'
+  references: [horn1987, umeyama1991]
+  note: "The scale lambda_1 / sigma_a and the minimised costs with and without scale."
+- item: ao-svd
+  status: derived
+  chapter: absolute_orientation
+  marker: '# book: (ao-svd)'
+  references: [kabsch1976, umeyama1991]
+  note: "The SVD form with the reflection correction; N of a diagonal M gives lambda_1 = d1 + d2 + det(U V^T) d3."
+- item: ao-collinear-eigen
+  status: derived
+  chapter: absolute_orientation
+  marker: '# book: (ao-collinear-eigen)'
+  references: [horn1987]
+  note: "Collinear points: N(u m^T) has double eigenvalues; a turn about the line leaves the cost unchanged."
+- item: ao-gap-threshold
+  status: derived
+  chapter: absolute_orientation
+  marker: '# book: (ao-gap-threshold)'
+  references: [horn1987]
+  note: "The refusal threshold 2^-26 on the relative eigenvalue gap, measured on degenerate and general data."
+- item: ao-charpoly
+  status: derived
+  chapter: absolute_orientation
+  marker: '# book: (ao-charpoly)'
+  references: [horn1987]
+  note: "The characteristic polynomial of N: no cubic term, c2 = -2 |M|_F^2, c1 = -8 det M, c0 = det N (Laplace's expansion)."
+- item: ao-adjugate
+  status: derived
+  chapter: absolute_orientation
+  marker: '# book: (ao-adjugate)'
+  references: [horn1987]
+  note: "The eigenvector as a column of adj(N - lambda_1 E), whose trace -p'(lambda_1) bounds the eigenvalue gap from below."
+- item: so3-hat
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-hat)'
+  references: [barfoot2017, sola2018]
+  note: "The hat map of so(3) is the cross-product matrix; its commutator is the cross product."
+- item: so3-cube
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-cube)'
+  references: [barfoot2017]
+  note: "(phi^)^3 = -theta^2 phi^ and the resulting rule for every power, checked for n = 1..10."
+- item: so3-exp-series
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-exp-series, so3-exp)'
+  references: [barfoot2017, sola2018]
+  note: "The matrix exponential's series split into two scalar series by the power rule."
+- item: so3-exp
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-exp-series, so3-exp)'
+  references: [barfoot2017, sola2018]
+  note: "The two series summed by sympy: the exponential map is the Rodrigues form of rotation_matrix_from_rotvec."
+- item: so3-log
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-log)'
+  references: [barfoot2017, sola2018]
+  note: "rotvec_from_rotation_matrix is the logarithm on angles in [0, pi]: exp(log R) = R checked at the hard angles."
+- item: so3-jl-def
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-jl-def)'
+  references: [barfoot2017, sola2018]
+  note: "The defining first-order properties of the left and right Jacobians, checked by central differences."
+- item: so3-jl
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-jl)'
+  references: [barfoot2017]
+  note: "J_l as the integral of exp(s phi^) and as sum (phi^)^n/(n+1)!, coefficients (1 - cos)/theta^2 and (theta - sin)/theta^3."
+- item: so3-jr
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-jr)'
+  references: [barfoot2017, sola2018]
+  note: "J_r(phi) = J_l(-phi) = J_l^T and J_l = exp(phi^) J_r."
+- item: so3-jl-inv
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-jl-inv, so3-jr-inv)'
+  references: [barfoot2017]
+  note: "The inverse of J_l solved for in the span of E_3, phi^, (phi^)^2: -1/2 and (1 - (theta/2) cot(theta/2))/theta^2."
+- item: so3-jr-inv
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-jl-inv, so3-jr-inv)'
+  references: [barfoot2017]
+  note: "The inverse of the right Jacobian, the transpose of the left one's inverse."
+- item: so3-jl-axis
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-jl-axis)'
+  references: [barfoot2017]
+  note: "J_l and its inverse in the unit axis, the careful path beyond the kernels' guard."
+- item: so3-adjoint
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-adjoint)'
+  references: [barfoot2017, sola2018]
+  note: "(R a)^ = R a^ R^T for R of a unit quaternion, so Ad_R = R; R exp(phi^) R^T = exp((R phi)^)."
+- item: so3-dpoint
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-dpoint)'
+  references: [barfoot2017, sola2018]
+  note: "The derivative of a rotated point under a left (-(R p)^) and a right (-R p^) perturbation."
+- item: so3-bch
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-bch)'
+  references: [barfoot2017, sola2018]
+  note: "First-order BCH with the inverse Jacobians; its error shown to be of second order (slope 2.0)."
+- item: so3-coef-a
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-coef-a, so3-coef-c)'
+  references: [barfoot2017]
+  note: "The half-angle form of the coefficient a, and its series below a switch derived from the error models."
+- item: so3-coef-c
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-coef-a, so3-coef-c)'
+  references: [barfoot2017]
+  note: "The coefficients b and c, their series and switch points derived from the error models."
+- item: so3-guard
+  status: derived
+  chapter: lie_so3
+  marker: '# book: (so3-guard)'
+  references: [barfoot2017]
+  note: "The kernels' guard phi.phi <= SQUARES_MAX; their steps substituted back are the derived matrices."
+- item: se3-hat
+  status: derived
+  chapter: lie_se3
+  marker: '# book: (se3-hat)'
+  references: [barfoot2017, sola2018]
+  note: "The twist [rho, phi] (translation first), its 4x4 hat and vee, inverse to each other."
+- item: se3-cube
+  status: derived
+  chapter: lie_se3
+  marker: '# book: (se3-cube, se3-powers)'
+  references: [barfoot2017]
+  note: "(phi^)^3 = -theta^2 phi^, and the odd and even powers it gives."
+- item: se3-powers
+  status: derived
+  chapter: lie_se3
+  marker: '# book: (se3-cube, se3-powers)'
+  references: [barfoot2017]
+  note: "The block form of the powers of a twist matrix, by induction."
+- item: se3-exp
+  status: derived
+  chapter: lie_se3
+  marker: '# book: (se3-exp, se3-v)'
+  references: [barfoot2017, sola2018]
+  note: "exp(xi^) = [[R, V rho], [0, 1]] from the series of the matrix exponential summed by sympy; R is Rodrigues."
+- item: se3-v
+  status: derived
+  chapter: lie_se3
+  marker: '# book: (se3-exp, se3-v)'
+  references: [barfoot2017]
+  note: "The V matrix, sum (phi^)^n / (n+1)!, in closed form; it is the SO(3) left Jacobian."
+- item: se3-vinv
+  status: derived
+  chapter: lie_se3
+  marker: '# book: (se3-vinv)'
+  references: [barfoot2017, sola2018]
+  note: "V^-1 = I - phi^/2 + (1 - (theta/2) cot(theta/2))/theta^2 (phi^)^2 solved from V W = I; the log of a pose."
+- item: se3-adjoint
+  status: derived
+  chapter: lie_se3
+  marker: '# book: (se3-adjoint)'
+  references: [barfoot2017, sola2018]
+  note: "Ad_T = [[R, t^ R], [0, R]] from T xi^ T^-1 = (Ad_T xi)^, with R of a unit quaternion."
+- item: se3-ad
+  status: derived
+  chapter: lie_se3
+  marker: '# book: (se3-ad)'
+  references: [barfoot2017]
+  note: "The commutator of two twist matrices is the hat of ad(xi_1) xi_2, ad = [[phi^, rho^], [0, phi^]]."
+- item: se3-jl
+  status: derived
+  chapter: lie_se3
+  marker: '# book: (se3-jl, se3-q)'
+  references: [barfoot2017]
+  note: "J_l = sum ad^n/(n+1)! = integral of Ad(exp(s xi^)) over [0, 1], by the ODE G' = ad G."
+- item: se3-q
+  status: derived
+  chapter: lie_se3
+  marker: '# book: (se3-jl, se3-q)'
+  references: [barfoot2017]
+  note: "The blocks of J_l: J = V, and Q from the integral equal to Barfoot's published eq. 7.86."
+- item: se3-jr
+  status: derived
+  chapter: lie_se3
+  marker: '# book: (se3-jr)'
+  references: [barfoot2017, sola2018]
+  note: "J_r(xi) = Ad(exp(-xi^)) J_l(xi) = J_l(-xi)."
+- item: se3-point
+  status: derived
+  chapter: lie_se3
+  marker: '# book: (se3-point)'
+  references: [barfoot2017, sola2018]
+  note: "The derivative of a transformed point: [I, -(Tp)^] for a left and [R, -R p^] for a right perturbation."
+- item: se3-screw
+  status: derived
+  chapter: lie_se3
+  marker: '# book: (se3-screw)'
+  references: [barfoot2017]
+  note: "exp(s xi^) as a screw motion: the axis through phi x rho / theta^2 along phi slides by s h phi."
+- item: ql-pure-square
+  status: derived
+  chapter: quaternion_lie
+  marker: '# book: (ql-pure-square)'
+  references: [sola2017]
+  note: "The square of a pure quaternion is real: [0, u]^2 = -|u|^2."
+- item: ql-exp-pure
+  status: derived
+  chapter: quaternion_lie
+  marker: '# book: (ql-exp-pure)'
+  references: [sola2017, sola2018]
+  note: "exp([0, u]) = [cos|u|, sin|u| u/|u|], summed from the power series by sympy."
+- item: ql-exp-rotvec
+  status: derived
+  chapter: quaternion_lie
+  marker: '# book: (ql-exp-rotvec)'
+  references: [sola2017, sola2018]
+  note: "quat_exp(v) = exp([0, v/2]); its rotation matrix is the Rodrigues matrix of v."
+- item: ql-log
+  status: derived
+  chapter: quaternion_lie
+  marker: '# book: (ql-log)'
+  references: [sola2017, sola2018]
+  note: "quat_log(q) = 2 atan2(|q_v|, |w|) sign(w) q_v/|q_v|, angle in [0, pi], inverse of quat_exp."
+- item: ql-slerp-def
+  status: derived
+  chapter: quaternion_lie
+  marker: '# book: (ql-slerp-def, ql-slerp-closed)'
+  references: [shoemake1985]
+  note: "slerp(q0, q1, t) = q0 exp(t log(q0* q1))."
+- item: ql-slerp-closed
+  status: derived
+  chapter: quaternion_lie
+  marker: '# book: (ql-slerp-def, ql-slerp-closed)'
+  references: [shoemake1985]
+  note: "The closed form sin((1-t)Omega)/sin(Omega) q0 + sin(t Omega)/sin(Omega) q1 equals the definition."
+- item: ql-slerp-angle
+  status: derived
+  chapter: quaternion_lie
+  marker: '# book: (ql-slerp-angle, ql-slerp-sinc)'
+  references: [shoemake1985]
+  note: "Omega = 2 atan2(|q0 - q1|, |q0 + q1|) for unit quaternions."
+- item: ql-slerp-sinc
+  status: derived
+  chapter: quaternion_lie
+  marker: '# book: (ql-slerp-angle, ql-slerp-sinc)'
+  references: [shoemake1985]
+  note: "The slerp coefficients as t sinc(t Omega)/sinc(Omega), without 0/0 at Omega = 0."
+- item: ql-kinematics
+  status: derived
+  chapter: quaternion_lie
+  marker: '# book: (ql-kinematics)'
+  references: [sola2017]
+  note: "Body-frame quaternion kinematics q_dot = 1/2 q [0, omega] = 1/2 R([0, omega]) q."
+- item: ql-integrate-exact
+  status: derived
+  chapter: quaternion_lie
+  marker: '# book: (ql-integrate-exact)'
+  references: [sola2017]
+  note: "exp(1/2 R([0, omega]) dt) = R(quat_exp(omega dt)): q quat_exp(omega dt) is exact for a constant omega."
+- item: ql-integrate-first-order
+  status: derived
+  chapter: quaternion_lie
+  marker: '# book: (ql-integrate-first-order, ql-first-order-error)'
+  references: [sola2017]
+  note: "The first-order step q [1, omega dt/2], normalised."
+- item: ql-first-order-error
+  status: derived
+  chapter: quaternion_lie
+  marker: '# book: (ql-integrate-first-order, ql-first-order-error)'
+  references: [sola2017]
+  note: "Its angle error per step is theta - 2 atan(theta/2) = theta^3/12 - theta^5/80 + O(theta^7)."

@@ -67,6 +67,11 @@ def _inputs(name, rng, n):
     v = rng.normal(size=(n, 3))
     angle = rng.uniform(-4.0, 4.0, size=n)
     table = {
+        # b: a turned and disturbed; unrelated or nearly collinear clouds would turn the
+        # rounding differences of N (1 ulp) into differences of R above TOL
+        "absolute_orientation": ((pts := rng.normal(size=(n, 8, 3)),
+                                  pts @ np.swapaxes(R, -1, -2) + 0.01 * rng.normal(size=(n, 8, 3)),
+                                  rng.uniform(0.5, 2.0, size=(n, 8))), {"with_scale": True}),
         "axis_angle_from_dcm": ((R,), {}),
         "axis_angle_from_quat": ((q,), {}),
         "dcm_constraints": ((rng.normal(size=(n, 3, 3)),), {}),
@@ -81,22 +86,37 @@ def _inputs(name, rng, n):
         "planar_motion": ((v, rng.normal(size=(n, 3))), {}),
         "planar_motion_jacobians": ((v, rng.normal(size=(n, 3))), {}),
         "quat_conj": ((q,), {}),
+        "quat_exp": ((v * 2.0,), {}),
         "quat_from_axis_angle": ((v, angle), {}),
         "quat_from_dcm": ((R,), {}),
         "quat_from_rotation_matrix": ((R,), {}),
         "rotvec_from_rotation_matrix": ((R,), {}),
+        "quat_integrate": ((q, v, angle), {}),
         "quat_inv": ((q,), {}),
         "quat_left": ((q,), {}),
+        "quat_log": ((q,), {}),
         "quat_mul": ((q, rng.normal(size=(n, 4))), {}),
         "quat_norm": ((q,), {}),
         "quat_right": ((q,), {}),
         "quat_rotate": ((q, v), {}),
+        "quat_slerp": ((q, rng.normal(size=(n, 4)), angle), {}),
         "range_bearing": ((v, rng.normal(size=(n, 2)) + 3.0), {}),
         "range_bearing_jacobians": ((v, rng.normal(size=(n, 2)) + 3.0), {}),
         "rotation_matrix_from_axis_angle": ((v, angle), {}),
         "rotation_matrix_from_quat": ((q,), {}),
         "rotation_matrix_from_rotvec": ((v * 2.0,), {}),
+        "se3_adjoint": ((rm.transform(R, v),), {}),
+        "se3_exp": ((rng.normal(size=(n, 6)) * 1.5,), {}),
+        "se3_hat": ((rng.normal(size=(n, 6)),), {}),
+        "se3_left_jacobian": ((rng.normal(size=(n, 6)) * 1.5,), {}),
+        "se3_log": ((rm.transform(R, v),), {}),
+        "se3_right_jacobian": ((rng.normal(size=(n, 6)) * 1.5,), {}),
+        "se3_vee": ((rm.se3_hat(rng.normal(size=(n, 6))),), {}),
         "skew": ((v,), {}),
+        "so3_left_jacobian": ((v * 2.0,), {}),
+        "so3_left_jacobian_inv": ((v * 2.0,), {}),
+        "so3_right_jacobian": ((v * 2.0,), {}),
+        "so3_right_jacobian_inv": ((v * 2.0,), {}),
         "transform": ((R, v), {}),
         "transform_inv": ((rm.transform(R, v),), {}),
         "transform_point": ((rm.transform(R, v), rng.normal(size=(n, 3))), {}),
@@ -114,7 +134,17 @@ def _edge_inputs(name):
                             [1e200, 1e200, 0, 0]]])
     axes = np.concatenate([np.eye(3), np.zeros((1, 3)), [[1e-200, 0, 0], [1e200, 1e200, 0]]])
     angles = np.array([np.pi, -np.pi, 0.0, 0.0, 1.0, 2.0])
+    so3_phi = np.concatenate([axes * angles[:, None], [[1e-8, 0, 0], [0, 1e-12, 0],
+                                                       [0, 0, np.pi - 1e-8], [3e200, -4e200, 0]]])
+    se3_xi = np.concatenate([np.concatenate([np.ones((n, 3)), Rotation.from_matrix(R).as_rotvec()],
+                                            axis=1),
+                             [[1e300, -1e300, 0, 0.1, 0, 0.2], [1, 2, 3, 3e200, -4e200, 0],
+                              [1e-300, 0, 0, 1e-8, 0, 0]]])
     table = {
+        "se3_exp": (se3_xi,),
+        "se3_left_jacobian": (se3_xi,),
+        "se3_right_jacobian": (se3_xi,),
+        "se3_log": (rm.transform(R, np.ones((n, 3))),),
         "axis_angle_from_dcm": (R,),
         "axis_angle_from_quat": (q,),
         "dcm_from_axis_angle": (axes, angles),
@@ -129,6 +159,14 @@ def _edge_inputs(name):
         "rotation_matrix_from_quat": (q,),
         "quat_rotate": (q, np.ones((q.shape[0], 3))),
         "euler_from_dcm": (R[:n], "zyx"),
+        "so3_left_jacobian": (so3_phi,),
+        "so3_left_jacobian_inv": (so3_phi,),
+        "so3_right_jacobian": (so3_phi,),
+        "so3_right_jacobian_inv": (so3_phi,),
+        "quat_exp": (so3_phi,),
+        "quat_log": (q,),
+        "quat_slerp": (q, np.concatenate([q[1:], q[:1]]) * (1 + 1e-9), np.linspace(-1, 2, len(q))),
+        "quat_integrate": (q, np.ones((len(q), 3)), np.linspace(0, 1e-3, len(q))),
     }
     return table.get(name)
 
@@ -258,6 +296,25 @@ OUT_FUNCS = {
     "rotation_matrix_from_rotvec": (lambda rng, n: (rng.normal(size=(n, 3)),), (3, 3)),
     "quat_from_rotation_matrix": (lambda rng, n: (_rotations(rng, n),), (4,)),
     "rotvec_from_rotation_matrix": (lambda rng, n: (_rotations(rng, n),), (3,)),
+    "se3_adjoint": (lambda rng, n: (rm.transform(_rotations(rng, n), rng.normal(size=(n, 3))),),
+                    (6, 6)),
+    "se3_exp": (lambda rng, n: (rng.normal(size=(n, 6)),), (4, 4)),
+    "se3_hat": (lambda rng, n: (rng.normal(size=(n, 6)),), (4, 4)),
+    "se3_left_jacobian": (lambda rng, n: (rng.normal(size=(n, 6)),), (6, 6)),
+    "se3_log": (lambda rng, n: (rm.transform(_rotations(rng, n), rng.normal(size=(n, 3))),),
+                (6,)),
+    "se3_right_jacobian": (lambda rng, n: (rng.normal(size=(n, 6)),), (6, 6)),
+    "se3_vee": (lambda rng, n: (rm.se3_hat(rng.normal(size=(n, 6))),), (6,)),
+    "so3_left_jacobian": (lambda rng, n: (rng.normal(size=(n, 3)),), (3, 3)),
+    "so3_left_jacobian_inv": (lambda rng, n: (rng.normal(size=(n, 3)),), (3, 3)),
+    "so3_right_jacobian": (lambda rng, n: (rng.normal(size=(n, 3)),), (3, 3)),
+    "so3_right_jacobian_inv": (lambda rng, n: (rng.normal(size=(n, 3)),), (3, 3)),
+    "quat_exp": (lambda rng, n: (rng.normal(size=(n, 3)),), (4,)),
+    "quat_log": (lambda rng, n: (_quaternions(rng, n),), (3,)),
+    "quat_slerp": (lambda rng, n: (_quaternions(rng, n), _quaternions(rng, n),
+                                   rng.uniform(size=n)), (4,)),
+    "quat_integrate": (lambda rng, n: (_quaternions(rng, n), rng.normal(size=(n, 3)),
+                                       rng.uniform(size=n)), (4,)),
 }
 
 

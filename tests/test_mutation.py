@@ -121,11 +121,15 @@ BATTERIES = {
     "axis_angle": ("rigidmotion.axis_angle", _battery_axis_angle_all),
     "quaternion": ("rigidmotion.quaternion", _battery_quaternion),
     "euler": ("rigidmotion.euler", _battery_from("test_euler")),
+    "quaternion_lie": ("rigidmotion.quaternion_lie", _battery_from("test_quaternion_lie")),
     "quaternion_rotation": ("rigidmotion.quaternion_rotation",
                             _battery_from("test_quaternion_rotation")),
     "euler_parameters": ("rigidmotion.euler_parameters", _battery_from("test_euler_parameters")),
     "transforms": ("rigidmotion.transforms", _battery_from("test_transforms")),
     "planar_slam": ("rigidmotion.planar_slam", _battery_from("test_planar_slam")),
+    "se3": ("rigidmotion.se3", _battery_from("test_se3")),
+    "so3": ("rigidmotion.so3", _battery_from("test_so3")),
+    "registration": ("rigidmotion.registration", _battery_from("test_registration")),
 }
 
 def _assigned_name(target) -> str | None:

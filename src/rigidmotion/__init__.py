@@ -51,10 +51,27 @@ from rigidmotion.quaternion import (
     quat_norm,
     quat_right,
 )
+from rigidmotion.quaternion_lie import quat_exp, quat_integrate, quat_log, quat_slerp
 from rigidmotion.quaternion_rotation import (
     axis_angle_from_quat,
     quat_from_axis_angle,
     quat_rotate,
+)
+from rigidmotion.registration import absolute_orientation
+from rigidmotion.se3 import (
+    se3_adjoint,
+    se3_exp,
+    se3_hat,
+    se3_left_jacobian,
+    se3_log,
+    se3_right_jacobian,
+    se3_vee,
+)
+from rigidmotion.so3 import (
+    so3_left_jacobian,
+    so3_left_jacobian_inv,
+    so3_right_jacobian,
+    so3_right_jacobian_inv,
 )
 from rigidmotion.transforms import transform, transform_inv, transform_point
 from rigidmotion.vectors import skew, vee
@@ -62,6 +79,7 @@ from rigidmotion.vectors import skew, vee
 __version__ = "0.1.0"
 
 __all__ = [
+    "absolute_orientation",
     "axis_angle_from_dcm",
     "axis_angle_from_quat",
     "dcm_constraints",
@@ -76,22 +94,37 @@ __all__ = [
     "planar_motion",
     "planar_motion_jacobians",
     "quat_conj",
+    "quat_exp",
     "quat_from_axis_angle",
     "quat_from_dcm",
     "quat_from_rotation_matrix",
+    "quat_integrate",
     "quat_inv",
     "quat_left",
+    "quat_log",
     "quat_mul",
     "quat_norm",
     "quat_right",
     "quat_rotate",
+    "quat_slerp",
     "range_bearing",
     "range_bearing_jacobians",
     "rotation_matrix_from_axis_angle",
     "rotation_matrix_from_quat",
     "rotation_matrix_from_rotvec",
     "rotvec_from_rotation_matrix",
+    "se3_adjoint",
+    "se3_exp",
+    "se3_hat",
+    "se3_left_jacobian",
+    "se3_log",
+    "se3_right_jacobian",
+    "se3_vee",
     "skew",
+    "so3_left_jacobian",
+    "so3_left_jacobian_inv",
+    "so3_right_jacobian",
+    "so3_right_jacobian_inv",
     "transform",
     "transform_inv",
     "transform_point",
