@@ -27,7 +27,11 @@
 #include <rigidmotion/euler_parameters.hpp>
 #include <rigidmotion/planar_slam.hpp>
 #include <rigidmotion/quaternion.hpp>
+#include <rigidmotion/quaternion_lie.hpp>
 #include <rigidmotion/quaternion_rotation.hpp>
+#include <rigidmotion/registration.hpp>
+#include <rigidmotion/se3.hpp>
+#include <rigidmotion/so3.hpp>
 #include <rigidmotion/transforms.hpp>
 #include <rigidmotion/vectors.hpp>
 
