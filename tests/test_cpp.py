@@ -526,3 +526,30 @@ def test_what_the_chapters_do_not_use_yet_compiles_too(tmp_path, monkeypatch):
     source.write_text('#include "demo_printing.hpp"\n' + "\n".join(uses) + "\n", encoding="utf-8")
     _run(["c++", "-std=c++17", "-Wall", "-Wextra", "-Werror", "-fsyntax-only",
           f"-I{tmp_path / 'cpp'}", *eigen, str(source)])
+
+
+def test_the_readme_example_compiles_and_runs(tmp_path):
+    """The C++ example of the README, in a ``main``, compiles without a warning against
+    ``cpp/include`` and computes what the Python package computes."""
+    import rigidmotion as rm
+
+    _tools()
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    blocks = re.findall(r"```cpp\n(.*?)```", readme, flags=re.S)
+    assert len(blocks) == 1, "the README has one C++ example"
+    includes = [line for line in blocks[0].splitlines() if line.startswith("#include")]
+    body = [line for line in blocks[0].splitlines() if not line.startswith("#include")]
+    source = tmp_path / "readme.cpp"
+    source.write_text("\n".join(["#include <cstdio>", *includes, "int main() {", *body,
+                                 '  std::printf("%d %.17g %.17g %.17g %.17g\\n", R.has_value(),',
+                                 "              qq(0), qq(1), (*R)(0, 1), (*R)(1, 0));",
+                                 "  return 0;", "}", ""]), encoding="utf-8")
+    exe = tmp_path / "readme"
+    _run(["c++", "-std=c++17", "-Wall", "-Wextra", "-Werror", f"-I{CPP / 'include'}",
+          *_eigen_flags(tmp_path), str(source), "-o", str(exe)], f" ({NEEDS})")
+    ok, w, x, r01, r10 = _run([str(exe)]).stdout.split()
+    q = np.array([0.5, 0.5, 0.5, 0.5])
+    R = rm.rotation_matrix_from_quat(q)
+    assert ok == "1"
+    assert [float(w), float(x)] == rm.quat_mul(q, q)[:2].tolist()
+    assert [float(r01), float(r10)] == [R[0, 1], R[1, 0]]
