@@ -115,21 +115,24 @@ def _rotation_test(C: np.ndarray, atol: float):
     ``passed`` holds where every constraint residual (:func:`dcm_constraints`) is at most
     ``atol`` in absolute value and the determinant (notes eq. 2.18) is positive; ``residual``
     is the largest absolute residual of each item. Scale-safe: an item with an entry above 2
-    in magnitude has a row whose residual exceeds 3 > ``atol``, so it fails without being
-    evaluated (its ``residual`` is ``inf``) and nothing overflows; tiny entries only
-    underflow towards residuals of -1, which fail too.
+    in magnitude has a row whose residual (a sum of squares less 1) exceeds 3 > ``atol``, or
+    is infinite, so it fails whatever overflows in it, and its ``residual`` is reported as
+    ``inf``; tiny entries only underflow towards residuals of -1, which fail too. The entries
+    are searched for such items only when some item has failed, so that a batch of rotations
+    costs the two kernels alone.
     """
     batch = C.shape[:-2]
     if C.size == 0:
         return np.ones(batch, dtype=bool), np.zeros(batch)
-    big = np.max(np.abs(C), axis=(-2, -1)) > 2.0
-    if big.any():
-        C = np.where(big[..., None, None], 0.0, C)
-    r = _runner.call(_gen.dcm_constraints, C, np.empty(batch + (6,)))
-    d = _runner.call(_gen.dcm_det, C, np.empty(batch))
-    residual = np.max(np.abs(r), axis=-1)
-    residual = np.where(big, np.inf, residual)
-    return (residual <= atol) & (d > 0.0), residual
+    with np.errstate(over="ignore", invalid="ignore", under="ignore"):
+        r = _runner.call(_gen.dcm_constraints, C, np.empty(batch + (6,)))
+        d = _runner.call(_gen.dcm_det, C, np.empty(batch))
+    residual = np.max(np.abs(r, out=r), axis=-1)
+    passed = (residual <= atol) & (d > 0.0)
+    if not passed.all():
+        big = np.max(np.abs(C), axis=(-2, -1)) > 2.0
+        residual = np.where(big, np.inf, residual)
+    return passed, residual
 
 
 def _require_rotation(C: np.ndarray, func: str, name: str, atol: float = ROTATION_ATOL,

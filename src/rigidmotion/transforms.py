@@ -52,8 +52,10 @@ def _require_finite_result(out: np.ndarray, func: str, what: str) -> np.ndarray:
 
 def _require_last_row(T: np.ndarray, name: str, func: str, atol: float) -> None:
     """Raise ValueError unless the last row of every item of ``T`` (..., 4, 4) is [0, 0, 0, 1]."""
-    err = np.max(np.abs(T[..., 3, :] - _LAST_ROW), axis=-1)
-    bad = err > atol
+    dev = np.abs(T[..., 3, :] - _LAST_ROW)
+    if dev.size == 0 or dev.max() <= atol:   # one reduction over the batch, the usual case
+        return
+    bad = np.max(dev, axis=-1) > atol
     if bad.any():
         count = int(np.count_nonzero(bad))
         raise ValueError(
