@@ -37,6 +37,7 @@ parts:
       - file: book/proofs
       - file: book/conventions_atlas
       - file: book/eigen_to_numpy
+      - file: book/cpp
   - caption: Appendices
     chapters:
       - file: book/ledger
