@@ -15,7 +15,7 @@ SOPHUS_PYTHON ?= $(shell command -v python3.11 || echo $(PYTHON))
 PIP_PIN := pip==26.3
 
 .PHONY: all venv book test quick unit notebooks lint export clean browser-check chromium bench \
-        portability unit-without-numba unit-other-pythons cpp-deps
+        bench-cpp portability unit-without-numba unit-other-pythons cpp-deps
 
 all: book
 
@@ -159,16 +159,29 @@ export: $(STAMP)
 
 # The benchmark against the peers (run by hand; timings are never asserted in the tests),
 # three runs with the peers measured in each: the numpy path (with the first-call part), the
-# compiled path on one thread, and on all cores (about 12 minutes on two cores). It rewrites
-# benchmarks/results.json, results-numba-1thread.json and results-numba.json, prints the
-# targets of all three (report.py) and re-executes the performance appendix, which reads them.
-bench: $(STAMP)
+# compiled path on one thread, and on all cores (about 12 minutes on two cores), then the C++
+# benchmark against Eigen (bench-cpp). It rewrites benchmarks/results.json,
+# results-numba-1thread.json, results-numba.json and results-cpp.json, prints the targets of
+# all four (report.py) and re-executes the performance appendix, which reads them.
+bench: $(STAMP) cpp-deps
 	RIGIDMOTION_BACKEND=numpy $(BIN)/python benchmarks/run.py --output benchmarks/results.json
 	RIGIDMOTION_BACKEND=numba NUMBA_NUM_THREADS=1 $(BIN)/python benchmarks/run.py \
 	    --output benchmarks/results-numba-1thread.json
 	RIGIDMOTION_BACKEND=numba $(BIN)/python benchmarks/run.py --output benchmarks/results-numba.json
+	$(MAKE) bench-cpp
 	$(BIN)/python benchmarks/report.py
 	$(BIN)/python tools/execute_notebooks.py book/performance.ipynb
+
+# The C++ benchmark (benchmarks/cpp): the generated kernels of cpp/include against Eigen's
+# geometry module, built with -O2 and no -march into _build/bench-cpp; about ten seconds after
+# the build. hard_cases.py first rewrites the hard cases it reads from the Python benchmark's
+# (the file changes only when those do); the program writes benchmarks/results-cpp.json.
+bench-cpp: $(STAMP) cpp-deps
+	$(BIN)/python benchmarks/cpp/hard_cases.py
+	cmake -S benchmarks/cpp -B _build/bench-cpp -DCMAKE_BUILD_TYPE=Release
+	cmake --build _build/bench-cpp
+	_build/bench-cpp/bench --cases benchmarks/cpp/hard_cases.tsv \
+	    --output benchmarks/results-cpp.json
 
 clean:
 	rm -rf _build

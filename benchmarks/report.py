@@ -8,8 +8,10 @@ The targets are evaluated here from each file's own measurements (:func:`evaluat
 definitions of ``rmbench/targets.py``), so a file recorded before a target existed is judged
 by what it holds, and a part it lacks is named as missing. The one target that needs two
 files, "all cores never slower than one thread" across the one-thread and the all-core runs,
-is :func:`threads_lines`. Run as a script (the last step of ``make bench``), it prints the
-targets of every results file and every missed one::
+is :func:`threads_lines`. The C++ benchmark against Eigen (``results-cpp.json``, written by
+``benchmarks/cpp/bench.cpp``) is judged by ``rmbench/cpp.py`` (:func:`cpp_lines`). Run as a
+script (the last step of ``make bench``), it prints the targets of every results file and
+every missed one::
 
     python benchmarks/report.py
 """
@@ -20,6 +22,7 @@ import json
 import math
 import pathlib
 
+from rmbench import cpp as cppbench  # the C++ benchmark against Eigen (results-cpp.json)
 from rmbench import targets as tg
 from rmbench.cases import MOTION_TASKS, ROTATION_TASKS, TASKS
 from rmbench.fmt import fmt_bytes, fmt_n, fmt_time  # the one formatting, shared with run.py
@@ -60,6 +63,50 @@ def load_all(folder: pathlib.Path) -> dict:
     for path, name in RESULTS_FILES.items():
         file = folder / name
         out[path] = load(file) if file.exists() else None
+    return out
+
+
+#: How the listings name the C++ benchmark and its file.
+CPP_NAME = "C++ against Eigen"
+
+
+def load_cpp(folder: pathlib.Path) -> dict | None:
+    """The C++ benchmark's results (``results-cpp.json``) in ``folder``; ``None`` if missing."""
+    return cppbench.load(folder)
+
+
+def cpp_lines(results: dict) -> list[str]:
+    """The C++ run, its table (ns per item, Eigen / rigidmotion, hard-case errors) and its
+    targets, one per line (met / MISSED)."""
+    return [*cppbench.run_lines(results), *cppbench.table_lines(results),
+            *target_rows(cppbench.targets(results))]
+
+
+def cpp_missed_lines(results: dict | None) -> list[str]:
+    """Every target of the C++ file missed or not measured; none: an empty list."""
+    if results is None:
+        return [f"not measured: {CPP_NAME} ({cppbench.FILE} missing)"]
+    return [line for line in missed_lines(cppbench.targets(results), CPP_NAME)
+            if not line.endswith("every target met")]
+
+
+def per_item_ns(results: dict | None, task: str, n: int = 10**6) -> float | None:
+    """rigidmotion's time per item (ns) of a Python results file at N; ``None`` if absent."""
+    entry = (results or {}).get("summary", {}).get(task, {}).get(str(n))
+    return None if entry is None else entry["rigidmotion_s"] / n * 1e9
+
+
+def cpp_beside_python_lines(cpp: dict, runs: dict) -> list[str]:
+    """Per task, ns per item at N = 1e6: the C++ kernels and Eigen (preallocated outputs),
+    beside rigidmotion's Python paths (one call on the batch, its output allocated)."""
+    n = cpp["settings"]["n"]
+    heads = ["C++", "Eigen", *(p if p != "one thread" else "1 thread" for p in runs)]
+    out = [f"{'ns per item, N = ' + fmt_n(n):<26s}" + "".join(f"{h:>11s}" for h in heads)]
+    for task, entry in cpp["tasks"].items():
+        cells = [entry["rigidmotion"]["ns_per_item"], entry["eigen"]["ns_per_item"],
+                 *(per_item_ns(run, task, n) for run in runs.values())]
+        out.append(f"{TASKS[task][0]:<26s}" + "".join(
+            f"{'-' if c is None else format(c, '.1f'):>11s}" for c in cells))
     return out
 
 
@@ -523,7 +570,8 @@ def compile_lines(results: dict) -> list[str]:
 
 
 def main() -> int:
-    """Print the targets of every results file in benchmarks/ and every missed one."""
+    """Print the targets of every results file in benchmarks/ (the C++ one too) and every
+    missed one."""
     folder = pathlib.Path(__file__).resolve().parent
     everything = load_all(folder)
     gone = []
@@ -542,6 +590,13 @@ def main() -> int:
     lines = threads_lines(everything["one thread"], everything["all cores"])
     print("\n".join("   " + line for line in lines))
     gone.extend(line for line in lines if line.startswith(("missed", "not measured")))
+    print(f"== {CPP_NAME} ({cppbench.FILE}) ==")
+    cpp = load_cpp(folder)
+    if cpp is None:
+        print("   not recorded (the file is missing)")
+    else:
+        print("\n".join("   " + line for line in cpp_lines(cpp)))
+    gone.extend(cpp_missed_lines(cpp))
     print(f"== {len(gone)} targets missed or not measured ==")
     print("\n".join(gone))
     return 0

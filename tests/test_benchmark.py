@@ -4,13 +4,16 @@ No timing is asserted: times depend on the machine. What is checked is that
 ``benchmarks/run.py --smoke`` completes, that it verified the mapping of every task for
 every installed library before timing, that its accuracy and import checks produced their
 results, that a wrong mapping would be caught, and that the stored results file (read by the
-book's performance appendix) is a complete full run.
+book's performance appendix) is a complete full run. The C++ benchmark against Eigen
+(``benchmarks/cpp``): its hard cases are the Python benchmark's, it builds and runs, its
+targets can fail, and its stored file is complete.
 """
 
 from __future__ import annotations
 
 import json
 import pathlib
+import shutil
 import subprocess
 import sys
 
@@ -468,3 +471,139 @@ def test_the_tasks_option_runs_a_subset(tmp_path):
     tg = _targets_module()
     skipped = {t["task"] for t in results["targets"] if t["target"] == tg.NOT_IN_FILE}
     assert skipped == TASKS | {"se3_exp", "se3_log"}
+
+
+# -- the C++ benchmark (benchmarks/cpp): rigidmotion's C++ kernels against Eigen ---------------
+
+CPP_BENCH = ROOT / "benchmarks" / "cpp"
+
+
+def _cpp_module():
+    _benchmark_modules()
+    from rmbench import cpp
+
+    return cpp
+
+
+def _hard_case_counts() -> dict:
+    """Items per task in benchmarks/cpp/hard_cases.tsv (its 'task <name> <items> ...' lines)."""
+    lines = (CPP_BENCH / "hard_cases.tsv").read_text(encoding="utf-8").splitlines()
+    return {f[1]: int(f[2]) for f in (line.split() for line in lines if line.startswith("task "))}
+
+
+def test_the_cpp_hard_cases_are_those_of_the_python_benchmark():
+    """hard_cases.tsv is what hard_cases.py writes from rmbench.cases now (a drift check)."""
+    proc = subprocess.run([sys.executable, str(CPP_BENCH / "hard_cases.py"), "--check"],
+                          capture_output=True, text=True, timeout=300, cwd=ROOT)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    cases = _cases_module()
+    counts = _hard_case_counts()
+    assert list(counts) == list(cases.ROTATION_TASKS)
+    for task, n in counts.items():
+        assert n == len(cases.make_hard_case(task).labels), task
+
+
+def _cpp_results(ratio=1.0, ours=1e-16, eigen=1e-16, refused=0, eigen_nonfinite=0):
+    def hard(error, refused=0, nonfinite=0):
+        return {"n": 3, "max_error": error, "worst_case": "a case", "refused": refused,
+                "nonfinite_items": nonfinite}
+
+    entry = {"rigidmotion": {"ns_per_item": 10.0, "call": "ours"},
+             "eigen": {"ns_per_item": 10.0 * ratio, "call": "Eigen's"},
+             "floor": {"ns_per_item": 5.0},
+             "hard": {"rigidmotion": hard(ours, refused=refused),
+                      "eigen": hard(eigen, nonfinite=eigen_nonfinite)}}
+    return {"settings": {"n": 10**6}, "tasks": {t: entry for t in _cases_module().ROTATION_TASKS}}
+
+
+def test_the_cpp_targets_can_fail():
+    cpp = _cpp_module()
+    tg = _targets_module()
+
+    def gone(results):
+        return {(t["task"], t["target"]) for t in tg.missed(cpp.targets(results))}
+
+    assert gone(_cpp_results()) == set()
+    assert gone(_cpp_results(ratio=0.97)) == set()  # within 5 %: a tie
+    assert gone(_cpp_results(ratio=0.9)) == {(t, cpp.SPEED) for t in TASKS}
+    assert gone(_cpp_results(ours=2.2e-16, eigen=1.1e-16)) == set()  # within one ulp of 1
+    assert gone(_cpp_results(ours=4.4e-16, eigen=1.1e-16)) == {(t, cpp.ACCURACY) for t in TASKS}
+    assert gone(_cpp_results(refused=1)) == {(t, cpp.ACCURACY) for t in TASKS}
+    assert gone(_cpp_results(ours=1e-15, eigen=None, eigen_nonfinite=1)) == set()
+    info = [t for t in cpp.targets(_cpp_results(ours=4e-15)) if t["target"] == cpp.WITHIN]
+    assert len(info) == len(TASKS) and all(t["info"] and t["met"] is False for t in info)
+    lines = cpp.summary_lines(_cpp_results(ratio=0.9))
+    assert lines[0].startswith("rigidmotion is at least as fast as Eigen")
+    assert "misses q2m" in lines[0]
+    missing = _cpp_results()
+    del missing["tasks"]["rv2m"]
+    assert ("rv2m", tg.NOT_IN_FILE) in gone(missing)
+
+
+def test_stored_cpp_results_are_a_complete_run():
+    cpp = _cpp_module()
+    results = cpp.load(ROOT / "benchmarks")
+    if results is None:
+        pytest.skip(f"{cpp.FILE} not recorded yet (make bench-cpp writes it)")
+    settings = results["settings"]
+    assert settings["n"] == 10**6
+    assert list(results["tasks"]) == list(_cases_module().ROTATION_TASKS)
+    flags = results["compiler"]["flags"].split()
+    assert "-O2" in flags and not any(f.startswith(("-march", "-O3")) for f in flags)
+    for key in ("cpu_model", "logical_cpus", "load_average_at_start"):
+        assert key in results["machine"]
+    counts = _hard_case_counts()
+    for task, entry in results["tasks"].items():
+        for lib in ("rigidmotion", "eigen", "floor"):
+            samples = entry[lib]["samples_ns_per_item"]
+            assert len(samples) == settings["repeats"], (task, lib)
+            assert entry[lib]["ns_per_item"] == min(samples) > 0, (task, lib)
+        for lib in ("rigidmotion", "eigen"):
+            assert entry["hard"][lib]["n"] == counts[task], (task, lib)
+        assert entry["rigidmotion"]["refused"] == 0, task
+        assert entry["max_difference"] <= settings["agreement_tolerance"], task
+        assert entry["eigen_over_rigidmotion"] == pytest.approx(cpp.ratio(entry), rel=1e-4)
+    judged = {(t["task"], t["target"]) for t in cpp.targets(results) if not t["info"]}
+    assert judged == {(t, what) for t in TASKS for what in (cpp.SPEED, cpp.ACCURACY)}
+    assert all(len(line) <= 89 for line in cpp.table_lines(results))
+
+
+def test_the_cpp_benchmark_builds_and_runs(tmp_path):
+    """bench.cpp compiles with -Wall -Wextra -Werror -O2 and writes a complete file on a
+    small N; rigidmotion's kernels are refused on no hard case and within 3e-15 on each."""
+    missing = [tool for tool in ("cmake", "c++") if shutil.which(tool) is None]
+    assert not missing, f"{', '.join(missing)} not found: `make cpp-deps` installs them"
+    build = tmp_path / "build"
+    for command in (["cmake", "-S", str(CPP_BENCH), "-B", str(build)],
+                    ["cmake", "--build", str(build)]):
+        proc = subprocess.run(command, capture_output=True, text=True, timeout=600, cwd=tmp_path)
+        assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    out = tmp_path / "results-cpp.json"
+    proc = subprocess.run([str(build / "bench"), "--cases", str(CPP_BENCH / "hard_cases.tsv"),
+                           "--output", str(out), "--n", "2000", "--repeats", "3"],
+                          capture_output=True, text=True, timeout=300, cwd=tmp_path)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    results = json.loads(out.read_text(encoding="utf-8"))
+    assert results["settings"] == {"n": 2000, "repeats": 3, "seed": 20260101,
+                                   "time": "best of the repeats", "agreement_tolerance": 1e-12}
+    assert "-Werror" in results["compiler"]["flags"].split()
+    counts = _hard_case_counts()
+    for task, entry in results["tasks"].items():
+        ours = entry["hard"]["rigidmotion"]
+        assert ours["n"] == counts[task] and ours["refused"] == ours["nonfinite_items"] == 0
+        assert ours["max_error"] <= 3e-15, (task, ours)
+        assert entry["hard"]["eigen"]["n"] == counts[task]
+    cpp = _cpp_module()
+    assert len(cpp.targets(results)) == 3 * len(TASKS)
+
+
+def test_the_report_prints_the_cpp_targets():
+    proc = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "report.py")],
+                          capture_output=True, text=True, timeout=300, cwd=ROOT)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr
+    cpp = _cpp_module()
+    if cpp.load(ROOT / "benchmarks") is None:
+        assert f"not measured: C++ against Eigen ({cpp.FILE} missing)" in proc.stdout
+    else:
+        assert f"== C++ against Eigen ({cpp.FILE}) ==" in proc.stdout
+        assert proc.stdout.count(cpp.SPEED) >= len(TASKS)

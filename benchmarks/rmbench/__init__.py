@@ -17,6 +17,7 @@ machine        the machine and the rigidmotion source measured
 targets        the summary of the timings against the peers, and the targets
 console        the report printed at the end of a run
 fmt            the formatting of durations and sizes, shared with ``benchmarks/report.py``
+cpp            the C++ benchmark's file and targets (``benchmarks/cpp``; not called by run.py)
 =============  ==============================================================================
 
 The extended-precision references are not here: they live in ``tests/reference.py``, shared
