@@ -291,8 +291,29 @@ def _python(k, ins, path):
     return failed, outs
 
 
+def _interpretable(k, ins) -> bool:
+    """Whether the loop twin of ``k`` runs on ``ins`` under the Python interpreter, whose math
+    raises where numba's returns an infinity or a NaN (``math.cos(inf)``, a power that
+    overflows)."""
+    try:
+        _python(k, ins, "loop")
+    except (ArithmeticError, ValueError):
+        return False
+    return True
+
+
 def compare(label, k, ins, written, values, path):
-    """The C++ results of one case against one Python path; a list of problems."""
+    """The C++ results of one case against one Python path; a list of problems.
+
+    Without numba the loop twins run as Python: the items on which the interpreter's math
+    raises are compared on the numpy path only.
+    """
+    if path == "loop" and not HAVE_NUMBA:
+        runs = np.array([_interpretable(k, [a[i:i + 1] for a in ins])
+                         for i in range(len(written))], dtype=bool)
+        ins = [a[runs] for a in ins]
+        written = np.asarray(written)[runs]
+        values = [v for v, run in zip(values, runs, strict=True) if run]
     problems = []
     refused = np.flatnonzero(~written)
     for i in refused:   # each item C++ refuses, Python refuses too
