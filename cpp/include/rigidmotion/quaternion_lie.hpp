@@ -21,7 +21,7 @@
 
 namespace rigidmotion::generated {
 
-// Unit quaternion exp([0, v/2]) of the rotation vector v. Notes eq. book (ql-exp-rotvec).
+// Unit quaternion exp([0, v/2]) of the rotation vector v. Book eq. (ql-exp-rotvec).
 //
 // v : Eigen::Matrix<Scalar, 3, 1>
 // out_q : Eigen::Matrix<Scalar, 4, 1>
@@ -58,7 +58,7 @@ bool quat_exp(const Eigen::Matrix<Scalar, 3, 1>& v, Eigen::Matrix<Scalar, 4, 1>&
   return true;
 }
 
-// Rotation vector of the quaternion q / |q|, angle in [0, pi]. Notes eq. book (ql-log).
+// Rotation vector of the quaternion q / |q|, angle in [0, pi]. Book eq. (ql-log).
 //
 // q : Eigen::Matrix<Scalar, 4, 1>
 // out_v : Eigen::Matrix<Scalar, 3, 1>
@@ -102,7 +102,7 @@ bool quat_log(const Eigen::Matrix<Scalar, 4, 1>& q, Eigen::Matrix<Scalar, 3, 1>&
   return true;
 }
 
-// Shortest-path spherical linear interpolation of q0 / |q0| and q1 / |q1| at t. Notes eq. book
+// Shortest-path spherical linear interpolation of q0 / |q0| and q1 / |q1| at t. Book eq.
 // (ql-slerp-closed), (ql-slerp-angle), (ql-slerp-sinc).
 //
 // q0 : Eigen::Matrix<Scalar, 4, 1>
@@ -182,8 +182,8 @@ bool quat_slerp(const Eigen::Matrix<Scalar, 4, 1>& q0, const Eigen::Matrix<Scala
   return true;
 }
 
-// q quat_exp(omega dt): one exact step of a constant body-frame angular velocity omega. Notes eq.
-// book (ql-integrate-exact).
+// q quat_exp(omega dt): one exact step of a constant body-frame angular velocity omega. Book eq.
+// (ql-integrate-exact).
 //
 // q : Eigen::Matrix<Scalar, 4, 1>
 // omega : Eigen::Matrix<Scalar, 3, 1>

@@ -21,7 +21,7 @@
 namespace rigidmotion::generated {
 
 // Horn's symmetric 4x4 matrix N(M) of a cross-covariance matrix M = sum w a' b'^T. Notes eq.
-// (2.59)-(2.60), book: ao-horn-blocks.
+// (2.59)-(2.60); book eq. (ao-horn-blocks).
 //
 // M : Eigen::Matrix<Scalar, 3, 3>
 // out_N : Eigen::Matrix<Scalar, 4, 4>
@@ -66,7 +66,7 @@ void horn_matrix(const Eigen::Matrix<Scalar, 3, 3>& M,
 }
 
 // Coefficients of p(lambda) = lambda^4 + c2 lambda^2 + c1 lambda + c0 of N(M). Notes eq.
-// (2.59)-(2.60), book: ao-charpoly.
+// (2.59)-(2.60); book eq. (ao-charpoly).
 //
 // M : Eigen::Matrix<Scalar, 3, 3>
 // out_c2 : Scalar
@@ -108,7 +108,7 @@ void horn_quartic(const Eigen::Matrix<Scalar, 3, 3>& M, Scalar& out_c2, Scalar& 
 }
 
 // The adjugate of N(M) - lam E_4, whose columns at the top eigenvalue are along q. Notes eq.
-// (2.59)-(2.60), book: ao-adjugate.
+// (2.59)-(2.60); book eq. (ao-adjugate).
 //
 // M : Eigen::Matrix<Scalar, 3, 3>
 // lam : Scalar

@@ -21,7 +21,7 @@
 
 namespace rigidmotion::generated {
 
-// The 4x4 twist matrix xi^ of the twist xi = [rho, phi]. Notes eq. (se3-hat).
+// The 4x4 twist matrix xi^ of the twist xi = [rho, phi]. Book eq. (se3-hat).
 //
 // xi : Eigen::Matrix<Scalar, 6, 1>
 // out_X : Eigen::Matrix<Scalar, 4, 4>
@@ -53,8 +53,7 @@ void se3_hat(const Eigen::Matrix<Scalar, 6, 1>& xi, Eigen::Matrix<Scalar, 4, 4>&
   out_X(3, 3) = 0;
 }
 
-// The twist [rho, phi] of a 4x4 twist matrix (skew part of the rotation block). Notes eq.
-// (se3-hat).
+// The twist [rho, phi] of a 4x4 twist matrix (skew part of the rotation block). Book eq. (se3-hat).
 //
 // X : Eigen::Matrix<Scalar, 4, 4>
 // out_xi : Eigen::Matrix<Scalar, 6, 1>
@@ -79,8 +78,7 @@ void se3_vee(const Eigen::Matrix<Scalar, 4, 4>& X, Eigen::Matrix<Scalar, 6, 1>& 
   out_xi(5) = (Scalar(1)/Scalar(2))*X_10 - (Scalar(1)/Scalar(2))*X_01;
 }
 
-// The pose exp(xi^) = [[R, V rho], [0, 1]] of a twist xi = [rho, phi]. Notes eq. (se3-exp),
-// (se3-v).
+// The pose exp(xi^) = [[R, V rho], [0, 1]] of a twist xi = [rho, phi]. Book eq. (se3-exp), (se3-v).
 //
 // xi : Eigen::Matrix<Scalar, 6, 1>
 // out_T : Eigen::Matrix<Scalar, 4, 4>
@@ -160,7 +158,7 @@ bool se3_exp(const Eigen::Matrix<Scalar, 6, 1>& xi, Eigen::Matrix<Scalar, 4, 4>&
   return true;
 }
 
-// The twist [V^-1 t, phi] of the pose with rotation vector phi and translation t. Notes eq.
+// The twist [V^-1 t, phi] of the pose with rotation vector phi and translation t. Book eq.
 // (se3-vinv).
 //
 // phi : Eigen::Matrix<Scalar, 3, 1>
@@ -224,7 +222,7 @@ bool se3_log_of(const Eigen::Matrix<Scalar, 3, 1>& phi, const Eigen::Matrix<Scal
   return true;
 }
 
-// The 6x6 adjoint [[R, t^ R], [0, R]] of a pose. Notes eq. (se3-adjoint).
+// The 6x6 adjoint [[R, t^ R], [0, R]] of a pose. Book eq. (se3-adjoint).
 //
 // R : Eigen::Matrix<Scalar, 3, 3>
 // t : Eigen::Matrix<Scalar, 3, 1>
@@ -284,7 +282,7 @@ void se3_adjoint(const Eigen::Matrix<Scalar, 3, 3>& R, const Eigen::Matrix<Scala
   out_Ad(5, 5) = R_22;
 }
 
-// The 6x6 left Jacobian [[J, Q], [0, J]] of a twist xi = [rho, phi]. Notes eq. (se3-q).
+// The 6x6 left Jacobian [[J, Q], [0, J]] of a twist xi = [rho, phi]. Book eq. (se3-q).
 //
 // xi : Eigen::Matrix<Scalar, 6, 1>
 // out_J : Eigen::Matrix<Scalar, 6, 6>

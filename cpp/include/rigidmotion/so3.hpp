@@ -21,7 +21,7 @@
 
 namespace rigidmotion::generated {
 
-// Left Jacobian J_l(phi) of the exponential map of SO(3). Notes eq. (so3-jl).
+// Left Jacobian J_l(phi) of the exponential map of SO(3). Book eq. (so3-jl).
 //
 // phi : Eigen::Matrix<Scalar, 3, 1>
 // out_J : Eigen::Matrix<Scalar, 3, 3>
@@ -79,7 +79,7 @@ bool so3_left_jacobian(const Eigen::Matrix<Scalar, 3, 1>& phi,
   return true;
 }
 
-// Right Jacobian J_r(phi) = J_l(phi)^T. Notes eq. (so3-jr).
+// Right Jacobian J_r(phi) = J_l(phi)^T. Book eq. (so3-jr).
 //
 // phi : Eigen::Matrix<Scalar, 3, 1>
 // out_J : Eigen::Matrix<Scalar, 3, 3>
@@ -137,7 +137,7 @@ bool so3_right_jacobian(const Eigen::Matrix<Scalar, 3, 1>& phi,
   return true;
 }
 
-// Inverse of the left Jacobian of SO(3). Notes eq. (so3-jl-inv).
+// Inverse of the left Jacobian of SO(3). Book eq. (so3-jl-inv).
 //
 // phi : Eigen::Matrix<Scalar, 3, 1>
 // out_J : Eigen::Matrix<Scalar, 3, 3>
@@ -193,7 +193,7 @@ bool so3_left_jacobian_inv(const Eigen::Matrix<Scalar, 3, 1>& phi,
   return true;
 }
 
-// Inverse of the right Jacobian of SO(3). Notes eq. (so3-jr-inv).
+// Inverse of the right Jacobian of SO(3). Book eq. (so3-jr-inv).
 //
 // phi : Eigen::Matrix<Scalar, 3, 1>
 // out_J : Eigen::Matrix<Scalar, 3, 3>

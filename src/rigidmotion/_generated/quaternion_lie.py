@@ -18,7 +18,7 @@ __all__ = ["quat_exp", "quat_log", "quat_slerp", "quat_integrate"]
 
 
 def quat_exp(v, out_q):
-    """Unit quaternion exp([0, v/2]) of the rotation vector v. Notes eq. book (ql-exp-rotvec).
+    """Unit quaternion exp([0, v/2]) of the rotation vector v. Book eq. (ql-exp-rotvec).
 
     v : array, shape (..., 3)
     out_q : array, shape (..., 4)
@@ -59,7 +59,7 @@ quat_exp.loop = _loops.quat_exp
 
 
 def quat_log(q, out_v):
-    """Rotation vector of the quaternion q / |q|, angle in [0, pi]. Notes eq. book (ql-log).
+    """Rotation vector of the quaternion q / |q|, angle in [0, pi]. Book eq. (ql-log).
 
     q : array, shape (..., 4)
     out_v : array, shape (..., 3)
@@ -115,8 +115,8 @@ quat_log.loop = _loops.quat_log
 
 
 def quat_slerp(q0, q1, t, out_q):
-    """Shortest-path spherical linear interpolation of q0 / |q0| and q1 / |q1| at t. Notes eq. book
-    (ql-slerp-closed), (ql-slerp-angle), (ql-slerp-sinc).
+    """Shortest-path spherical linear interpolation of q0 / |q0| and q1 / |q1| at t.
+    Book eq. (ql-slerp-closed), (ql-slerp-angle), (ql-slerp-sinc).
 
     q0 : array, shape (..., 4)
     q1 : array, shape (..., 4)
@@ -224,7 +224,7 @@ quat_slerp.loop = _loops.quat_slerp
 
 def quat_integrate(q, omega, dt, out_q_next):
     """q quat_exp(omega dt): one exact step of a constant body-frame angular velocity omega.
-    Notes eq. book (ql-integrate-exact).
+    Book eq. (ql-integrate-exact).
 
     q : array, shape (..., 4)
     omega : array, shape (..., 3)

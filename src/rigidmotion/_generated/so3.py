@@ -23,7 +23,7 @@ __all__ = [
 
 
 def so3_left_jacobian(phi, out_J):
-    """Left Jacobian J_l(phi) of the exponential map of SO(3). Notes eq. (so3-jl).
+    """Left Jacobian J_l(phi) of the exponential map of SO(3). Book eq. (so3-jl).
 
     phi : array, shape (..., 3)
     out_J : array, shape (..., 3, 3)
@@ -93,7 +93,7 @@ so3_left_jacobian.loop = _loops.so3_left_jacobian
 
 
 def so3_right_jacobian(phi, out_J):
-    """Right Jacobian J_r(phi) = J_l(phi)^T. Notes eq. (so3-jr).
+    """Right Jacobian J_r(phi) = J_l(phi)^T. Book eq. (so3-jr).
 
     phi : array, shape (..., 3)
     out_J : array, shape (..., 3, 3)
@@ -163,7 +163,7 @@ so3_right_jacobian.loop = _loops.so3_right_jacobian
 
 
 def so3_left_jacobian_inv(phi, out_J):
-    """Inverse of the left Jacobian of SO(3). Notes eq. (so3-jl-inv).
+    """Inverse of the left Jacobian of SO(3). Book eq. (so3-jl-inv).
 
     phi : array, shape (..., 3)
     out_J : array, shape (..., 3, 3)
@@ -235,7 +235,7 @@ so3_left_jacobian_inv.loop = _loops.so3_left_jacobian_inv
 
 
 def so3_right_jacobian_inv(phi, out_J):
-    """Inverse of the right Jacobian of SO(3). Notes eq. (so3-jr-inv).
+    """Inverse of the right Jacobian of SO(3). Book eq. (so3-jr-inv).
 
     phi : array, shape (..., 3)
     out_J : array, shape (..., 3, 3)

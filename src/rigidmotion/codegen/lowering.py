@@ -44,6 +44,7 @@ valid everywhere (or raises a clear error).
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 
 import sympy
@@ -191,6 +192,28 @@ def lower(k: _Kernel) -> Lowered:
     return Lowered(used, first, ordered, outputs, guard, finite, bool(steps))
 
 
+
+#: A label of the book's own equations, as a kernel cites it: ``(so3-jl)``.
+BOOK_LABEL = re.compile(r"\([a-z][a-z0-9]*(?:-[a-z0-9]+)*\)")
+
+
+def cited(equations: str) -> str:
+    """The citation of a kernel's ``equations`` (comma-separated): "Notes eq." before the
+    notes' numbers (``(2.59)-(2.60)``, with words such as ``corrected``), "Book eq." before the
+    labels of the book's own equations (``(so3-jl)``), both when it has both.
+
+    >>> cited("(2.59)-(2.60), (ao-adjugate)")
+    'Notes eq. (2.59)-(2.60); book eq. (ao-adjugate)'
+    """
+    parts = [part.strip() for part in equations.split(",")]
+    book = [part for part in parts if BOOK_LABEL.fullmatch(part)]
+    notes = [part for part in parts if part not in book]
+    text = [f"Notes eq. {', '.join(notes)}"] if notes else []
+    if book:
+        text.append(f"{'book' if notes else 'Book'} eq. {', '.join(book)}")
+    return "; ".join(text)
+
+
 def doc_paragraphs(k: _Kernel) -> list[list[str]]:
     """The text of a kernel's documentation, as paragraphs of lines (not yet wrapped).
 
@@ -201,7 +224,7 @@ def doc_paragraphs(k: _Kernel) -> list[list[str]]:
     def trailing(shape):
         return "(...)" if shape == () else "(..., " + ", ".join(str(n) for n in shape) + ")"
 
-    paragraphs = [[f"{k.doc} Notes eq. {k.equations}."],
+    paragraphs = [[f"{k.doc} {cited(k.equations)}."],
                   [f"{a} : array, shape {trailing(arr.shape)}" for a, arr in k.inputs.items()]
                   + [f"out_{a} : array, shape {trailing(arr.shape)}"
                      for a, arr in k.outputs.items()]]

@@ -135,7 +135,9 @@ class GeneratedModule:
         outputs : dict of str to sympy expression, column Matrix or Matrix
             Output name -> derived expression(s), in the same layout convention.
         equations : str
-            The equations of the notes the kernel implements, e.g. ``"(2.5)"``.
+            The equations the kernel implements, comma-separated: the notes' numbers
+            (``"(2.5)"``) and the labels of the book's own (``"(so3-jl)"``); the kernel's
+            documentation cites them as "Notes eq." and "Book eq." (``lowering.cited``).
         doc : str
             One-sentence description.
         guard : sympy Boolean, optional

@@ -37,7 +37,8 @@ def section(title: str, lines) -> list[str]:
     return [f"# {title}", *lines] if lines else []
 
 
-_KEEP = "Notes\x00eq.\x00"   # spaces that textwrap does not break at (see docstring)
+#: Words whose spaces textwrap does not break at (see docstring).
+_CITES = ("Notes eq. ", "Book eq. ", "book eq. ")
 
 
 def docstring(paragraphs, width: int) -> list[str]:
@@ -49,9 +50,10 @@ def docstring(paragraphs, width: int) -> list[str]:
             wrapped.append("")
         for line in paragraph:
             opening = '"""' if not wrapped else ""
-            # "Notes eq." stays on the line of the equation numbers it introduces
-            line = line.replace("Notes eq. ", _KEEP)
-            wrapped += [w.replace(_KEEP, "Notes eq. ") for w in textwrap.wrap(
+            # "Notes eq." and "Book eq." stay on the line of the equations they introduce
+            for words in _CITES:
+                line = line.replace(words, words.replace(" ", "\x00"))
+            wrapped += [w.replace("\x00", " ") for w in textwrap.wrap(
                 line, width, initial_indent=opening, break_long_words=False,
                 break_on_hyphens=False) or [opening]]
     return [*wrapped, '"""']

@@ -22,7 +22,7 @@ __all__ = ["quat_exp", "quat_log", "quat_slerp", "quat_integrate"]
 
 
 def quat_exp(v, out_q):
-    """Unit quaternion exp([0, v/2]) of the rotation vector v. Notes eq. book (ql-exp-rotvec).
+    """Unit quaternion exp([0, v/2]) of the rotation vector v. Book eq. (ql-exp-rotvec).
 
     v : array, shape (..., 3)
     out_q : array, shape (..., 4)
@@ -61,7 +61,7 @@ def quat_exp(v, out_q):
 
 
 def quat_log(q, out_v):
-    """Rotation vector of the quaternion q / |q|, angle in [0, pi]. Notes eq. book (ql-log).
+    """Rotation vector of the quaternion q / |q|, angle in [0, pi]. Book eq. (ql-log).
 
     q : array, shape (..., 4)
     out_v : array, shape (..., 3)
@@ -108,8 +108,8 @@ def quat_log(q, out_v):
 
 
 def quat_slerp(q0, q1, t_all, out_q):
-    """Shortest-path spherical linear interpolation of q0 / |q0| and q1 / |q1| at t. Notes eq. book
-    (ql-slerp-closed), (ql-slerp-angle), (ql-slerp-sinc).
+    """Shortest-path spherical linear interpolation of q0 / |q0| and q1 / |q1| at t.
+    Book eq. (ql-slerp-closed), (ql-slerp-angle), (ql-slerp-sinc).
 
     q0 : array, shape (..., 4)
     q1 : array, shape (..., 4)
@@ -202,7 +202,7 @@ def quat_slerp(q0, q1, t_all, out_q):
 
 def quat_integrate(q, omega, dt_all, out_q_next):
     """q quat_exp(omega dt): one exact step of a constant body-frame angular velocity omega.
-    Notes eq. book (ql-integrate-exact).
+    Book eq. (ql-integrate-exact).
 
     q : array, shape (..., 4)
     omega : array, shape (..., 3)

@@ -20,7 +20,7 @@ __all__ = ["horn_matrix", "horn_quartic", "horn_adjugate"]
 
 def horn_matrix(M, out_N):
     """Horn's symmetric 4x4 matrix N(M) of a cross-covariance matrix M = sum w a' b'^T.
-    Notes eq. (2.59)-(2.60), book: ao-horn-blocks.
+    Notes eq. (2.59)-(2.60); book eq. (ao-horn-blocks).
 
     M : array, shape (..., 3, 3)
     out_N : array, shape (..., 4, 4)
@@ -66,7 +66,7 @@ def horn_matrix(M, out_N):
 
 def horn_quartic(M, out_c2, out_c1, out_c0):
     """Coefficients of p(lambda) = lambda^4 + c2 lambda^2 + c1 lambda + c0 of N(M).
-    Notes eq. (2.59)-(2.60), book: ao-charpoly.
+    Notes eq. (2.59)-(2.60); book eq. (ao-charpoly).
 
     M : array, shape (..., 3, 3)
     out_c2 : array, shape (...)
@@ -129,7 +129,7 @@ def horn_quartic(M, out_c2, out_c1, out_c0):
 
 def horn_adjugate(M, lam_all, out_A):
     """The adjugate of N(M) - lam E_4, whose columns at the top eigenvalue are along q.
-    Notes eq. (2.59)-(2.60), book: ao-adjugate.
+    Notes eq. (2.59)-(2.60); book eq. (ao-adjugate).
 
     M : array, shape (..., 3, 3)
     lam : array, shape (...)

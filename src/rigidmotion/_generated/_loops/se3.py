@@ -21,7 +21,7 @@ __all__ = ["se3_hat", "se3_vee", "se3_exp", "se3_log_of", "se3_adjoint", "se3_le
 
 
 def se3_hat(xi, out_X):
-    """The 4x4 twist matrix xi^ of the twist xi = [rho, phi]. Notes eq. (se3-hat).
+    """The 4x4 twist matrix xi^ of the twist xi = [rho, phi]. Book eq. (se3-hat).
 
     xi : array, shape (..., 6)
     out_X : array, shape (..., 4, 4)
@@ -56,7 +56,7 @@ def se3_hat(xi, out_X):
 
 def se3_vee(X, out_xi):
     """The twist [rho, phi] of a 4x4 twist matrix (skew part of the rotation block).
-    Notes eq. (se3-hat).
+    Book eq. (se3-hat).
 
     X : array, shape (..., 4, 4)
     out_xi : array, shape (..., 6)
@@ -83,7 +83,7 @@ def se3_vee(X, out_xi):
 
 
 def se3_exp(xi, out_T):
-    """The pose exp(xi^) = [[R, V rho], [0, 1]] of a twist xi = [rho, phi]. Notes eq. (se3-exp),
+    """The pose exp(xi^) = [[R, V rho], [0, 1]] of a twist xi = [rho, phi]. Book eq. (se3-exp),
     (se3-v).
 
     xi : array, shape (..., 6)
@@ -190,7 +190,7 @@ def se3_exp(xi, out_T):
 
 def se3_log_of(phi, t, out_xi):
     """The twist [V^-1 t, phi] of the pose with rotation vector phi and translation t.
-    Notes eq. (se3-vinv).
+    Book eq. (se3-vinv).
 
     phi : array, shape (..., 3)
     t : array, shape (..., 3)
@@ -307,7 +307,7 @@ def se3_log_of(phi, t, out_xi):
 
 
 def se3_adjoint(R, t, out_Ad):
-    """The 6x6 adjoint [[R, t^ R], [0, R]] of a pose. Notes eq. (se3-adjoint).
+    """The 6x6 adjoint [[R, t^ R], [0, R]] of a pose. Book eq. (se3-adjoint).
 
     R : array, shape (..., 3, 3)
     t : array, shape (..., 3)
@@ -368,7 +368,7 @@ def se3_adjoint(R, t, out_Ad):
 
 
 def se3_left_jacobian(xi, out_J):
-    """The 6x6 left Jacobian [[J, Q], [0, J]] of a twist xi = [rho, phi]. Notes eq. (se3-q).
+    """The 6x6 left Jacobian [[J, Q], [0, J]] of a twist xi = [rho, phi]. Book eq. (se3-q).
 
     xi : array, shape (..., 6)
     out_J : array, shape (..., 6, 6)
